@@ -1,0 +1,20 @@
+# The quicksand CLI. It links only the core: every model comes from a plugin loaded at run time.
+add_executable(quicksand
+  main.cpp
+  case_session.cpp
+  command_describe.cpp
+  command_plugins.cpp
+  command_run.cpp
+  command_schema.cpp
+  command_validate.cpp
+  exit_codes.cpp
+  logging.cpp
+  progress.cpp
+  run_record.cpp
+  schema_table.cpp
+  type_lookup.cpp)
+target_link_libraries(quicksand PRIVATE Quicksand::core Boost::program_options)
+quicksand_set_warnings(quicksand)
+set_target_properties(quicksand PROPERTIES BUILD_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}"
+                                          INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS quicksand RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

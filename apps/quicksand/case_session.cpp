@@ -1,0 +1,58 @@
+#include "case_session.hpp"
+
+#include "quicksand/errors.hpp"
+#include "quicksand/loop/run_settings.hpp"
+
+namespace quicksand::cli {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+// Case "plugins" paths are relative to the case file; resolved.json keeps them absolute.
+void load_case_plugins(Framework& framework, json& doc, const fs::path& file) {
+  auto& list = doc["plugins"];
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    fs::path p = list[i].get<std::string>();
+    if (p.is_relative()) p = fs::absolute(file.parent_path() / p);
+    if (!fs::exists(p))
+      throw ConfigError(file.string(),
+                        {{"/plugins/" + std::to_string(i),
+                          "plugin path \"" + list[i].get<std::string>() + "\" does not exist",
+                          {"looked for " + p.string(), "paths are relative to the case file"}}});
+    framework.load_plugins(p);
+    list[i] = p.lexically_normal().string();
+  }
+}
+}  // namespace
+
+CaseSession open_case(Framework& framework, const fs::path& file, const std::vector<std::string>& set_texts,
+                      const fs::path& output_dir) {
+  CaseSession session;
+  session.file = file;
+  for (const auto& text : set_texts) session.overrides.push_back(parse_override(text));
+  json doc = read_case_file(file);
+  apply_overrides(doc, session.overrides);
+  const std::string source = file.string();
+  check_case_structure(doc, source, session.overrides);
+  doc.erase("provenance");  // written by quicksand into resolved.json, never read back
+  if (!doc.contains("plugins")) doc["plugins"] = json::array();
+  framework.load_default_plugins();
+  load_case_plugins(framework, doc, file);
+
+  session.validated = resolve_case(doc, source, framework.registry(), framework.schemas(), session.overrides);
+  CaseModels models = build_models(session.validated, framework.registry(), source);
+  SimulationState state;
+  state.materials = MaterialTable::from_json(session.validated.resolved["materials"]);
+  auto settings = RunSettings::from_json(session.validated.resolved["run"]);
+  session.loop = std::make_unique<CoupledLoop>(settings, std::move(models), std::move(state),
+                                               RunContext{output_dir});
+  try {
+    session.loop->prepare();
+  } catch (const ParameterError& e) {
+    throw ConfigError(source, {e.diagnostic()});
+  }
+  return session;
+}
+
+}  // namespace quicksand::cli

@@ -1,0 +1,29 @@
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "quicksand/config/case_validator.hpp"
+#include "quicksand/framework.hpp"
+#include "quicksand/loop/case_models.hpp"
+#include "quicksand/loop/coupled_loop.hpp"
+
+namespace quicksand::cli {
+
+/// A case read, overridden, validated against the loaded plugins, and built into a loop whose
+/// particles are inserted and time steps chosen. Nothing has been written.
+struct CaseSession {
+  std::filesystem::path file;       ///< the case file
+  std::vector<Override> overrides;  ///< from --set
+  ValidatedCase validated;          ///< resolved case and model selections
+  std::unique_ptr<CoupledLoop> loop;
+};
+
+/// Reads `file`, applies the `--set` texts, loads the default plugins and the case's own into
+/// `framework`, validates, builds the models and prepares the loop for `output_dir`.
+/// Throws ConfigError (bad case, nothing written) or PluginError.
+CaseSession open_case(Framework& framework, const std::filesystem::path& file,
+                      const std::vector<std::string>& set_texts,
+                      const std::filesystem::path& output_dir);
+
+}  // namespace quicksand::cli

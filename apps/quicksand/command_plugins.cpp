@@ -1,0 +1,56 @@
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <boost/program_options.hpp>
+#include <iostream>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "quicksand/framework.hpp"
+
+namespace quicksand::cli {
+
+namespace po = boost::program_options;
+
+int plugins_command(const std::vector<std::string>& args) {
+  po::options_description opts("usage: quicksand plugins [PATH...]\n\n"
+                               "Lists every registered type: family, name, plugin, version, library and summary.\n"
+                               "PATHs (libraries or folders) are loaded after the default search path.\n\noptions");
+  opts.add_options()("help,h", "show this help");
+  po::options_description hidden;
+  hidden.add_options()("path", po::value<std::vector<std::string>>());
+  po::positional_options_description positional;
+  positional.add("path", -1);
+  return guarded([&] {
+    po::options_description all;
+    all.add(opts).add(hidden);
+    po::variables_map vm;
+    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+    if (vm.count("help")) {
+      std::cout << opts;
+      return static_cast<int>(exit_ok);
+    }
+    Framework framework;
+    framework.load_default_plugins();
+    if (vm.count("path"))
+      for (const auto& p : vm["path"].as<std::vector<std::string>>()) framework.load_plugins(p);
+    const auto types = framework.registry().all();
+    std::size_t wn = 4, wp = 6;
+    for (const auto* t : types) {
+      wn = std::max(wn, t->name.size());
+      wp = std::max(wp, t->plugin->name.size());
+    }
+    std::cout << fmt::format("{:<11} {:<{}} {:<{}} {:<8} {}\n", "family", "name", wn, "plugin", wp, "version",
+                             "summary / library");
+    for (const auto* t : types)
+      std::cout << fmt::format("{:<11} {:<{}} {:<{}} {:<8} {}\n{:<11} {:<{}} {:<{}} {:<8} {}\n",
+                               traits(t->family).schema_folder, t->name, wn, t->plugin->name, wp, t->plugin->version,
+                               t->summary, "", "", wn, "", wp, "", t->plugin->library_path);
+    std::cout << "\nsearched:";
+    for (const auto& f : framework.searched()) std::cout << "\n  " << f.lexically_normal().string();
+    std::cout << "\n";
+    return static_cast<int>(exit_ok);
+  });
+}
+
+}  // namespace quicksand::cli

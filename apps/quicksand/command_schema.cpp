@@ -1,0 +1,61 @@
+#include <boost/program_options.hpp>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "quicksand/config/case_validator.hpp"
+#include "quicksand/framework.hpp"
+#include "type_lookup.hpp"
+
+namespace quicksand::cli {
+
+namespace fs = std::filesystem;
+namespace po = boost::program_options;
+
+namespace {
+void dump_all(const Framework& framework, const fs::path& dir) {
+  fs::create_directories(dir);
+  std::ofstream(dir / "case.schema.json") << case_schema().dump(2) << "\n";
+  for (const auto* t : framework.registry().all()) {
+    const fs::path folder = dir / std::string(traits(t->family).schema_folder);
+    fs::create_directories(folder);
+    std::ofstream(folder / (t->name + ".schema.json")) << t->schema.dump(2) << "\n";
+  }
+  std::cout << "wrote " << framework.registry().all().size() + 1 << " schemas under " << dir.string() << "\n";
+}
+}  // namespace
+
+int schema_command(const std::vector<std::string>& args) {
+  po::options_description opts("usage: quicksand schema [FAMILY.NAME] [--dump DIR]\n\n"
+                               "Prints the JSON Schema of a case (default) or of a registered type, or writes\n"
+                               "them all under DIR (for editors and documentation).\n\noptions");
+  opts.add_options()("help,h", "show this help")("dump", po::value<std::string>(), "write every schema under DIR");
+  po::options_description hidden;
+  hidden.add_options()("what", po::value<std::string>());
+  po::positional_options_description positional;
+  positional.add("what", 1);
+  return guarded([&] {
+    po::options_description all;
+    all.add(opts).add(hidden);
+    po::variables_map vm;
+    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+    if (vm.count("help")) {
+      std::cout << opts;
+      return static_cast<int>(exit_ok);
+    }
+    Framework framework;
+    framework.load_default_plugins();
+    if (vm.count("dump")) {
+      dump_all(framework, vm["dump"].as<std::string>());
+    } else if (vm.count("what")) {
+      std::cout << find_type(framework, vm["what"].as<std::string>()).schema.dump(2) << "\n";
+    } else {
+      std::cout << case_schema().dump(2) << "\n";
+    }
+    return static_cast<int>(exit_ok);
+  });
+}
+
+}  // namespace quicksand::cli

@@ -1,0 +1,47 @@
+#include <boost/program_options.hpp>
+#include <iostream>
+
+#include "case_session.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "logging.hpp"
+
+namespace quicksand::cli {
+
+namespace po = boost::program_options;
+
+int validate_command(const std::vector<std::string>& args) {
+  po::options_description opts("usage: quicksand validate CASE.json [options]\n\n"
+                               "Checks a case as `run` would, without running it or writing anything.\n\noptions");
+  opts.add_options()("help,h", "show this help")("set", po::value<std::vector<std::string>>()->composing(),
+                                                 "override a value: /json/pointer=VALUE; repeatable")(
+      "print", "print the resolved case (every default filled in)");
+  po::options_description hidden;
+  hidden.add_options()("case", po::value<std::string>());
+  po::positional_options_description positional;
+  positional.add("case", 1);
+  return guarded([&] {
+    po::options_description all;
+    all.add(opts).add(hidden);
+    po::variables_map vm;
+    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+    if (vm.count("help")) {
+      std::cout << opts;
+      return static_cast<int>(exit_ok);
+    }
+    if (!vm.count("case")) throw po::error("missing the case file: quicksand validate CASE.json");
+    log_to_console(false);
+    const auto sets = vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
+    Framework framework;
+    const std::string file = vm["case"].as<std::string>();
+    CaseSession session = open_case(framework, file, sets, {});
+    if (vm.count("print")) std::cout << session.validated.resolved.dump(2) << "\n";
+    const auto& t = session.loop->time_steps();
+    std::cout << file << " is valid: " << session.validated.models.size() << " models, "
+              << session.loop->state().particles.size() << " particles, DEM step " << t.dem << " s, "
+              << t.fluid_steps * t.substeps << " DEM steps\n";
+    return static_cast<int>(exit_ok);
+  });
+}
+
+}  // namespace quicksand::cli

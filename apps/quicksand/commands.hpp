@@ -1,0 +1,14 @@
+#pragma once
+#include <string>
+#include <vector>
+
+namespace quicksand::cli {
+
+/// Each subcommand takes its own arguments (after the command word) and returns the exit code.
+int run_command(const std::vector<std::string>& args);
+int validate_command(const std::vector<std::string>& args);
+int plugins_command(const std::vector<std::string>& args);
+int describe_command(const std::vector<std::string>& args);
+int schema_command(const std::vector<std::string>& args);
+
+}  // namespace quicksand::cli

@@ -1,0 +1,19 @@
+#pragma once
+#include <functional>
+
+namespace quicksand::cli {
+
+/// Exit codes of the quicksand CLI.
+enum ExitCode : int {
+  exit_ok = 0,
+  exit_usage = 1,      ///< bad command line (unknown option, missing argument)
+  exit_config = 2,     ///< the case was refused before anything ran; nothing was written
+  exit_diverged = 3,   ///< the run blew up; what it wrote is kept, with a diagnostic
+  exit_plugin = 4,     ///< a plugin could not be loaded
+  exit_failure = 5,    ///< anything else (I/O, internal error)
+};
+
+/// Runs `body`, turning each kind of error into its message on stderr and its exit code.
+int guarded(const std::function<int()>& body);
+
+}  // namespace quicksand::cli

@@ -1,0 +1,49 @@
+// quicksand: run, validate and inspect coupled CFD-DEM cases.
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "quicksand/version.hpp"
+
+namespace {
+
+constexpr const char* usage = R"(usage: quicksand COMMAND [ARGS] [--help]
+
+commands:
+  run CASE.json [--output DIR] [--overwrite] [--set /json/pointer=VALUE ...]
+                      validate the case, then run it into an output folder
+  validate CASE.json [--set ...]
+                      check a case without running it or writing anything
+  plugins             list every registered type with its plugin and library
+  describe FAMILY.NAME
+                      the parameters of a type: defaults, units, ranges, descriptions
+  schema [FAMILY.NAME] [--dump DIR]
+                      print the case schema or a type's schema, or write them all
+  --version           print the version and source revision
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace quicksand::cli;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    std::cout << usage;
+    return args.empty() ? exit_usage : exit_ok;
+  }
+  if (args[0] == "--version") {
+    std::cout << "quicksand " << quicksand::version() << " (" << quicksand::source_revision() << ")\n";
+    return exit_ok;
+  }
+  const std::string command = args[0];
+  args.erase(args.begin());
+  if (command == "run") return run_command(args);
+  if (command == "validate") return validate_command(args);
+  if (command == "plugins") return plugins_command(args);
+  if (command == "describe") return describe_command(args);
+  if (command == "schema") return schema_command(args);
+  std::cerr << "usage error: unknown command \"" << command << "\"\n" << usage;
+  return exit_usage;
+}

@@ -1,0 +1,81 @@
+#include "run_record.hpp"
+
+#include <fmt/chrono.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+
+#include "quicksand/abi.hpp"
+#include "quicksand/version.hpp"
+
+namespace quicksand::cli {
+
+using nlohmann::json;
+
+namespace {
+
+json plugins_record(const Framework& framework) {
+  json list = json::array();
+  for (const auto& p : framework.plugins())
+    list.push_back({{"name", p->name}, {"version", p->version}, {"library", p->library_path},
+                    {"build_tag", p->build_tag}});
+  return list;
+}
+
+json models_record(const CaseSession& session, const Framework& framework, json& citations) {
+  json list = json::array();
+  for (const auto& m : session.validated.models) {
+    const RegisteredType* t = framework.registry().find(m.family, m.type);
+    list.push_back({{"pointer", m.pointer}, {"family", std::string(traits(m.family).schema_folder)},
+                    {"type", m.type}, {"plugin", t->plugin->name}, {"version", t->plugin->version},
+                    {"citations", t->citations}});
+    for (const auto& c : t->citations)
+      if (std::find(citations.begin(), citations.end(), c) == citations.end()) citations.push_back(c);
+  }
+  return list;
+}
+
+json derived_record(const CoupledLoop& loop) {
+  const auto& t = loop.time_steps();
+  return {{"dem_time_step_s", t.dem}, {"fluid_time_step_s", t.fluid}, {"dem_substeps", t.substeps},
+          {"fluid_steps", t.fluid_steps}, {"particles", loop.state().particles.size()}};
+}
+
+}  // namespace
+
+json resolved_record(const CaseSession& session, const Framework& framework, const std::string& command_line,
+                     const std::string& status) {
+  json record = session.validated.resolved;
+  json citations = json::array();
+  json overrides = json::array();
+  for (const auto& o : session.overrides) overrides.push_back(o.text);
+  record["provenance"] = {
+      {"quicksand_version", std::string(version())},
+      {"source_revision", std::string(source_revision())},
+      {"build_tag", QUICKSAND_BUILD_TAG},
+      {"case_file", std::filesystem::absolute(session.file).string()},
+      {"command_line", command_line},
+      {"overrides", overrides},
+      {"written_utc", fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", fmt::gmtime(std::time(nullptr)))},
+      {"status", status},
+      {"plugins", plugins_record(framework)},
+      {"models", models_record(session, framework, citations)},
+      {"citations", citations},
+      {"derived", derived_record(*session.loop)},
+  };
+  return record;
+}
+
+void write_resolved(const std::filesystem::path& dir, const json& record) {
+  std::ofstream out(dir / "resolved.json");
+  out << record.dump(2) << "\n";
+}
+
+void write_timing(const std::filesystem::path& dir, const CoupledLoop& loop) {
+  std::ofstream out(dir / "timing.txt");
+  out << loop.timer().table();
+}
+
+}  // namespace quicksand::cli

@@ -1,0 +1,25 @@
+#pragma once
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "case_session.hpp"
+#include "quicksand/framework.hpp"
+
+namespace quicksand::cli {
+
+/// The resolved case with its provenance: the case with every default filled in, and under
+/// "provenance" the plugins (names, versions, libraries, build tags), the models and their
+/// citations, the source revision, the derived time steps, the command line and the run status.
+/// Running it as a case gives the same result.
+nlohmann::json resolved_record(const CaseSession& session, const Framework& framework,
+                               const std::string& command_line, const std::string& status);
+
+/// Writes `record` as DIR/resolved.json.
+void write_resolved(const std::filesystem::path& dir, const nlohmann::json& record);
+
+/// Writes the loop's phase timing table as DIR/timing.txt.
+void write_timing(const std::filesystem::path& dir, const CoupledLoop& loop);
+
+}  // namespace quicksand::cli

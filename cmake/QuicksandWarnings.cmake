@@ -1,0 +1,8 @@
+# quicksand_set_warnings(TARGET): the warning set of Quicksand's own targets (not exported).
+function(quicksand_set_warnings target)
+  target_compile_options(${target} PRIVATE
+    -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wnon-virtual-dtor
+    -Woverloaded-virtual -Wdouble-promotion
+    # g++ 12 reports false -Wrestrict positives inside libstdc++'s std::string (GCC bug 105329).
+    -Wno-restrict)
+endfunction()

@@ -1,0 +1,22 @@
+#pragma once
+#include "quicksand/family.hpp"
+#include "quicksand/interfaces/pluggable.hpp"
+#include "quicksand/interfaces/run_context.hpp"
+#include "quicksand/state/simulation_state.hpp"
+
+namespace quicksand {
+
+/// Measures the state at a fixed interval of simulated time (the case's `every`, s) and writes
+/// what it measured into the output folder.
+class AnalysisProbe : public Pluggable {
+ public:
+  static constexpr Family family = Family::analysis_probe;
+  /// Opens the probe's outputs; called once before the first step.
+  virtual void initialize(const SimulationState& state, const RunContext& run) = 0;
+  /// Takes one sample of `state`.
+  virtual void sample(const SimulationState& state) = 0;
+  /// Flushes and closes the outputs; called at the end of a run and after a failed one.
+  virtual void finalize() = 0;
+};
+
+}  // namespace quicksand

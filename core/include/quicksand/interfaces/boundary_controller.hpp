@@ -1,0 +1,19 @@
+#pragma once
+#include "quicksand/family.hpp"
+#include "quicksand/interfaces/pluggable.hpp"
+#include "quicksand/interfaces/run_context.hpp"
+#include "quicksand/state/simulation_state.hpp"
+
+namespace quicksand {
+
+/// Drives a boundary each DEM substep (servo normal stress, imposed shear, base pressure).
+class BoundaryController : public Pluggable {
+ public:
+  static constexpr Family family = Family::boundary_controller;
+  /// Called once after the particles are inserted.
+  virtual void initialize(SimulationState& state, const RunContext& run) = 0;
+  /// Updates boundary loads or velocities for the substep that starts at `state.step.time`.
+  virtual void apply(SimulationState& state) = 0;
+};
+
+}  // namespace quicksand

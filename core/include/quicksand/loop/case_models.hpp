@@ -1,0 +1,42 @@
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "quicksand/config/case_validator.hpp"
+#include "quicksand/interfaces/analysis_probe.hpp"
+#include "quicksand/interfaces/boundary_controller.hpp"
+#include "quicksand/interfaces/contact_model.hpp"
+#include "quicksand/interfaces/drag_law.hpp"
+#include "quicksand/interfaces/fluid_solver.hpp"
+#include "quicksand/interfaces/particle_grid_coupling.hpp"
+#include "quicksand/interfaces/particle_source.hpp"
+#include "quicksand/interfaces/writer.hpp"
+#include "quicksand/registry.hpp"
+
+namespace quicksand {
+
+/// A model sampled at a fixed interval of simulated time.
+template <class I>
+struct Scheduled {
+  std::shared_ptr<I> model;
+  double every = 0;  ///< s
+};
+
+/// The models a case selects, built from their validated parameters.
+struct CaseModels {
+  std::vector<std::shared_ptr<ParticleSource>> sources;
+  std::shared_ptr<ContactModel> contact;
+  std::shared_ptr<DragLaw> drag;
+  std::shared_ptr<FluidSolver> fluid;
+  std::shared_ptr<ParticleGridCoupling> coupling;
+  std::vector<std::shared_ptr<BoundaryController>> controllers;
+  std::vector<Scheduled<AnalysisProbe>> probes;
+  std::vector<Scheduled<Writer>> writers;
+};
+
+/// Builds every selected model; a model that refuses its parameters (ParameterError) becomes a
+/// ConfigError at its JSON pointer in `source`.
+CaseModels build_models(const ValidatedCase& validated, const Registry& registry,
+                        const std::string& source);
+
+}  // namespace quicksand

@@ -1,0 +1,61 @@
+#pragma once
+#include <functional>
+
+#include "quicksand/interfaces/run_context.hpp"
+#include "quicksand/loop/case_models.hpp"
+#include "quicksand/loop/phase_timer.hpp"
+#include "quicksand/loop/run_settings.hpp"
+#include "quicksand/state/simulation_state.hpp"
+
+namespace quicksand {
+
+/// Called once per fluid step with the state, for progress reporting.
+using ProgressCallback = std::function<void(const StepInfo& step, double duration)>;
+
+/// The time steps a run uses, derived from the settings and the particles.
+struct TimeSteps {
+  double dem = 0;            ///< DEM substep, s
+  double fluid = 0;          ///< fluid step, s (a whole number of DEM substeps)
+  std::size_t substeps = 1;  ///< DEM substeps per fluid step
+  std::uint64_t fluid_steps = 0;  ///< fluid steps in the run
+};
+
+/// The minimal core: runs the registered models through the named phases of a coupled step
+/// (fluid steps with DEM substeps inside). It holds no physics of its own beyond integration.
+class CoupledLoop {
+ public:
+  CoupledLoop(RunSettings settings, CaseModels models, SimulationState state, RunContext run);
+
+  /// Inserts the particles and chooses the time steps; writes nothing. Throws ParameterError
+  /// (pointer into the case) when no time step can be chosen.
+  void prepare();
+  /// Initializes every model (probes and writers open their files) and takes the first samples.
+  void initialize();
+  /// Runs to the end of the duration; throws RunDiverged when the state turns non-finite.
+  void run(const ProgressCallback& progress = {});
+  /// Finalizes probes, writers and the fluid (also after a failed run, keeping their output).
+  void finalize();
+
+  const TimeSteps& time_steps() const { return steps_; }
+  const SimulationState& state() const { return state_; }
+  const PhaseTimer& timer() const { return timer_; }
+
+ private:
+  void fluid_step();
+  void dem_substep();
+  void sample_due();
+  void check_finite() const;
+  TimeSteps choose_time_steps() const;
+
+  RunSettings settings_;
+  CaseModels models_;
+  SimulationState state_;
+  RunContext run_;
+  TimeSteps steps_;
+  PhaseTimer timer_;
+  std::vector<double> next_probe_;
+  std::vector<double> next_writer_;
+  bool finalized_ = false;
+};
+
+}  // namespace quicksand

@@ -1,0 +1,26 @@
+#pragma once
+#include <array>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+namespace quicksand {
+
+/// The validated `run` block of a case (SI units).
+struct RunSettings {
+  double duration = 0;                    ///< simulated time to run, s
+  std::optional<double> dem_time_step;    ///< fixed DEM step, s; else from the Rayleigh time
+  double rayleigh_fraction = 0.2;         ///< DEM step = fraction x Rayleigh time of the smallest
+  std::optional<double> fluid_time_step;  ///< fluid step, s; absent: one DEM step per fluid step
+  std::array<double, 3> gravity = {0.0, 0.0, -9.81};  ///< m/s^2
+  double output_every = 0;                ///< default sampling interval of probes and writers, s
+  std::string progress = "auto";          ///< auto | bar | log | none
+  double log_every = 10;                  ///< wall seconds between progress log lines
+  std::size_t check_every = 100;          ///< DEM substeps between checks for NaN
+
+  /// Reads the resolved `run` object.
+  static RunSettings from_json(const nlohmann::json& run);
+};
+
+}  // namespace quicksand

@@ -1,0 +1,40 @@
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+namespace quicksand {
+
+/// Bulk properties of one material of the case's `materials` table (SI units).
+struct Material {
+  std::string name;
+  double density = 0;          ///< kg/m^3
+  double youngs_modulus = 0;   ///< Pa
+  double poisson_ratio = 0;    ///< dimensionless, in (-1, 0.5)
+  double friction = 0;         ///< Coulomb sliding friction coefficient, dimensionless
+  double restitution = 1;      ///< normal coefficient of restitution of a binary impact
+  /// Shear modulus G = E / (2 (1 + nu)), Pa.
+  double shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
+};
+
+/// The case's materials, addressed by index (particles store the index) or by name.
+class MaterialTable {
+ public:
+  /// Reads the validated `materials` object of a case; names keep their JSON order (sorted).
+  static MaterialTable from_json(const nlohmann::json& materials);
+  /// Index of the material called `name`, if present.
+  std::optional<std::int32_t> index_of(std::string_view name) const;
+  /// The material at `index`.
+  const Material& operator[](std::int32_t index) const { return materials_[index]; }
+  /// Number of materials.
+  std::size_t size() const { return materials_.size(); }
+
+ private:
+  std::vector<Material> materials_;
+};
+
+}  // namespace quicksand

@@ -1,0 +1,27 @@
+#pragma once
+#include <array>
+#include <cstdint>
+
+#include "quicksand/state/material_table.hpp"
+#include "quicksand/state/particle_arrays.hpp"
+
+namespace quicksand {
+
+/// Where the run is in time.
+struct StepInfo {
+  double time = 0;              ///< simulated time at the end of the step, s
+  double dem_dt = 0;            ///< DEM substep, s
+  double fluid_dt = 0;          ///< fluid step, s
+  std::uint64_t dem_step = 0;   ///< DEM substeps completed
+  std::uint64_t fluid_step = 0; ///< fluid steps completed
+};
+
+/// Everything the plugins act on. Owned by the coupled loop; plugins receive it by reference.
+struct SimulationState {
+  ParticleArrays particles;
+  MaterialTable materials;
+  std::array<double, 3> gravity = {0.0, 0.0, -9.81};  ///< m/s^2, z up
+  StepInfo step;
+};
+
+}  // namespace quicksand

@@ -1,0 +1,56 @@
+#include "quicksand/loop/case_models.hpp"
+
+#include "quicksand/config/json_pointer.hpp"
+#include "quicksand/errors.hpp"
+
+namespace quicksand {
+
+namespace {
+template <class I>
+std::shared_ptr<I> build(const ModelSelection& m, const Registry& registry, const std::string& source) {
+  Parameters params(m.params, m.pointer);
+  try {
+    return registry.create<I>(m.type, params);
+  } catch (const ParameterError& e) {
+    Diagnostic d = e.diagnostic();
+    d.pointer = m.pointer + d.pointer;
+    throw ConfigError(source, {d});
+  }
+}
+}  // namespace
+
+CaseModels build_models(const ValidatedCase& validated, const Registry& registry,
+                        const std::string& source) {
+  CaseModels models;
+  for (const auto& m : validated.models) {
+    switch (m.family) {
+      case Family::particle_source:
+        models.sources.push_back(build<ParticleSource>(m, registry, source));
+        break;
+      case Family::contact_model:
+        models.contact = build<ContactModel>(m, registry, source);
+        break;
+      case Family::drag_law:
+        models.drag = build<DragLaw>(m, registry, source);
+        break;
+      case Family::fluid_solver:
+        models.fluid = build<FluidSolver>(m, registry, source);
+        break;
+      case Family::particle_grid_coupling:
+        models.coupling = build<ParticleGridCoupling>(m, registry, source);
+        break;
+      case Family::boundary_controller:
+        models.controllers.push_back(build<BoundaryController>(m, registry, source));
+        break;
+      case Family::analysis_probe:
+        models.probes.push_back({build<AnalysisProbe>(m, registry, source), m.common.at("every").get<double>()});
+        break;
+      case Family::writer:
+        models.writers.push_back({build<Writer>(m, registry, source), m.common.at("every").get<double>()});
+        break;
+    }
+  }
+  return models;
+}
+
+}  // namespace quicksand

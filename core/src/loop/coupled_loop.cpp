@@ -1,0 +1,160 @@
+#include "quicksand/loop/coupled_loop.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "quicksand/dem/rayleigh_time.hpp"
+#include "quicksand/dem/velocity_verlet.hpp"
+#include "quicksand/errors.hpp"
+
+namespace quicksand {
+
+namespace {
+// Tolerance on comparisons of simulated times that are sums of many steps.
+constexpr double time_epsilon = 1e-9;
+}  // namespace
+
+CoupledLoop::CoupledLoop(RunSettings settings, CaseModels models, SimulationState state, RunContext run)
+    : settings_(std::move(settings)), models_(std::move(models)), state_(std::move(state)), run_(std::move(run)) {
+  state_.gravity = settings_.gravity;
+}
+
+TimeSteps CoupledLoop::choose_time_steps() const {
+  TimeSteps t;
+  if (settings_.dem_time_step) {
+    t.dem = *settings_.dem_time_step;
+  } else {
+    const auto& p = state_.particles;
+    if (p.size() == 0)
+      throw ParameterError({"/run/dem/time_step", "no DEM time step: there are no particles to take it from",
+                            {"set /run/dem/time_step, in s"}});
+    double smallest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Material& m = state_.materials[p.material[i]];
+      smallest = std::min(smallest, dem::rayleigh_time(p.radius[i], m.density, m.shear_modulus(), m.poisson_ratio));
+    }
+    t.dem = settings_.rayleigh_fraction * smallest;
+  }
+  double fluid = settings_.fluid_time_step.value_or(t.dem);
+  fluid = std::min(fluid, models_.fluid->max_time_step());
+  t.substeps = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(fluid / t.dem - time_epsilon)));
+  t.fluid = fluid;
+  t.dem = fluid / static_cast<double>(t.substeps);
+  t.fluid_steps = static_cast<std::uint64_t>(std::ceil(settings_.duration / t.fluid - time_epsilon));
+  return t;
+}
+
+void CoupledLoop::prepare() {
+  ScopedPhase timed(timer_, Phase::setup);
+  for (auto& source : models_.sources) source->insert(state_);
+  steps_ = choose_time_steps();
+  state_.step.dem_dt = steps_.dem;
+  state_.step.fluid_dt = steps_.fluid;
+}
+
+void CoupledLoop::initialize() {
+  ScopedPhase timed(timer_, Phase::setup);
+  models_.fluid->initialize(state_, run_);
+  for (auto& c : models_.controllers) c->initialize(state_, run_);
+  for (auto& p : models_.probes) p.model->initialize(state_, run_);
+  for (auto& w : models_.writers) w.model->initialize(state_, run_);
+  // Forces of the initial configuration, for the first half kick.
+  state_.particles.clear_forces();
+  models_.contact->add_forces(state_);
+  if (models_.fluid->has_fluid()) models_.coupling->add_fluid_forces(state_, *models_.fluid, *models_.drag);
+  next_probe_.assign(models_.probes.size(), 0.0);
+  next_writer_.assign(models_.writers.size(), 0.0);
+  sample_due();
+}
+
+void CoupledLoop::run(const ProgressCallback& progress) {
+  for (std::uint64_t n = 0; n < steps_.fluid_steps; ++n) {
+    fluid_step();
+    if (progress) progress(state_.step, settings_.duration);
+  }
+}
+
+void CoupledLoop::fluid_step() {
+  if (models_.fluid->has_fluid()) {
+    {
+      ScopedPhase timed(timer_, Phase::particles_to_grid);
+      models_.coupling->particles_to_grid(state_, *models_.fluid);
+    }
+    ScopedPhase timed(timer_, Phase::fluid_advance);
+    models_.fluid->advance(state_, steps_.fluid);
+  }
+  for (std::size_t k = 0; k < steps_.substeps; ++k) dem_substep();
+  ++state_.step.fluid_step;
+}
+
+void CoupledLoop::dem_substep() {
+  auto& p = state_.particles;
+  const double dt = steps_.dem;
+  {
+    ScopedPhase timed(timer_, Phase::controllers);
+    for (auto& c : models_.controllers) c->apply(state_);
+  }
+  {
+    ScopedPhase timed(timer_, Phase::integration);
+    dem::half_kick(p, state_.gravity, dt);
+    dem::drift(p, dt);
+    p.clear_forces();
+  }
+  {
+    ScopedPhase timed(timer_, Phase::contact_forces);
+    models_.contact->add_forces(state_);
+  }
+  if (models_.fluid->has_fluid()) {
+    ScopedPhase timed(timer_, Phase::fluid_forces);
+    models_.coupling->add_fluid_forces(state_, *models_.fluid, *models_.drag);
+  }
+  {
+    ScopedPhase timed(timer_, Phase::integration);
+    dem::half_kick(p, state_.gravity, dt);
+  }
+  ++state_.step.dem_step;
+  state_.step.time = static_cast<double>(state_.step.dem_step) * dt;
+  if (state_.step.dem_step % settings_.check_every == 0) check_finite();
+  sample_due();
+}
+
+void CoupledLoop::sample_due() {
+  const double t = state_.step.time;
+  for (std::size_t i = 0; i < models_.probes.size(); ++i) {
+    if (t + time_epsilon * steps_.dem < next_probe_[i]) continue;
+    ScopedPhase timed(timer_, Phase::probes);
+    models_.probes[i].model->sample(state_);
+    next_probe_[i] += models_.probes[i].every;
+  }
+  for (std::size_t i = 0; i < models_.writers.size(); ++i) {
+    if (t + time_epsilon * steps_.dem < next_writer_[i]) continue;
+    ScopedPhase timed(timer_, Phase::writers);
+    models_.writers[i].model->write(state_);
+    next_writer_[i] += models_.writers[i].every;
+  }
+}
+
+void CoupledLoop::check_finite() const {
+  const auto& p = state_.particles;
+  const std::size_t i = dem::first_non_finite(p);
+  if (i == p.size()) return;
+  throw RunDiverged(fmt::format(
+      "particle {} of {} has a non-finite position or velocity at t = {:.6g} s (DEM step {})\n"
+      "  position ({}, {}, {}) m, velocity ({}, {}, {}) m/s\n"
+      "  the time step may be too large for the contact stiffness: lower /run/dem/rayleigh_fraction",
+      i, p.size(), state_.step.time, state_.step.dem_step, p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i]));
+}
+
+void CoupledLoop::finalize() {
+  if (finalized_) return;
+  finalized_ = true;
+  ScopedPhase timed(timer_, Phase::finalize);
+  for (auto& p : models_.probes) p.model->finalize();
+  for (auto& w : models_.writers) w.model->finalize();
+  models_.fluid->finalize();
+}
+
+}  // namespace quicksand

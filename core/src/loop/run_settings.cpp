@@ -1,0 +1,24 @@
+#include "quicksand/loop/run_settings.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace quicksand {
+
+RunSettings RunSettings::from_json(const nlohmann::json& run) {
+  RunSettings s;
+  s.duration = run.at("duration").get<double>();
+  const auto& dem = run.at("dem");
+  if (dem.contains("time_step")) s.dem_time_step = dem["time_step"].get<double>();
+  s.rayleigh_fraction = dem.at("rayleigh_fraction").get<double>();
+  if (run.contains("fluid") && run["fluid"].contains("time_step"))
+    s.fluid_time_step = run["fluid"]["time_step"].get<double>();
+  s.gravity = run.at("gravity").get<std::array<double, 3>>();
+  const auto& output = run.at("output");
+  s.output_every = output.at("every").get<double>();
+  s.progress = output.at("progress").get<std::string>();
+  s.log_every = output.at("log_every").get<double>();
+  s.check_every = run.at("check").at("every_steps").get<std::size_t>();
+  return s;
+}
+
+}  // namespace quicksand

@@ -1,0 +1,21 @@
+// Plugin "sources_basic": particle sources that need no input files.
+#include "lattice.hpp"
+#include "quicksand/plugin_descriptor.hpp"
+#include "quicksand/plugin_schemas.hpp"
+#include "quicksand/registrar.hpp"
+
+namespace quicksand::sources {
+namespace {
+
+void register_into(Registrar& r) {
+  r.add<ParticleSource, Lattice>(
+      {"lattice", "equal spheres on a simple cubic lattice", plugin_schemas::schema("source/lattice"), {}});
+}
+
+const PluginDescriptor descriptor =
+    make_plugin_descriptor("sources_basic", QUICKSAND_PLUGIN_VERSION, &register_into);
+
+}  // namespace
+}  // namespace quicksand::sources
+
+QUICKSAND_EXPORT_PLUGIN(quicksand::sources::descriptor)

@@ -1,0 +1,9 @@
+# A third-party plugin: builds in Quicksand's tree or, alone, against an installed Quicksand.
+cmake_minimum_required(VERSION 3.25)
+project(quicksand_template_plugin VERSION 0.1.0 LANGUAGES CXX)
+if(NOT TARGET Quicksand::core)
+  find_package(Quicksand 0.1 REQUIRED)
+endif()
+quicksand_add_plugin(template
+  SOURCES src/template_energy.cpp src/plugin.cpp
+  SCHEMAS schemas/probe/template_energy.schema.json)
