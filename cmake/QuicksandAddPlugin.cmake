@@ -19,12 +19,12 @@ function(quicksand_embed_schemas target namespace)
 endfunction()
 
 # quicksand_add_plugin(NAME SOURCES src... SCHEMAS schemas/<family>/<type>.schema.json...
-#                      [LIBRARIES libs...])
+#                      [LIBRARIES libs...] [NO_INSTALL])
 # Builds the shared library libquicksand_NAME.so that the quicksand CLI loads at run time. The
 # plugin reads its schemas with quicksand::plugin_schemas::schema("<family>/<type>") (declared in
 # quicksand/plugin_schemas.hpp) and its version, PROJECT_VERSION, as QUICKSAND_PLUGIN_VERSION.
 function(quicksand_add_plugin name)
-  cmake_parse_arguments(QSP "" "" "SOURCES;SCHEMAS;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(QSP "NO_INSTALL" "" "SOURCES;SCHEMAS;LIBRARIES" ${ARGN})
   set(target "quicksand_plugin_${name}")
   add_library(${target} MODULE ${QSP_SOURCES})
   target_link_libraries(${target} PRIVATE Quicksand::core ${QSP_LIBRARIES})
@@ -35,10 +35,13 @@ function(quicksand_add_plugin name)
     VISIBILITY_INLINES_HIDDEN ON
     BUILD_RPATH "$ORIGIN/../.."
     INSTALL_RPATH "$ORIGIN/../..")
+  quicksand_embed_schemas(${target} quicksand::plugin_schemas ${QSP_SCHEMAS})
+  if(QSP_NO_INSTALL)
+    return()
+  endif()
   if(DEFINED QUICKSAND_PLUGIN_OUTPUT_DIR)
     set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${QUICKSAND_PLUGIN_OUTPUT_DIR}")
   endif()
-  quicksand_embed_schemas(${target} quicksand::plugin_schemas ${QSP_SCHEMAS})
   install(TARGETS ${target} LIBRARY DESTINATION "${QUICKSAND_PLUGIN_INSTALL_DIR}")
   foreach(schema IN LISTS QSP_SCHEMAS)
     get_filename_component(abs "${schema}" ABSOLUTE)

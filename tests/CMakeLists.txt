@@ -1,0 +1,13 @@
+# Tests through the installed-like build tree: the CLI, every built-in plugin, the install.
+add_subdirectory(cli)
+add_subdirectory(plugins)
+add_subdirectory(install)
+
+# Every shipped example runs a few steps (docs/examples/*.json).
+file(GLOB examples CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/docs/examples/*.json")
+foreach(example IN LISTS examples)
+  get_filename_component(name "${example}" NAME_WE)
+  add_test(NAME example.${name}
+           COMMAND quicksand run "${example}" --output "${CMAKE_CURRENT_BINARY_DIR}/examples/${name}"
+                   --overwrite --set /run/duration=1e-4 --set /run/output/progress=none)
+endforeach()

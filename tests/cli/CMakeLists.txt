@@ -1,0 +1,9 @@
+add_executable(cli_tests case_errors_test.cpp plugin_search_test.cpp run_test.cpp cli_support.cpp)
+target_link_libraries(cli_tests PRIVATE Quicksand::core GTest::gtest_main GTest::gmock)
+target_compile_definitions(cli_tests PRIVATE
+  QUICKSAND_CLI="$<TARGET_FILE:quicksand>"
+  QUICKSAND_BUILD_ROOT="${PROJECT_BINARY_DIR}"
+  QUICKSAND_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/docs/examples")
+add_dependencies(cli_tests quicksand quicksand_plugin_none quicksand_plugin_sources_basic quicksand_plugin_template)
+quicksand_set_warnings(cli_tests)
+gtest_discover_tests(cli_tests DISCOVERY_MODE PRE_TEST)

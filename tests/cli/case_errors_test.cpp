@@ -1,0 +1,162 @@
+// Each kind of bad input, at depth two or more in a case, is refused before anything runs: the
+// message names the file, the JSON pointer, the value, what is allowed and a did-you-mean; the
+// exit code is 2; no output folder is made.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "cli_support.hpp"
+
+namespace quicksand::test {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct Refusal {
+  Outcome outcome;
+  bool output_exists;
+};
+
+Refusal run_case(const json& doc, const std::string& extra = "") {
+  TempDir dir("errors");
+  dir.write("case.json", doc);
+  Refusal r{run_shell(cli() + " run case.json " + extra, dir.path()), false};
+  r.output_exists = fs::exists(dir.path() / "case_output");
+  // `validate` refuses the same case with the same words.
+  const Outcome v = run_shell(cli() + " validate case.json " + extra, dir.path());
+  EXPECT_EQ(v.exit_code, r.outcome.exit_code);
+  EXPECT_EQ(v.err, r.outcome.err);
+  return r;
+}
+
+void expect_refused(const Refusal& r, const std::string& message) {
+  EXPECT_EQ(r.outcome.exit_code, 2);
+  EXPECT_EQ(r.outcome.err, message);
+  EXPECT_FALSE(r.output_exists) << "a refused case must write nothing";
+}
+
+TEST(CaseErrors, UnknownKey) {
+  json c = small_case();
+  c["run"]["dem"] = {{"rayleigh_fractoin", 0.1}};
+  expect_refused(run_case(c),
+                 "config error: case.json at /run/dem/rayleigh_fractoin\n"
+                 "  unknown key \"rayleigh_fractoin\"\n"
+                 "  did you mean \"rayleigh_fraction\"?\n"
+                 "  allowed keys: rayleigh_fraction, time_step\n");
+}
+
+TEST(CaseErrors, WrongType) {
+  json c = small_case();
+  c["run"]["output"]["every"] = "often";
+  expect_refused(run_case(c),
+                 "config error: case.json at /run/output/every\n"
+                 "  wrong type: got string \"often\"\n"
+                 "  allowed: a number > 0 [s]\n");
+}
+
+TEST(CaseErrors, OutOfRange) {
+  json c = small_case();
+  c["materials"]["glass"]["poisson_ratio"] = 0.7;
+  expect_refused(run_case(c),
+                 "config error: case.json at /materials/glass/poisson_ratio\n"
+                 "  value 0.7 is out of range\n"
+                 "  allowed: a number > -1 and < 0.5 [1]\n");
+}
+
+TEST(CaseErrors, BadEnum) {
+  json c = small_case();
+  c["run"]["output"]["progress"] = "lgo";
+  expect_refused(run_case(c),
+                 "config error: case.json at /run/output/progress\n"
+                 "  value \"lgo\" is not one of the allowed values\n"
+                 "  allowed: one of \"auto\", \"bar\", \"log\", \"none\"\n"
+                 "  did you mean \"log\"?\n");
+}
+
+TEST(CaseErrors, UnknownTypeName) {
+  json c = small_case();
+  c["sources"][0]["type"] = "latice";
+  expect_refused(run_case(c),
+                 "config error: case.json at /sources/0/type\n"
+                 "  unknown particle source \"latice\"\n"
+                 "  did you mean \"lattice\"?\n"
+                 "  available: lattice\n");
+}
+
+TEST(CaseErrors, ParameterOfAPluginTypeOutOfRange) {
+  json c = small_case();
+  c["sources"][0]["diameter"] = -0.001;
+  expect_refused(run_case(c),
+                 "config error: case.json at /sources/0/diameter\n"
+                 "  value -0.001 is out of range\n"
+                 "  allowed: a number > 0 [m]\n");
+}
+
+TEST(CaseErrors, UnknownKeyOfAPluginType) {
+  json c = small_case();
+  c["probes"][0]["fiel"] = "e.csv";
+  expect_refused(run_case(c),
+                 "config error: case.json at /probes/0/fiel\n"
+                 "  unknown key \"fiel\"\n"
+                 "  did you mean \"file\"?\n"
+                 "  allowed keys: file\n");
+}
+
+TEST(CaseErrors, MaterialThatIsNotInTheTable) {
+  json c = small_case();
+  c["sources"][0]["material"] = "glas";
+  expect_refused(run_case(c),
+                 "config error: case.json at /sources/0/material\n"
+                 "  \"glas\" is not in /materials\n"
+                 "  did you mean \"glass\"?\n"
+                 "  defined in /materials: glass\n");
+}
+
+TEST(CaseErrors, ValueTheModelRefuses) {
+  json c = small_case();
+  c["sources"][0]["spacing"] = 0.0009;
+  expect_refused(run_case(c),
+                 "config error: case.json at /sources/0/spacing\n"
+                 "  spacing 0.0009 m is smaller than the diameter 0.001 m\n"
+                 "  the spheres would overlap: use a spacing of at least the diameter\n");
+}
+
+TEST(CaseErrors, SetToABadValue) {
+  expect_refused(run_case(small_case(), "--set /run/duration=-1"),
+                 "config error: case.json at /run/duration\n"
+                 "  value -1 is out of range\n"
+                 "  allowed: a number > 0 [s]\n"
+                 "  set by --set /run/duration=-1\n");
+}
+
+TEST(CaseErrors, SetTakesANonJsonValueAsAString) {
+  expect_refused(run_case(small_case(), "--set /sources/0/counts/0=two"),
+                 "config error: case.json at /sources/0/counts/0\n"
+                 "  wrong type: got string \"two\"\n"
+                 "  allowed: an integer >= 1\n"
+                 "  set by --set /sources/0/counts/0=two\n");
+}
+
+TEST(CaseErrors, EveryProblemIsReportedInOneGo) {
+  json c = small_case();
+  c["run"]["duration"] = 0;
+  c["sources"][0]["diameter"] = "big";
+  const auto r = run_case(c);
+  EXPECT_EQ(r.outcome.exit_code, 2);
+  EXPECT_NE(r.outcome.err.find("at /run/duration"), std::string::npos);
+  EXPECT_EQ(r.outcome.err.find("at /sources/0/diameter"), std::string::npos)
+      << "type parameters are checked once the case's own structure is sound";
+}
+
+TEST(CaseErrors, InvalidJsonNamesLineAndColumn) {
+  TempDir dir("errors");
+  std::ofstream(dir.path() / "case.json") << "{\n  \"run\": {\"duration\": 1,}\n}\n";
+  const auto o = run_shell(cli() + " run case.json", dir.path());
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("config error: case.json at /\n  not valid JSON at line 2, column 25"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "case_output"));
+}
+
+}  // namespace
+}  // namespace quicksand::test

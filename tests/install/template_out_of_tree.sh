@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs the build, builds plugins/template out of tree against the installed package
+# (find_package(Quicksand) + quicksand_add_plugin), loads that library and runs a case with it.
+set -euo pipefail
+build=$1 source=$2 work=$3
+rm -rf "$work" && mkdir -p "$work"
+prefix=$work/prefix
+
+cmake --install "$build" --prefix "$prefix" >"$work/install.log"
+# The installed copy of the template would be found first; take it out so that only the
+# out-of-tree build can provide "template_energy".
+rm "$prefix/lib/quicksand/plugins/libquicksand_template.so"
+
+cmake -S "$source/plugins/template" -B "$work/template-build" -DCMAKE_PREFIX_PATH="$prefix" \
+      -DCMAKE_BUILD_TYPE=Release >"$work/configure.log"
+cmake --build "$work/template-build" -j 2 >"$work/build.log"
+library=$(find "$work/template-build" -name libquicksand_template.so)
+[ -n "$library" ] || { echo "FAIL: the out-of-tree build made no libquicksand_template.so"; exit 1; }
+
+export QUICKSAND_PLUGIN_PATH=$(dirname "$library")
+"$prefix/bin/quicksand" plugins >"$work/plugins.txt"
+grep -q "$library" "$work/plugins.txt" || { echo "FAIL: quicksand plugins does not list $library"; cat "$work/plugins.txt"; exit 1; }
+
+"$prefix/bin/quicksand" run "$source/docs/examples/free_fall.json" --output "$work/run" \
+    --set /run/duration=0.01 --set /run/output/progress=none
+rows=$(($(wc -l <"$work/run/energy.csv") - 1))
+[ "$rows" -ge 2 ] || { echo "FAIL: energy.csv has $rows samples"; exit 1; }
+grep -q "\"library\": \"$library\"" "$work/run/resolved.json" || { echo "FAIL: resolved.json does not name $library"; exit 1; }
+echo "PASS: out-of-tree template plugin $library loaded and ran ($rows samples)"
