@@ -11,3 +11,7 @@ foreach(example IN LISTS examples)
            COMMAND quicksand run "${example}" --output "${CMAKE_CURRENT_BINARY_DIR}/examples/${name}"
                    --overwrite --set /run/duration=1e-4 --set /run/output/progress=none)
 endforeach()
+
+# docs/cases.md's reference part is generated from the schemas: it must match them.
+add_test(NAME docs.cases_up_to_date
+         COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/gen_docs.sh" --check "$<TARGET_FILE:quicksand>")

@@ -28,8 +28,12 @@ void collect(const json& root, const json& schema_in, const std::string& prefix,
     const std::string name = prefix.empty() ? key : prefix + "/" + key;
     const bool is_required = std::find(required.begin(), required.end(), key) != required.end();
     std::string def = prop.contains("default") ? prop["default"].dump() : (is_required ? "(required)" : "-");
-    rows.push_back({name, def, describe_allowed(prop), prop.value("description", "")});
+    // A "$ref" property may carry its own description beside the reference.
+    const std::string description = prop_in.value("description", prop.value("description", ""));
+    rows.push_back({name, def, describe_allowed(prop), description});
     if (prop.value("type", "") == "object") collect(root, prop, name, rows);
+    if (prop.contains("additionalProperties") && prop["additionalProperties"].is_object())
+      collect(root, prop["additionalProperties"], name + "/<name>", rows);
   }
 }
 
