@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "quicksand/abi.hpp"
 #include "quicksand/version.hpp"
 
 namespace {
@@ -34,7 +35,8 @@ int main(int argc, char** argv) {
     return args.empty() ? exit_usage : exit_ok;
   }
   if (args[0] == "--version") {
-    std::cout << "quicksand " << quicksand::version() << " (" << quicksand::source_revision() << ")\n";
+    std::cout << "quicksand " << quicksand::version() << " (" << quicksand::source_revision() << ")\n"
+              << "plugin ABI " << QUICKSAND_ABI_VERSION << ", build tag " << QUICKSAND_BUILD_TAG << "\n";
     return exit_ok;
   }
   const std::string command = args[0];
