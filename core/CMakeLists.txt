@@ -14,9 +14,11 @@ add_library(quicksand_core SHARED
   src/config/did_you_mean.cpp
   src/config/json_pointer.cpp
   src/config/schema_check.cpp
+  src/dem/neighbour_list.cpp
   src/dem/velocity_verlet.cpp
   src/loop/case_models.cpp
   src/loop/coupled_loop.cpp
+  src/loop/domain_reader.cpp
   src/loop/phase_timer.cpp
   src/loop/run_settings.cpp
   src/state/material_table.cpp

@@ -1,6 +1,7 @@
 #include "case_session.hpp"
 
 #include "quicksand/errors.hpp"
+#include "quicksand/loop/domain_reader.hpp"
 #include "quicksand/loop/run_settings.hpp"
 
 namespace quicksand::cli {
@@ -45,9 +46,10 @@ CaseSession open_case(Framework& framework, const fs::path& file, const std::vec
   SimulationState state;
   state.materials = MaterialTable::from_json(session.validated.resolved["materials"]);
   auto settings = RunSettings::from_json(session.validated.resolved["run"]);
-  session.loop = std::make_unique<CoupledLoop>(settings, std::move(models), std::move(state),
-                                               RunContext{output_dir});
   try {
+    state.domain = read_domain(session.validated.resolved, state.materials);
+    session.loop = std::make_unique<CoupledLoop>(settings, std::move(models), std::move(state),
+                                                 RunContext{output_dir});
     session.loop->prepare();
   } catch (const ParameterError& e) {
     throw ConfigError(source, {e.diagnostic()});

@@ -40,7 +40,8 @@ json models_record(const CaseSession& session, const Framework& framework, json&
 json derived_record(const CoupledLoop& loop) {
   const auto& t = loop.time_steps();
   return {{"dem_time_step_s", t.dem}, {"fluid_time_step_s", t.fluid}, {"dem_substeps", t.substeps},
-          {"fluid_steps", t.fluid_steps}, {"particles", loop.state().particles.size()}};
+          {"fluid_steps", t.fluid_steps}, {"neighbour_skin_m", t.skin},
+          {"neighbour_builds", loop.neighbour_builds()}, {"particles", loop.state().particles.size()}};
 }
 
 }  // namespace

@@ -127,6 +127,7 @@ void check_case_structure(const json& doc, const std::string& source,
                           const std::vector<Override>& overrides) {
   if (!doc.is_object()) refuse(source, {{"", "a case must be a JSON object", {}}}, overrides);
   auto diagnostics = check_against_schema(case_schema(), doc, "");
+  if (diagnostics.empty()) diagnostics = check_references(case_schema(), doc, "", doc);
   if (!diagnostics.empty()) refuse(source, std::move(diagnostics), overrides);
 }
 

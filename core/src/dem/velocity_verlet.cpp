@@ -27,7 +27,16 @@ void drift(ParticleArrays& p, double dt) {
     p.x[i] += dt * p.vx[i];
     p.y[i] += dt * p.vy[i];
     p.z[i] += dt * p.vz[i];
+    p.rx[i] += dt * p.wx[i];
+    p.ry[i] += dt * p.wy[i];
+    p.rz[i] += dt * p.wz[i];
+    p.turned[i] += dt * std::sqrt(p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i]);
   }
+}
+
+void move_walls(std::vector<Wall>& walls, double dt) {
+  for (auto& w : walls)
+    for (int k = 0; k < 3; ++k) w.point[k] += dt * w.velocity[k];
 }
 
 std::size_t first_non_finite(const ParticleArrays& p) {

@@ -47,12 +47,44 @@ TimeSteps CoupledLoop::choose_time_steps() const {
   return t;
 }
 
+double CoupledLoop::choose_skin() const {
+  if (settings_.skin) return *settings_.skin;
+  const auto& p = state_.particles;
+  double sum = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) sum += 2 * p.radius[i];
+  return p.size() ? settings_.skin_fraction * sum / static_cast<double>(p.size()) : 0.0;
+}
+
 void CoupledLoop::prepare() {
   ScopedPhase timed(timer_, Phase::setup);
   for (auto& source : models_.sources) source->insert(state_);
   steps_ = choose_time_steps();
+  steps_.skin = choose_skin();
   state_.step.dem_dt = steps_.dem;
   state_.step.fluid_dt = steps_.fluid;
+  if (models_.contact->needs_pairs()) {
+    neighbours_ = std::make_unique<dem::NeighbourList>(
+        dem::NeighbourSettings{steps_.skin, models_.contact->history_size(), settings_.reorder_every});
+    try {
+      neighbours_->build(state_.particles, state_.domain);
+    } catch (const std::invalid_argument& e) {
+      throw ParameterError({"/domain", e.what(), {"enlarge the periodic box or make that axis non-periodic"}});
+    }
+  }
+}
+
+void CoupledLoop::contact_forces() {
+  if (!neighbours_) return;
+  auto& p = state_.particles;
+  {
+    ScopedPhase timed(timer_, Phase::neighbour_update);
+    if (neighbours_->needs_rebuild(p, state_.domain)) neighbours_->build(p, state_.domain);
+    p.update_ghosts();
+  }
+  ScopedPhase timed(timer_, Phase::contact_forces);
+  ContactView view{p, state_.materials, state_.domain, neighbours_->pairs(), neighbours_->wall_pairs(), steps_.dem};
+  models_.contact->add_forces(view);
+  p.fold_ghost_forces();
 }
 
 void CoupledLoop::initialize() {
@@ -61,9 +93,10 @@ void CoupledLoop::initialize() {
   for (auto& c : models_.controllers) c->initialize(state_, run_);
   for (auto& p : models_.probes) p.model->initialize(state_, run_);
   for (auto& w : models_.writers) w.model->initialize(state_, run_);
+  models_.contact->initialize(state_);
   // Forces of the initial configuration, for the first half kick.
   state_.particles.clear_forces();
-  models_.contact->add_forces(state_);
+  contact_forces();
   if (models_.fluid->has_fluid()) models_.coupling->add_fluid_forces(state_, *models_.fluid, *models_.drag);
   next_probe_.assign(models_.probes.size(), 0.0);
   next_writer_.assign(models_.writers.size(), 0.0);
@@ -101,12 +134,10 @@ void CoupledLoop::dem_substep() {
     ScopedPhase timed(timer_, Phase::integration);
     dem::half_kick(p, state_.gravity, dt);
     dem::drift(p, dt);
+    dem::move_walls(state_.domain.walls, dt);
     p.clear_forces();
   }
-  {
-    ScopedPhase timed(timer_, Phase::contact_forces);
-    models_.contact->add_forces(state_);
-  }
+  contact_forces();
   if (models_.fluid->has_fluid()) {
     ScopedPhase timed(timer_, Phase::fluid_forces);
     models_.coupling->add_fluid_forces(state_, *models_.fluid, *models_.drag);

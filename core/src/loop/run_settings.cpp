@@ -10,6 +10,9 @@ RunSettings RunSettings::from_json(const nlohmann::json& run) {
   const auto& dem = run.at("dem");
   if (dem.contains("time_step")) s.dem_time_step = dem["time_step"].get<double>();
   s.rayleigh_fraction = dem.at("rayleigh_fraction").get<double>();
+  if (dem.contains("skin")) s.skin = dem["skin"].get<double>();
+  s.skin_fraction = dem.at("skin_fraction").get<double>();
+  s.reorder_every = dem.at("reorder_every").get<std::size_t>();
   if (run.contains("fluid") && run["fluid"].contains("time_step"))
     s.fluid_time_step = run["fluid"]["time_step"].get<double>();
   s.gravity = run.at("gravity").get<std::array<double, 3>>();

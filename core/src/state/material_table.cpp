@@ -11,7 +11,8 @@ MaterialTable MaterialTable::from_json(const nlohmann::json& materials) {
                                         m.at("youngs_modulus").get<double>(),
                                         m.at("poisson_ratio").get<double>(),
                                         m.at("friction").get<double>(),
-                                        m.at("restitution").get<double>()});
+                                        m.at("restitution").get<double>(),
+                                        m.at("rolling_friction").get<double>()});
   }
   return table;
 }

@@ -6,36 +6,110 @@
 namespace quicksand {
 
 namespace {
-template <class... V>
-void reserve_all(std::size_t n, V&... vectors) {
-  (vectors.reserve(n), ...);
+template <class F>
+void for_each_array(ParticleArrays& p, F&& f) {
+  for (auto* v : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz, &p.fx, &p.fy, &p.fz, &p.tx,
+                  &p.ty, &p.tz, &p.rx, &p.ry, &p.rz, &p.turned, &p.radius, &p.mass, &p.inertia})
+    f(*v);
+  f(p.tag);
+  f(p.material);
+  f(p.motion);
+}
+
+template <class T>
+void apply_order(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::size_t n) {
+  std::vector<T> sorted(n);
+  for (std::size_t k = 0; k < n; ++k) sorted[k] = v[order[k]];
+  std::copy(sorted.begin(), sorted.end(), v.begin());
 }
 }  // namespace
 
 void ParticleArrays::reserve(std::size_t n) {
-  reserve_all(n, x, y, z, vx, vy, vz, wx, wy, wz, fx, fy, fz, tx, ty, tz, radius, mass, inertia,
-              material, motion);
+  for_each_array(*this, [n](auto& v) { v.reserve(n); });
+}
+
+void ParticleArrays::resize_all(std::size_t n) {
+  for_each_array(*this, [n](auto& v) { v.resize(n); });
 }
 
 void ParticleArrays::add(const ParticleSeed& seed, double density) {
+  clear_ghosts();
+  const std::size_t i = local_++;
+  resize_all(local_);
   const double r = seed.radius;
   const double m = density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
-  x.push_back(seed.position[0]);
-  y.push_back(seed.position[1]);
-  z.push_back(seed.position[2]);
-  vx.push_back(seed.velocity[0]);
-  vy.push_back(seed.velocity[1]);
-  vz.push_back(seed.velocity[2]);
-  for (auto* v : {&wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz}) v->push_back(0.0);
-  radius.push_back(r);
-  mass.push_back(m);
-  inertia.push_back(0.4 * m * r * r);  // solid sphere: I = 2/5 m r^2
-  material.push_back(seed.material);
-  motion.push_back(ParticleMotion::free);
+  x[i] = seed.position[0];
+  y[i] = seed.position[1];
+  z[i] = seed.position[2];
+  vx[i] = seed.velocity[0];
+  vy[i] = seed.velocity[1];
+  vz[i] = seed.velocity[2];
+  radius[i] = r;
+  mass[i] = m;
+  inertia[i] = 0.4 * m * r * r;  // solid sphere: I = 2/5 m r^2
+  tag[i] = next_tag_++;
+  material[i] = seed.material;
+  motion[i] = ParticleMotion::free;
 }
 
 void ParticleArrays::clear_forces() {
   for (auto* v : {&fx, &fy, &fz, &tx, &ty, &tz}) std::fill(v->begin(), v->end(), 0.0);
+}
+
+void ParticleArrays::clear_ghosts() {
+  resize_all(local_);
+  owner.clear();
+  ghost_shift.clear();
+}
+
+void ParticleArrays::add_ghost(std::size_t i, const std::array<double, 3>& shift) {
+  const std::size_t g = x.size();
+  resize_all(g + 1);
+  owner.push_back(static_cast<std::uint32_t>(i));
+  ghost_shift.push_back(shift);
+  radius[g] = radius[i];
+  mass[g] = mass[i];
+  inertia[g] = inertia[i];
+  tag[g] = tag[i];
+  material[g] = material[i];
+  motion[g] = motion[i];
+  x[g] = x[i] + shift[0];
+  y[g] = y[i] + shift[1];
+  z[g] = z[i] + shift[2];
+}
+
+void ParticleArrays::update_ghosts() {
+  const std::size_t n = owner.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t g = local_ + k, i = owner[k];
+    x[g] = x[i] + ghost_shift[k][0];
+    y[g] = y[i] + ghost_shift[k][1];
+    z[g] = z[i] + ghost_shift[k][2];
+    vx[g] = vx[i];
+    vy[g] = vy[i];
+    vz[g] = vz[i];
+    wx[g] = wx[i];
+    wy[g] = wy[i];
+    wz[g] = wz[i];
+  }
+}
+
+void ParticleArrays::fold_ghost_forces() {
+  const std::size_t n = owner.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t g = local_ + k, i = owner[k];
+    fx[i] += fx[g];
+    fy[i] += fy[g];
+    fz[i] += fz[g];
+    tx[i] += tx[g];
+    ty[i] += ty[g];
+    tz[i] += tz[g];
+  }
+}
+
+void ParticleArrays::permute(const std::vector<std::uint32_t>& order) {
+  clear_ghosts();
+  for_each_array(*this, [&](auto& v) { apply_order(v, order, local_); });
 }
 
 }  // namespace quicksand

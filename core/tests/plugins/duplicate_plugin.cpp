@@ -10,8 +10,8 @@ class Unique final : public quicksand::ContactModel {
  public:
   explicit Unique(quicksand::Parameters&) {}
   std::size_t history_size() const override { return 0; }
-  double interaction_range() const override { return 0; }
-  void add_forces(quicksand::SimulationState&) override {}
+  void initialize(const quicksand::SimulationState&) override {}
+  void add_forces(quicksand::ContactView&) override {}
 };
 
 void register_into(quicksand::Registrar& r) {

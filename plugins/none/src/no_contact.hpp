@@ -9,8 +9,9 @@ class NoContact final : public ContactModel {
  public:
   explicit NoContact(Parameters&) {}
   std::size_t history_size() const override { return 0; }
-  double interaction_range() const override { return 0.0; }
-  void add_forces(SimulationState&) override {}
+  bool needs_pairs() const override { return false; }
+  void initialize(const SimulationState&) override {}
+  void add_forces(ContactView&) override {}
 };
 
 }  // namespace quicksand::none

@@ -2,6 +2,9 @@
 #include <array>
 #include <cstddef>
 
+#include <vector>
+
+#include "quicksand/state/domain.hpp"
 #include "quicksand/state/particle_arrays.hpp"
 
 namespace quicksand::dem {
@@ -13,8 +16,12 @@ namespace quicksand::dem {
 /// Half kick: v += (F/m + g) dt/2 and w += (T/I) dt/2 for every free particle.
 void half_kick(ParticleArrays& p, const std::array<double, 3>& gravity, double dt);
 
-/// Drift: x += v dt for every free particle.
+/// Drift: x += v dt for every free particle, and the accumulated rotation r += w dt,
+/// turned += |w| dt.
 void drift(ParticleArrays& p, double dt);
+
+/// Moves each wall by its velocity times dt.
+void move_walls(std::vector<Wall>& walls, double dt);
 
 /// Index of the first particle with a non-finite position or velocity, or p.size() when none.
 std::size_t first_non_finite(const ParticleArrays& p);

@@ -1,22 +1,38 @@
 #pragma once
 #include <cstddef>
 
+#include "quicksand/dem/neighbour_list.hpp"
 #include "quicksand/family.hpp"
 #include "quicksand/interfaces/pluggable.hpp"
 #include "quicksand/state/simulation_state.hpp"
 
 namespace quicksand {
 
-/// A contact law: adds contact forces and torques to the particles each DEM substep.
+/// What a contact model acts on in one DEM substep: the particles (locals and ghosts), the
+/// candidate pairs from the neighbour list with their history, the walls, and the step.
+struct ContactView {
+  ParticleArrays& particles;
+  const MaterialTable& materials;
+  const Domain& domain;
+  dem::PairList& pairs;
+  dem::WallPairList& wall_pairs;
+  double dt;  ///< DEM substep, s
+};
+
+/// A contact law: adds contact forces and torques (N, N m) of the candidate pairs and the
+/// particle-wall contacts to the particles each DEM substep. Ghost forces are added back to their
+/// owners by the loop. Normal forces are never attractive (conventions.md).
 class ContactModel : public Pluggable {
  public:
   static constexpr Family family = Family::contact_model;
   /// Number of doubles of history the model keeps per contact (0 for history-free laws).
   virtual std::size_t history_size() const = 0;
-  /// Largest distance between surfaces at which the model exerts a force, m (0: touching only).
-  virtual double interaction_range() const = 0;
-  /// Adds the contact forces of the current configuration to `state.particles` (fx.., tx..).
-  virtual void add_forces(SimulationState& state) = 0;
+  /// Whether the model needs the neighbour lists at all (false for `none`).
+  virtual bool needs_pairs() const { return true; }
+  /// Precomputes per-material-pair coefficients, once the materials and particles are known.
+  virtual void initialize(const SimulationState& state) = 0;
+  /// Adds the contact forces of the current configuration.
+  virtual void add_forces(ContactView& view) = 0;
 };
 
 }  // namespace quicksand

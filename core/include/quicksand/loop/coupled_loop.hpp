@@ -1,5 +1,8 @@
 #pragma once
 #include <functional>
+#include <memory>
+
+#include "quicksand/dem/neighbour_list.hpp"
 
 #include "quicksand/interfaces/run_context.hpp"
 #include "quicksand/loop/case_models.hpp"
@@ -18,6 +21,7 @@ struct TimeSteps {
   double fluid = 0;          ///< fluid step, s (a whole number of DEM substeps)
   std::size_t substeps = 1;  ///< DEM substeps per fluid step
   std::uint64_t fluid_steps = 0;  ///< fluid steps in the run
+  double skin = 0;           ///< neighbour-list skin, m
 };
 
 /// The minimal core: runs the registered models through the named phases of a coupled step
@@ -37,6 +41,8 @@ class CoupledLoop {
   void finalize();
 
   const TimeSteps& time_steps() const { return steps_; }
+  /// Neighbour-list builds so far (0 when the contact model needs no pairs).
+  std::uint64_t neighbour_builds() const { return neighbours_ ? neighbours_->builds() : 0; }
   const SimulationState& state() const { return state_; }
   const PhaseTimer& timer() const { return timer_; }
 
@@ -45,7 +51,9 @@ class CoupledLoop {
   void dem_substep();
   void sample_due();
   void check_finite() const;
+  void contact_forces();
   TimeSteps choose_time_steps() const;
+  double choose_skin() const;
 
   RunSettings settings_;
   CaseModels models_;
@@ -53,6 +61,7 @@ class CoupledLoop {
   RunContext run_;
   TimeSteps steps_;
   PhaseTimer timer_;
+  std::unique_ptr<dem::NeighbourList> neighbours_;
   std::vector<double> next_probe_;
   std::vector<double> next_writer_;
   bool finalized_ = false;

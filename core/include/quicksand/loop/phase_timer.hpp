@@ -13,6 +13,7 @@ enum class Phase {
   particles_to_grid,
   fluid_advance,
   controllers,
+  neighbour_update,
   contact_forces,
   fluid_forces,
   integration,

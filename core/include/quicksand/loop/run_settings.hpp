@@ -12,6 +12,9 @@ struct RunSettings {
   double duration = 0;                    ///< simulated time to run, s
   std::optional<double> dem_time_step;    ///< fixed DEM step, s; else from the Rayleigh time
   double rayleigh_fraction = 0.2;         ///< DEM step = fraction x Rayleigh time of the smallest
+  std::optional<double> skin;             ///< neighbour skin, m; else skin_fraction x mean diameter
+  double skin_fraction = 0.2;             ///< skin as a fraction of the mean diameter
+  std::size_t reorder_every = 20;         ///< neighbour builds between reorderings (0: never)
   std::optional<double> fluid_time_step;  ///< fluid step, s; absent: one DEM step per fluid step
   std::array<double, 3> gravity = {0.0, 0.0, -9.81};  ///< m/s^2
   double output_every = 0;                ///< default sampling interval of probes and writers, s

@@ -17,6 +17,7 @@ struct Material {
   double poisson_ratio = 0;    ///< dimensionless, in (-1, 0.5)
   double friction = 0;         ///< Coulomb sliding friction coefficient, dimensionless
   double restitution = 1;      ///< normal coefficient of restitution of a binary impact
+  double rolling_friction = 0; ///< rolling-resistance coefficient mu_r, dimensionless
   /// Shear modulus G = E / (2 (1 + nu)), Pa.
   double shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
 };

@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -17,27 +18,56 @@ struct ParticleSeed {
 };
 
 /// Spheres in structure-of-arrays layout (one contiguous array per component), SI units.
-/// Forces and torques are the sums accumulated during the current DEM substep.
+///
+/// The first size() entries of every array are the local particles. Periodic images (ghosts)
+/// follow them, from size() to total(): copies of local particles shifted by a box period, made
+/// at each neighbour-list build, whose positions and velocities are refreshed from their owners
+/// every substep and whose forces are added back to their owners (the mechanism that domain
+/// decomposition will reuse for neighbouring ranks). Forces and torques are the sums of the
+/// current DEM substep.
 struct ParticleArrays {
   std::vector<double> x, y, z;     ///< position of the centre, m
   std::vector<double> vx, vy, vz;  ///< velocity, m/s
   std::vector<double> wx, wy, wz;  ///< angular velocity, rad/s
   std::vector<double> fx, fy, fz;  ///< force, N
   std::vector<double> tx, ty, tz;  ///< torque about the centre, N m
+  std::vector<double> rx, ry, rz;  ///< accumulated rotation vector, integral of w dt, rad
+  std::vector<double> turned;      ///< accumulated rotation magnitude, integral of |w| dt, rad
   std::vector<double> radius;      ///< m
   std::vector<double> mass;        ///< kg
   std::vector<double> inertia;     ///< moment of inertia of a solid sphere, kg m^2
+  std::vector<std::uint64_t> tag;  ///< identity, unique and stable (reordering keeps it)
   std::vector<std::int32_t> material;   ///< index into the material table
   std::vector<ParticleMotion> motion;   ///< how the integrator treats the particle
+  std::vector<std::uint32_t> owner;     ///< for ghost g (index size() + k): owner[k], a local index
+  std::vector<std::array<double, 3>> ghost_shift;  ///< for ghost k: position = owner's + shift, m
 
-  /// Number of particles.
-  std::size_t size() const { return x.size(); }
+  /// Number of local particles.
+  std::size_t size() const { return local_; }
+  /// Number of local particles plus ghosts.
+  std::size_t total() const { return x.size(); }
   /// Reserves room for `n` particles in every array.
   void reserve(std::size_t n);
-  /// Appends a free solid sphere of density `density` (kg/m^3).
+  /// Appends a free solid sphere of density `density` (kg/m^3) with the next tag; drops ghosts.
   void add(const ParticleSeed& seed, double density);
-  /// Sets every force and torque to zero.
+  /// Sets every force and torque (local and ghost) to zero.
   void clear_forces();
+
+  /// Removes every ghost (keeps the capacity).
+  void clear_ghosts();
+  /// Appends a ghost of local particle `i` shifted by `shift` (m).
+  void add_ghost(std::size_t i, const std::array<double, 3>& shift);
+  /// Copies positions and velocities from each ghost's owner (shifted).
+  void update_ghosts();
+  /// Adds each ghost's force and torque to its owner's.
+  void fold_ghost_forces();
+  /// Reorders the local particles as `order` (a permutation of 0..size()-1); drops ghosts.
+  void permute(const std::vector<std::uint32_t>& order);
+
+ private:
+  void resize_all(std::size_t n);
+  std::size_t local_ = 0;
+  std::uint64_t next_tag_ = 0;
 };
 
 }  // namespace quicksand

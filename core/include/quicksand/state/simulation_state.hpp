@@ -2,6 +2,7 @@
 #include <array>
 #include <cstdint>
 
+#include "quicksand/state/domain.hpp"
 #include "quicksand/state/material_table.hpp"
 #include "quicksand/state/particle_arrays.hpp"
 
@@ -20,6 +21,7 @@ struct StepInfo {
 struct SimulationState {
   ParticleArrays particles;
   MaterialTable materials;
+  Domain domain;
   std::array<double, 3> gravity = {0.0, 0.0, -9.81};  ///< m/s^2, z up
   StepInfo step;
 };

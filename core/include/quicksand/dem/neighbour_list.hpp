@@ -1,0 +1,82 @@
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "quicksand/state/domain.hpp"
+#include "quicksand/state/particle_arrays.hpp"
+
+namespace quicksand::dem {
+
+/// Candidate contacts between particles: each pair once (i < j for two local particles; a local
+/// particle and a ghost only when the local tag is the smaller), with `stride` doubles of
+/// per-contact history each.
+struct PairList {
+  std::vector<std::uint32_t> i, j;  ///< indices into ParticleArrays (j may be a ghost)
+  std::vector<double> history;      ///< stride doubles per pair
+  std::size_t stride = 0;
+  std::size_t size() const { return i.size(); }
+};
+
+/// Candidate contacts between particles and walls, with history like PairList.
+struct WallPairList {
+  std::vector<std::uint32_t> particle, wall;
+  std::vector<double> history;
+  std::size_t stride = 0;
+  std::size_t size() const { return particle.size(); }
+};
+
+/// Settings of the neighbour search.
+struct NeighbourSettings {
+  double skin = 0;                  ///< m, added to the contact distance r_i + r_j
+  std::size_t history_size = 0;     ///< doubles of history per contact
+  std::size_t reorder_every = 20;   ///< builds between reorderings in cell order (0: never)
+};
+
+/// Linked cells plus Verlet lists with a skin, over local particles and their periodic ghosts.
+/// Rebuilt when a particle has moved more than half the skin since the last build; a build wraps
+/// local particles into the periodic box, makes the ghosts, and carries every contact's history
+/// over (keyed by the two tags), through rebuilds, reorderings and periodic wraps.
+class NeighbourList {
+ public:
+  explicit NeighbourList(NeighbourSettings settings);
+
+  /// True when a particle or a wall has moved more than skin / 2 since the last build (or
+  /// when nothing was built yet).
+  bool needs_rebuild(const ParticleArrays& p, const Domain& domain) const;
+  /// Rebuilds the lists for `p` in `domain` (wraps, ghosts, reorders when due). Throws
+  /// std::invalid_argument when a periodic length is below twice the interaction distance.
+  void build(ParticleArrays& p, const Domain& domain);
+
+  PairList& pairs() { return pairs_; }
+  WallPairList& wall_pairs() { return wall_pairs_; }
+  const PairList& pairs() const { return pairs_; }
+  std::uint64_t builds() const { return builds_; }
+  double skin() const { return settings_.skin; }
+
+ private:
+  void wrap(ParticleArrays& p, const Box& box) const;
+  void make_ghosts(ParticleArrays& p, const Box& box, double reach) const;
+  void bin(const ParticleArrays& p, double cell);
+  void reorder(ParticleArrays& p);
+  void make_pairs(const ParticleArrays& p);
+  void pair_walls(const ParticleArrays& p, const Domain& domain);
+  void carry_history(const ParticleArrays& p);
+
+  NeighbourSettings settings_;
+  PairList pairs_;
+  WallPairList wall_pairs_;
+  // History of the previous build, keyed by the pair's tags (or tag and wall), for carrying over.
+  std::vector<std::uint64_t> old_keys_a_, old_keys_b_;
+  std::vector<double> old_history_;
+  std::vector<double> x0_, y0_, z0_;  // local positions at the last build
+  std::vector<std::array<double, 3>> wall0_;  // wall points at the last build
+  // Linked cells (scratch): grid origin, cell size, counts, head of each cell, next in cell.
+  std::array<double, 3> grid_lower_{};
+  double cell_ = 0;
+  std::array<std::int64_t, 3> cells_{};
+  std::vector<std::uint32_t> cell_head_, cell_next_, cell_of_;
+  std::uint64_t builds_ = 0;
+};
+
+}  // namespace quicksand::dem

@@ -1,0 +1,32 @@
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace quicksand {
+
+/// The simulation box, m. Along a periodic axis a particle leaving at `upper` re-enters at
+/// `lower`; along the others the box only bounds the neighbour grid (walls confine particles).
+struct Box {
+  std::array<double, 3> lower = {0, 0, 0};
+  std::array<double, 3> upper = {0, 0, 0};
+  std::array<bool, 3> periodic = {false, false, false};
+  /// Edge length along axis `k`, m.
+  double length(int k) const { return upper[k] - lower[k]; }
+};
+
+/// An infinite plane that particles on its `normal` side touch. Moves at `velocity` (m/s).
+struct Wall {
+  std::array<double, 3> point = {0, 0, 0};     ///< a point of the plane, m
+  std::array<double, 3> normal = {0, 0, 1};    ///< unit normal, into the particles' side
+  std::array<double, 3> velocity = {0, 0, 0};  ///< m/s
+  std::int32_t material = 0;                   ///< index into the material table
+};
+
+/// The box and the walls of a case.
+struct Domain {
+  Box box;
+  std::vector<Wall> walls;
+};
+
+}  // namespace quicksand

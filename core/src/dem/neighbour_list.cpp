@@ -1,0 +1,272 @@
+#include "quicksand/dem/neighbour_list.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+namespace quicksand::dem {
+
+namespace {
+
+constexpr std::uint32_t no_particle = std::numeric_limits<std::uint32_t>::max();
+constexpr std::uint64_t wall_flag = std::uint64_t{1} << 63;
+
+double max_radius(const ParticleArrays& p) {
+  double r = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) r = std::max(r, p.radius[i]);
+  return r;
+}
+
+// History entries of the last build, sorted by key, for lookup by the new lists.
+struct HistoryIndex {
+  std::vector<std::size_t> order;
+  const std::vector<std::uint64_t>* a;
+  const std::vector<std::uint64_t>* b;
+  HistoryIndex(const std::vector<std::uint64_t>& ka, const std::vector<std::uint64_t>& kb) : a(&ka), b(&kb) {
+    order.resize(ka.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t l, std::size_t r) { return std::tie(ka[l], kb[l]) < std::tie(ka[r], kb[r]); });
+  }
+  // Index of the entry with key (ka, kb), or npos.
+  std::size_t find(std::uint64_t ka, std::uint64_t kb) const {
+    auto it = std::lower_bound(order.begin(), order.end(), std::make_pair(ka, kb),
+                               [&](std::size_t e, const std::pair<std::uint64_t, std::uint64_t>& k) {
+                                 return std::tie((*a)[e], (*b)[e]) < std::tie(k.first, k.second);
+                               });
+    if (it == order.end() || (*a)[*it] != ka || (*b)[*it] != kb) return std::string::npos;
+    return *it;
+  }
+};
+
+}  // namespace
+
+NeighbourList::NeighbourList(NeighbourSettings settings) : settings_(settings) {
+  pairs_.stride = settings_.history_size;
+  wall_pairs_.stride = settings_.history_size;
+}
+
+bool NeighbourList::needs_rebuild(const ParticleArrays& p, const Domain& domain) const {
+  if (builds_ == 0 || x0_.size() != p.size() || wall0_.size() != domain.walls.size()) return true;
+  const double limit = 0.25 * settings_.skin * settings_.skin;  // (skin/2)^2
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double dx = p.x[i] - x0_[i], dy = p.y[i] - y0_[i], dz = p.z[i] - z0_[i];
+    if (dx * dx + dy * dy + dz * dz > limit) return true;
+  }
+  for (std::size_t w = 0; w < wall0_.size(); ++w) {
+    double d2 = 0;
+    for (int k = 0; k < 3; ++k) d2 += std::pow(domain.walls[w].point[k] - wall0_[w][k], 2);
+    if (d2 > limit) return true;
+  }
+  return false;
+}
+
+void NeighbourList::wrap(ParticleArrays& p, const Box& box) const {
+  std::vector<double>* pos[3] = {&p.x, &p.y, &p.z};
+  for (int k = 0; k < 3; ++k) {
+    if (!box.periodic[k]) continue;
+    const double lo = box.lower[k], len = box.length(k);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      double& v = (*pos[k])[i];
+      if (v < lo || v >= lo + len) v -= std::floor((v - lo) / len) * len;
+    }
+  }
+}
+
+void NeighbourList::make_ghosts(ParticleArrays& p, const Box& box, double reach) const {
+  p.clear_ghosts();
+  std::vector<double>* pos[3] = {&p.x, &p.y, &p.z};
+  for (int k = 0; k < 3; ++k) {
+    if (!box.periodic[k]) continue;
+    const double len = box.length(k);
+    if (len < 2 * reach)
+      throw std::invalid_argument(fmt::format(
+          "the periodic length along {} ({} m) is less than twice the interaction distance ({} m)",
+          "xyz"[k], len, reach));
+    // Axis by axis over locals and the ghosts made so far, so edges and corners get images too.
+    const std::size_t n = p.total();
+    for (std::size_t s = 0; s < n; ++s) {
+      const double v = (*pos[k])[s];
+      const bool ghost = s >= p.size();
+      const std::size_t own = ghost ? p.owner[s - p.size()] : s;
+      std::array<double, 3> base = ghost ? p.ghost_shift[s - p.size()] : std::array<double, 3>{0, 0, 0};
+      if (v < box.lower[k] + reach) {
+        auto shift = base;
+        shift[k] += len;
+        p.add_ghost(own, shift);
+      }
+      if (v >= box.upper[k] - reach) {
+        auto shift = base;
+        shift[k] -= len;
+        p.add_ghost(own, shift);
+      }
+    }
+  }
+}
+
+void NeighbourList::bin(const ParticleArrays& p, double cell) {
+  const std::size_t n = p.total();
+  std::array<double, 3> lo{}, hi{};
+  const std::vector<double>* pos[3] = {&p.x, &p.y, &p.z};
+  for (int k = 0; k < 3; ++k) {
+    const auto [mn, mx] = std::minmax_element(pos[k]->begin(), pos[k]->end());
+    lo[k] = *mn;
+    hi[k] = *mx;
+  }
+  // Cells at least `cell` wide, and not more than a few per particle (a stray particle far away
+  // must not make the grid huge).
+  cell_ = cell;
+  for (;;) {
+    double count = 1;
+    for (int k = 0; k < 3; ++k) count *= std::floor((hi[k] - lo[k]) / cell_) + 1;
+    if (count <= 8.0 * static_cast<double>(n) + 1000) break;
+    cell_ *= 1.5;
+  }
+  grid_lower_ = lo;
+  for (int k = 0; k < 3; ++k) cells_[k] = static_cast<std::int64_t>(std::floor((hi[k] - lo[k]) / cell_)) + 1;
+  cell_head_.assign(static_cast<std::size_t>(cells_[0] * cells_[1] * cells_[2]), no_particle);
+  cell_next_.resize(n);
+  cell_of_.resize(n);
+  for (std::size_t s = n; s-- > 0;) {  // reverse, so each cell lists its particles in index order
+    std::int64_t c[3];
+    for (int k = 0; k < 3; ++k)
+      c[k] = std::clamp<std::int64_t>(static_cast<std::int64_t>(((*pos[k])[s] - lo[k]) / cell_), 0, cells_[k] - 1);
+    const auto index = static_cast<std::uint32_t>((c[2] * cells_[1] + c[1]) * cells_[0] + c[0]);
+    cell_of_[s] = index;
+    cell_next_[s] = cell_head_[index];
+    cell_head_[index] = static_cast<std::uint32_t>(s);
+  }
+}
+
+void NeighbourList::reorder(ParticleArrays& p) {
+  std::vector<std::uint32_t> order(p.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return cell_of_[a] < cell_of_[b]; });
+  p.permute(order);
+}
+
+void NeighbourList::make_pairs(const ParticleArrays& p) {
+  pairs_.i.clear();
+  pairs_.j.clear();
+  const std::size_t local = p.size();
+  const double skin = settings_.skin;
+  const std::int64_t nx = cells_[0], ny = cells_[1], nz = cells_[2];
+  for (std::size_t a = 0; a < p.total(); ++a) {
+    const std::uint32_t c = cell_of_[a];
+    const std::int64_t cx = c % nx, cy = (c / nx) % ny, cz = c / (nx * ny);
+    for (std::int64_t dz = -1; dz <= 1; ++dz) {
+      const std::int64_t z = cz + dz;
+      if (z < 0 || z >= nz) continue;
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        const std::int64_t y = cy + dy;
+        if (y < 0 || y >= ny) continue;
+        for (std::int64_t dx = -1; dx <= 1; ++dx) {
+          const std::int64_t x = cx + dx;
+          if (x < 0 || x >= nx) continue;
+          for (std::uint32_t b = cell_head_[static_cast<std::size_t>((z * ny + y) * nx + x)]; b != no_particle;
+               b = cell_next_[b]) {
+            if (b <= a) continue;
+            const bool a_local = a < local, b_local = b < local;
+            if (!a_local && !b_local) continue;
+            const std::size_t l = a_local ? a : b, o = a_local ? b : a;  // o: the other one
+            if (!b_local || !a_local) {
+              if (p.tag[l] >= p.tag[o]) continue;  // the ghost pair is kept from the smaller tag
+            }
+            const double rx = p.x[b] - p.x[a], ry = p.y[b] - p.y[a], rz = p.z[b] - p.z[a];
+            const double reach = p.radius[a] + p.radius[b] + skin;
+            if (rx * rx + ry * ry + rz * rz >= reach * reach) continue;
+            pairs_.i.push_back(static_cast<std::uint32_t>(a_local && b_local ? a : l));
+            pairs_.j.push_back(static_cast<std::uint32_t>(a_local && b_local ? b : o));
+          }
+        }
+      }
+    }
+  }
+}
+
+void NeighbourList::pair_walls(const ParticleArrays& p, const Domain& domain) {
+  wall_pairs_.particle.clear();
+  wall_pairs_.wall.clear();
+  for (std::size_t w = 0; w < domain.walls.size(); ++w) {
+    const Wall& wall = domain.walls[w];
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double s = (p.x[i] - wall.point[0]) * wall.normal[0] + (p.y[i] - wall.point[1]) * wall.normal[1] +
+                       (p.z[i] - wall.point[2]) * wall.normal[2];
+      if (s < p.radius[i] + settings_.skin) {
+        wall_pairs_.particle.push_back(static_cast<std::uint32_t>(i));
+        wall_pairs_.wall.push_back(static_cast<std::uint32_t>(w));
+      }
+    }
+  }
+}
+
+void NeighbourList::build(ParticleArrays& p, const Domain& domain) {
+  const std::size_t h = settings_.history_size;
+  // Remember the history of the current lists by tags, before indices change.
+  old_keys_a_.clear();
+  old_keys_b_.clear();
+  old_history_.clear();
+  if (h > 0 && builds_ > 0) {
+    for (std::size_t k = 0; k < pairs_.size(); ++k) {
+      const auto ta = p.tag[pairs_.i[k]], tb = p.tag[pairs_.j[k]];
+      old_keys_a_.push_back(std::min(ta, tb));
+      old_keys_b_.push_back(std::max(ta, tb));
+      old_history_.insert(old_history_.end(), pairs_.history.begin() + k * h, pairs_.history.begin() + (k + 1) * h);
+    }
+    for (std::size_t k = 0; k < wall_pairs_.size(); ++k) {
+      old_keys_a_.push_back(p.tag[wall_pairs_.particle[k]]);
+      old_keys_b_.push_back(wall_flag | wall_pairs_.wall[k]);
+      old_history_.insert(old_history_.end(), wall_pairs_.history.begin() + k * h,
+                          wall_pairs_.history.begin() + (k + 1) * h);
+    }
+  }
+  const double reach = 2 * max_radius(p) + settings_.skin;
+  p.clear_ghosts();
+  wrap(p, domain.box);
+  if (settings_.reorder_every > 0 && builds_ % settings_.reorder_every == 0 && p.size() > 0) {
+    bin(p, reach);
+    reorder(p);
+  }
+  make_ghosts(p, domain.box, reach);
+  if (p.total() > 0) {
+    bin(p, reach);
+    make_pairs(p);
+  } else {
+    pairs_.i.clear();
+    pairs_.j.clear();
+  }
+  pair_walls(p, domain);
+  carry_history(p);
+  // The reference positions for the displacement check.
+  x0_.assign(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(p.size()));
+  y0_.assign(p.y.begin(), p.y.begin() + static_cast<std::ptrdiff_t>(p.size()));
+  z0_.assign(p.z.begin(), p.z.begin() + static_cast<std::ptrdiff_t>(p.size()));
+  wall0_.clear();
+  for (const auto& w : domain.walls) wall0_.push_back(w.point);
+  ++builds_;
+}
+
+void NeighbourList::carry_history(const ParticleArrays& p) {
+  const std::size_t h = settings_.history_size;
+  pairs_.history.assign(pairs_.size() * h, 0.0);
+  wall_pairs_.history.assign(wall_pairs_.size() * h, 0.0);
+  if (h == 0 || old_keys_a_.empty()) return;
+  const HistoryIndex index(old_keys_a_, old_keys_b_);
+  auto copy = [&](std::size_t entry, std::vector<double>& to, std::size_t k) {
+    if (entry == std::string::npos) return;
+    std::copy_n(old_history_.begin() + static_cast<std::ptrdiff_t>(entry * h), h,
+                to.begin() + static_cast<std::ptrdiff_t>(k * h));
+  };
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    const auto ta = p.tag[pairs_.i[k]], tb = p.tag[pairs_.j[k]];
+    copy(index.find(std::min(ta, tb), std::max(ta, tb)), pairs_.history, k);
+  }
+  for (std::size_t k = 0; k < wall_pairs_.size(); ++k)
+    copy(index.find(p.tag[wall_pairs_.particle[k]], wall_flag | wall_pairs_.wall[k]), wall_pairs_.history, k);
+}
+
+}  // namespace quicksand::dem
