@@ -76,6 +76,12 @@ int execute(const RunOptions& o, const std::vector<std::string>& args) {
     spdlog::error("what was written so far is kept in {}", o.output.string());
     status = "diverged";
     code = exit_diverged;
+  } catch (const std::exception& e) {
+    progress.done();
+    spdlog::error("run failed: {}", e.what());
+    spdlog::error("what was written so far is kept in {}", o.output.string());
+    status = "failed";
+    code = exit_failure;
   }
   loop.finalize();
   write_timing(o.output, loop);

@@ -70,8 +70,9 @@ void PluginLoader::load_file(const fs::path& library) {
   const PluginDescriptor& d = read_descriptor(*lib, file);
   for (const auto& p : plugins_) {
     if (p->name == d.name) {
-      spdlog::debug("plugin \"{}\" at {} skipped: already loaded from {}", d.name, file.string(),
-                    p->library_path);
+      spdlog::warn("plugin \"{}\" at {} is not loaded: a plugin of that name was already loaded from {} "
+                   "(the first one on the search path wins; rename a copied plugin)",
+                   d.name, file.string(), p->library_path);
       return;
     }
   }

@@ -3,6 +3,9 @@ cmake_minimum_required(VERSION 3.25)
 project(quicksand_template_plugin VERSION 0.1.0 LANGUAGES CXX)
 if(NOT TARGET Quicksand::core)
   find_package(Quicksand 0.1 REQUIRED)
+  if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release)
+  endif()
 endif()
 quicksand_add_plugin(template
   SOURCES src/template_energy.cpp src/plugin.cpp
