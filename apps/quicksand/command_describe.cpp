@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "logging.hpp"
 #include "quicksand/config/case_validator.hpp"
 #include "quicksand/framework.hpp"
 #include "schema_table.hpp"
@@ -59,6 +60,7 @@ int describe_command(const std::vector<std::string>& args) {
       std::cout << (markdown ? parameter_markdown(case_schema()) : "case file:\n" + parameter_text(case_schema()));
       return static_cast<int>(exit_ok);
     }
+    log_to_console(false);
     Framework framework;
     framework.load_default_plugins();
     if (vm.count("all")) {

@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "logging.hpp"
 #include "quicksand/framework.hpp"
 
 namespace quicksand::cli {
@@ -30,6 +31,7 @@ int plugins_command(const std::vector<std::string>& args) {
       std::cout << opts;
       return static_cast<int>(exit_ok);
     }
+    log_to_console(false);
     Framework framework;
     framework.load_default_plugins();
     if (vm.count("path"))

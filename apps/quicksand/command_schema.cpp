@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "logging.hpp"
 #include "quicksand/config/case_validator.hpp"
 #include "quicksand/framework.hpp"
 #include "type_lookup.hpp"
@@ -45,6 +46,7 @@ int schema_command(const std::vector<std::string>& args) {
       std::cout << opts;
       return static_cast<int>(exit_ok);
     }
+    log_to_console(false);
     Framework framework;
     framework.load_default_plugins();
     if (vm.count("dump")) {

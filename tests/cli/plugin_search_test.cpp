@@ -76,6 +76,8 @@ TEST(PluginSearch, QuicksandPluginPathAddsFolders) {
   // The copy's own none and sources_basic come first; the build's are skipped, not duplicates.
   EXPECT_THAT(plugins.out, HasSubstr((dir.path() / "install" / plugin_subdir / "libquicksand_none.so").string()));
   EXPECT_THAT(plugins.out, Not(HasSubstr((build_root / plugin_subdir / "libquicksand_none.so").string())));
+  EXPECT_THAT(plugins.err, HasSubstr("[warning] plugin \"none\" at " +
+                                     (build_root / plugin_subdir / "libquicksand_none.so").string() + " is not loaded"));
   EXPECT_EQ(run_copy(dir, "run case.json", (build_root / plugin_subdir).string()).exit_code, 0);
 }
 
