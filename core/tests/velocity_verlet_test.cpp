@@ -66,7 +66,9 @@ TEST(VelocityVerlet, LeavesFrozenParticlesAlone) {
 
 TEST(VelocityVerlet, FindsTheFirstNonFiniteParticle) {
   auto p = one_particle(1.0, 0.0);
-  p.add(ParticleSeed{{0, 0, 0}, {0, 0, 0}, 1e-3, 0}, 2500.0);
+  ParticleSeed other;
+  other.radius = 1e-3;
+  p.add(other, 2500.0);
   EXPECT_EQ(dem::first_non_finite(p), 2u);
   p.vx[1] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(dem::first_non_finite(p), 1u);

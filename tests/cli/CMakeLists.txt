@@ -4,6 +4,6 @@ target_compile_definitions(cli_tests PRIVATE
   QUICKSAND_CLI="$<TARGET_FILE:quicksand>"
   QUICKSAND_BUILD_ROOT="${PROJECT_BINARY_DIR}"
   QUICKSAND_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/docs/examples")
-add_dependencies(cli_tests quicksand quicksand_plugin_none quicksand_plugin_sources_basic quicksand_plugin_template)
+add_dependencies(cli_tests quicksand quicksand_builtin_plugins)
 quicksand_set_warnings(cli_tests)
 gtest_discover_tests(cli_tests DISCOVERY_MODE PRE_TEST)

@@ -44,6 +44,9 @@ void ParticleArrays::add(const ParticleSeed& seed, double density) {
   vx[i] = seed.velocity[0];
   vy[i] = seed.velocity[1];
   vz[i] = seed.velocity[2];
+  wx[i] = seed.angular_velocity[0];
+  wy[i] = seed.angular_velocity[1];
+  wz[i] = seed.angular_velocity[2];
   radius[i] = r;
   mass[i] = m;
   inertia[i] = 0.4 * m * r * r;  // solid sphere: I = 2/5 m r^2

@@ -1,5 +1,6 @@
 // Plugin "sources_basic": particle sources that need no input files.
 #include "lattice.hpp"
+#include "particle_list.hpp"
 #include "quicksand/plugin_descriptor.hpp"
 #include "quicksand/plugin_schemas.hpp"
 #include "quicksand/registrar.hpp"
@@ -10,6 +11,8 @@ namespace {
 void register_into(Registrar& r) {
   r.add<ParticleSource, Lattice>(
       {"lattice", "equal spheres on a simple cubic lattice", plugin_schemas::schema("source/lattice"), {}});
+  r.add<ParticleSource, ParticleList>(
+      {"list", "spheres given one by one with their velocities", plugin_schemas::schema("source/list"), {}});
 }
 
 const PluginDescriptor descriptor =

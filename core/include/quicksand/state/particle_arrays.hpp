@@ -13,6 +13,7 @@ enum class ParticleMotion : std::uint8_t { free = 0, frozen = 1, rigid_body = 2 
 struct ParticleSeed {
   double position[3] = {0, 0, 0};  ///< m
   double velocity[3] = {0, 0, 0};  ///< m/s
+  double angular_velocity[3] = {0, 0, 0};  ///< rad/s
   double radius = 0;               ///< m, > 0
   std::int32_t material = 0;       ///< index into the material table
 };

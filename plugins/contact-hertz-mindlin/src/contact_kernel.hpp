@@ -1,0 +1,64 @@
+#pragma once
+#include <cmath>
+
+namespace quicksand::contact {
+
+/// One contact as the kernels see it, SI units. `normal` points from particle i to j (or from
+/// the particle into the wall); `velocity` is the velocity of i's contact point relative to j's.
+struct ContactInput {
+  double overlap;      ///< delta > 0, m
+  double normal[3];    ///< unit vector, i -> j
+  double velocity[3];  ///< relative contact-point velocity of i with respect to j, m/s
+  double r_eff;        ///< R* = R_i R_j / (R_i + R_j) (R_i against a wall), m
+  double m_eff;        ///< m* = m_i m_j / (m_i + m_j) (m_i against a wall), kg
+  double dt;           ///< DEM substep, s
+};
+
+/// Result on particle i (j receives the opposite): normal force magnitude (>= 0, repulsive,
+/// acting along -normal on i) and the tangential force vector on i, N.
+struct ContactOutput {
+  double normal_force = 0;
+  double tangential[3] = {0, 0, 0};
+};
+
+/// Projects the stored tangential spring onto the plane normal to `n`, keeping its length, then
+/// adds the tangential relative displacement v_t dt (Mindlin incremental spring).
+inline void advance_spring(double* spring, const double* n, const double* v_t, double dt) {
+  const double before = std::sqrt(spring[0] * spring[0] + spring[1] * spring[1] + spring[2] * spring[2]);
+  const double along = spring[0] * n[0] + spring[1] * n[1] + spring[2] * n[2];
+  for (int k = 0; k < 3; ++k) spring[k] -= along * n[k];
+  const double after = std::sqrt(spring[0] * spring[0] + spring[1] * spring[1] + spring[2] * spring[2]);
+  if (after > 0) {
+    const double scale = before / after;
+    for (int k = 0; k < 3; ++k) spring[k] *= scale;
+  }
+  for (int k = 0; k < 3; ++k) spring[k] += v_t[k] * dt;
+}
+
+/// Tangential force of a spring (stiffness kt, N/m) and dashpot (ct, kg/s) with a Coulomb cap
+/// mu F_n applied to their sum; on sliding the spring is reset so that spring plus dashpot equals
+/// the capped force (conventions.md). `spring` is the stored tangential displacement, m.
+inline void coulomb_tangential(double* spring, const double* v_t, double kt, double ct, double mu,
+                               double normal_force, double* out) {
+  double magnitude2 = 0;
+  for (int k = 0; k < 3; ++k) {
+    out[k] = -kt * spring[k] - ct * v_t[k];
+    magnitude2 += out[k] * out[k];
+  }
+  const double cap = mu * normal_force;
+  if (magnitude2 <= cap * cap) return;
+  const double scale = magnitude2 > 0 ? cap / std::sqrt(magnitude2) : 0.0;
+  for (int k = 0; k < 3; ++k) {
+    out[k] *= scale;
+    spring[k] = kt > 0 ? -(out[k] + ct * v_t[k]) / kt : 0.0;
+  }
+}
+
+/// Splits `in.velocity` into its normal speed (positive when approaching) and tangential part.
+inline double split_velocity(const ContactInput& in, double* v_t) {
+  const double vn = in.velocity[0] * in.normal[0] + in.velocity[1] * in.normal[1] + in.velocity[2] * in.normal[2];
+  for (int k = 0; k < 3; ++k) v_t[k] = in.velocity[k] - vn * in.normal[k];
+  return vn;
+}
+
+}  // namespace quicksand::contact

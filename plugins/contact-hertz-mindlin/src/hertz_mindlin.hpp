@@ -1,0 +1,32 @@
+#pragma once
+#include "contact_loop.hpp"
+#include "hertz_mindlin_kernel.hpp"
+#include "quicksand/interfaces/contact_model.hpp"
+#include "quicksand/parameters.hpp"
+#include "restitution.hpp"
+
+namespace quicksand::contact {
+
+/// Hertz-Mindlin contacts (schemas/contact/hertz_mindlin.schema.json): Hertz (1882) normal force,
+/// Mindlin (1949) no-slip tangential spring with Coulomb cap, dashpots from the restitution
+/// (true rebound by default; Tsuji et al. 1992 or MFIX-DEM forms selectable), optional rolling
+/// resistance. Pair properties mixed from the two materials (E*, G*; min of mu, e, mu_r).
+class HertzMindlin final : public ContactModel {
+ public:
+  explicit HertzMindlin(Parameters& params);
+  std::size_t history_size() const override { return 3; }
+  void initialize(const SimulationState& state) override;
+  void add_forces(ContactView& view) override;
+
+  struct Coefficients : HertzMindlinCoefficients {
+    double rolling_friction = 0;
+  };
+
+ private:
+  DampingForm damping_;
+  double tangential_factor_;
+  Rolling rolling_;
+  PairTable<Coefficients> table_;
+};
+
+}  // namespace quicksand::contact

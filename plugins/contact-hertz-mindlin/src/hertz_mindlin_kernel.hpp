@@ -1,0 +1,39 @@
+#pragma once
+#include <cmath>
+
+#include "contact_kernel.hpp"
+
+namespace quicksand::contact {
+
+/// Coefficients of one material pair for the Hertz-Mindlin law.
+struct HertzMindlinCoefficients {
+  double e_star;          ///< E*, 1/E* = (1 - nu_i^2)/E_i + (1 - nu_j^2)/E_j, Pa
+  double g_star;          ///< G*, 1/G* = (2 - nu_i)/G_i + (2 - nu_j)/G_j, Pa
+  double friction;        ///< Coulomb coefficient mu
+  double damping;         ///< alpha in F_d = alpha sqrt(m* k) delta^(1/4) v_n, k = 4/3 E* sqrt(R*)
+  double tangential_factor;  ///< k_t = factor G* sqrt(R* delta): 8 (Mindlin) or 16/3 (MFIX)
+};
+
+/// Hertz normal force with a dashpot, clipped at zero, and a Mindlin tangential spring and
+/// dashpot with the same damping ratio under a Coulomb cap. `spring` (3 doubles) is the stored
+/// tangential displacement. Hertz (1882); Mindlin (1949); dashpot as in Tsuji et al. (1992).
+inline ContactOutput hertz_mindlin(const ContactInput& in, const HertzMindlinCoefficients& c, double* spring) {
+  ContactOutput out;
+  double v_t[3];
+  const double vn = split_velocity(in, v_t);
+  const double root = std::sqrt(in.r_eff * in.overlap);            // contact radius a
+  const double k = 4.0 / 3.0 * c.e_star * std::sqrt(in.r_eff);     // F_el = k delta^(3/2)
+  const double elastic = k * in.overlap * std::sqrt(in.overlap);
+  // alpha sqrt(m* k) delta^(1/4) = alpha sqrt(m* S_n / 1.5) with S_n = 2 E* a: the damping ratio
+  // that the tangential dashpot shares, with S_t = k_t.
+  const double ratio = c.damping * std::sqrt(in.m_eff / 1.5);
+  const double cn = ratio * std::sqrt(2.0 * c.e_star * root);
+  out.normal_force = std::fmax(0.0, elastic + cn * vn);
+  const double kt = c.tangential_factor * c.g_star * root;
+  const double ct = ratio * std::sqrt(kt);
+  advance_spring(spring, in.normal, v_t, in.dt);
+  coulomb_tangential(spring, v_t, kt, ct, c.friction, out.normal_force, out.tangential);
+  return out;
+}
+
+}  // namespace quicksand::contact

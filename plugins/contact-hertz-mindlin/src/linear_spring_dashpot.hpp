@@ -1,0 +1,50 @@
+#pragma once
+#include <cmath>
+#include <numbers>
+
+#include "contact_loop.hpp"
+#include "quicksand/interfaces/contact_model.hpp"
+#include "quicksand/parameters.hpp"
+
+namespace quicksand::contact {
+
+/// Coefficients of one material pair for the linear spring-dashpot law.
+struct LinearCoefficients {
+  double kn;        ///< normal stiffness, N/m
+  double kt;        ///< tangential stiffness, N/m
+  double log_e;     ///< |ln e| of the pair's restitution
+  double eta_t_factor;  ///< tangential / normal damping coefficient
+  double friction;  ///< Coulomb coefficient
+  double rolling_friction = 0;
+};
+
+/// Linear spring-dashpot force of one contact: F_n = max(0, k_n delta + eta_n v_n) with
+/// eta_n = 2 sqrt(m* k_n) |ln e| / sqrt(pi^2 + ln^2 e) (exact rebound e without clipping), and a
+/// tangential spring k_t with dashpot eta_t = factor eta_n under a Coulomb cap. Cundall & Strack
+/// (1979); the MFIX-DEM default (Garg et al. 2012).
+inline ContactOutput linear_spring_dashpot(const ContactInput& in, const LinearCoefficients& c, double* spring) {
+  ContactOutput out;
+  double v_t[3];
+  const double vn = split_velocity(in, v_t);
+  const double eta_n = 2 * std::sqrt(in.m_eff * c.kn) * c.log_e / std::sqrt(std::numbers::pi * std::numbers::pi + c.log_e * c.log_e);
+  out.normal_force = std::fmax(0.0, c.kn * in.overlap + eta_n * vn);
+  advance_spring(spring, in.normal, v_t, in.dt);
+  coulomb_tangential(spring, v_t, c.kt, c.eta_t_factor * eta_n, c.friction, out.normal_force, out.tangential);
+  return out;
+}
+
+/// The linear spring-dashpot model of MFIX-DEM (schemas/contact/linear_spring_dashpot.schema.json).
+class LinearSpringDashpot final : public ContactModel {
+ public:
+  explicit LinearSpringDashpot(Parameters& params);
+  std::size_t history_size() const override { return 3; }
+  void initialize(const SimulationState& state) override;
+  void add_forces(ContactView& view) override;
+
+ private:
+  double kn_, kt_ratio_, eta_t_factor_;
+  Rolling rolling_;
+  PairTable<LinearCoefficients> table_;
+};
+
+}  // namespace quicksand::contact

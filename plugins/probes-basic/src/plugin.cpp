@@ -1,0 +1,20 @@
+// Plugin "probes_basic": analysis probes of particle state.
+#include "particle_trace.hpp"
+#include "quicksand/plugin_descriptor.hpp"
+#include "quicksand/plugin_schemas.hpp"
+#include "quicksand/registrar.hpp"
+
+namespace quicksand::probes {
+namespace {
+
+void register_into(Registrar& r) {
+  r.add<AnalysisProbe, ParticleTrace>(
+      {"particle_trace", "state of chosen particles over time (CSV)", plugin_schemas::schema("probe/particle_trace"), {}});
+}
+
+const PluginDescriptor descriptor = make_plugin_descriptor("probes_basic", QUICKSAND_PLUGIN_VERSION, &register_into);
+
+}  // namespace
+}  // namespace quicksand::probes
+
+QUICKSAND_EXPORT_PLUGIN(quicksand::probes::descriptor)
