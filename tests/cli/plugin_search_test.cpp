@@ -11,6 +11,7 @@ namespace quicksand::test {
 namespace {
 
 namespace fs = std::filesystem;
+using ::testing::ContainsRegex;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
@@ -56,7 +57,7 @@ TEST(PluginSearch, ARemovedBuiltInPluginIsNamedWhenItsTypeIsUsed) {
 
 TEST(PluginSearch, WithoutPluginLibrariesNoTypeIsRegistered) {
   TempDir dir("search");
-  copy_install(dir.path() / "install", {"none", "sources_basic", "template"});
+  copy_install(dir.path() / "install", {"contact_hertz_mindlin", "none", "probes_basic", "sources_basic", "template"});
   const auto o = run_copy(dir, "plugins");
   EXPECT_EQ(o.exit_code, 0);
   EXPECT_THAT(o.out, Not(HasSubstr("lattice")));
@@ -98,12 +99,12 @@ TEST(PluginSearch, PluginsCommandShowsFamilyPluginVersionLibraryAndSummary) {
   TempDir dir("search");
   const auto o = run_shell("env -u QUICKSAND_PLUGIN_PATH " + cli() + " plugins", dir.path());
   EXPECT_EQ(o.exit_code, 0);
-  EXPECT_THAT(o.out, HasSubstr("source      lattice"));
-  EXPECT_THAT(o.out, HasSubstr("sources_basic 0.1.0    equal spheres on a simple cubic lattice"));
+  EXPECT_THAT(o.out, ContainsRegex("source +lattice +sources_basic +0\\.1\\.0 +equal spheres on a simple cubic lattice"));
   EXPECT_THAT(o.out, HasSubstr((build_root / plugin_subdir / "libquicksand_sources_basic.so").string()));
-  EXPECT_THAT(o.out, HasSubstr("probe       template_energy"));
-  for (const char* family : {"contact     none", "drag        none", "fluid       none", "coupling    none"})
-    EXPECT_THAT(o.out, HasSubstr(family));
+  EXPECT_THAT(o.out, ContainsRegex("probe +template_energy +template "));
+  EXPECT_THAT(o.out, ContainsRegex("contact +hertz_mindlin +contact_hertz_mindlin "));
+  for (const char* family : {"contact", "drag", "fluid", "coupling"})
+    EXPECT_THAT(o.out, ContainsRegex(std::string(family) + " +none +none "));
 }
 
 }  // namespace
