@@ -1,5 +1,7 @@
 # Tests through the installed-like build tree: the CLI, every built-in plugin, the install.
+add_subdirectory(support)
 add_subdirectory(cli)
+add_subdirectory(analytic)
 add_subdirectory(plugins)
 add_subdirectory(install)
 

@@ -1,7 +1,6 @@
-add_executable(cli_tests case_errors_test.cpp plugin_search_test.cpp run_test.cpp cli_support.cpp)
-target_link_libraries(cli_tests PRIVATE Quicksand::core GTest::gtest_main GTest::gmock)
+add_executable(cli_tests case_errors_test.cpp plugin_search_test.cpp run_test.cpp)
+target_link_libraries(cli_tests PRIVATE quicksand_test_support GTest::gtest_main GTest::gmock)
 target_compile_definitions(cli_tests PRIVATE
-  QUICKSAND_CLI="$<TARGET_FILE:quicksand>"
   QUICKSAND_BUILD_ROOT="${PROJECT_BINARY_DIR}"
   QUICKSAND_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/docs/examples")
 add_dependencies(cli_tests quicksand quicksand_builtin_plugins)

@@ -37,7 +37,10 @@ inline void advance_spring(double* spring, const double* n, const double* v_t, d
 
 /// Tangential force of a spring (stiffness kt, N/m) and dashpot (ct, kg/s) with a Coulomb cap
 /// mu F_n applied to their sum; on sliding the spring is reset so that spring plus dashpot equals
-/// the capped force (conventions.md). `spring` is the stored tangential displacement, m.
+/// the capped force (conventions.md). Where the dashpot alone exceeds the cap (the first steps
+/// of a fast sliding contact) that reset would leave a spring pushing along the slip, which the
+/// next step (stiffer, as the overlap grows) turns into friction along the sliding direction:
+/// the spring is then set to zero instead. `spring` is the stored tangential displacement, m.
 inline void coulomb_tangential(double* spring, const double* v_t, double kt, double ct, double mu,
                                double normal_force, double* out) {
   double magnitude2 = 0;
@@ -48,10 +51,14 @@ inline void coulomb_tangential(double* spring, const double* v_t, double kt, dou
   const double cap = mu * normal_force;
   if (magnitude2 <= cap * cap) return;
   const double scale = magnitude2 > 0 ? cap / std::sqrt(magnitude2) : 0.0;
+  double along_slip = 0;
   for (int k = 0; k < 3; ++k) {
     out[k] *= scale;
     spring[k] = kt > 0 ? -(out[k] + ct * v_t[k]) / kt : 0.0;
+    along_slip += spring[k] * v_t[k];
   }
+  if (along_slip < 0)  // the spring force -kt spring would point along the slip
+    for (int k = 0; k < 3; ++k) spring[k] = 0.0;
 }
 
 /// Splits `in.velocity` into its normal speed (positive when approaching) and tangential part.

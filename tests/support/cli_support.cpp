@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -59,6 +60,42 @@ std::string read_file(const fs::path& file) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+}  // namespace quicksand::test
+
+namespace quicksand::test {
+
+Csv::Csv(const fs::path& file) {
+  std::istringstream in(read_file(file));
+  std::string line;
+  if (std::getline(in, line)) {
+    std::istringstream h(line);
+    for (std::string cell; std::getline(h, cell, ',');) header_.push_back(cell);
+  }
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::istringstream r(line);
+    for (std::string cell; std::getline(r, cell, ',');) row.push_back(std::stod(cell));
+    rows_.push_back(std::move(row));
+  }
+}
+
+std::vector<double> Csv::column(const std::string& name) const {
+  const auto it = std::find(header_.begin(), header_.end(), name);
+  if (it == header_.end()) throw std::out_of_range("no column " + name);
+  const auto c = static_cast<std::size_t>(it - header_.begin());
+  std::vector<double> out;
+  for (const auto& row : rows_) out.push_back(row.at(c));
+  return out;
+}
+
+fs::path run_case(const TempDir& dir, const std::string& name, const nlohmann::json& doc, Outcome* outcome) {
+  dir.write(name + ".json", doc);
+  const Outcome o = run_shell(cli() + " run " + name + ".json --output " + name, dir.path());
+  if (outcome) *outcome = o;
+  if (o.exit_code != 0) throw std::runtime_error("quicksand run " + name + " failed:\n" + o.err);
+  return dir.path() / name;
 }
 
 }  // namespace quicksand::test

@@ -1,6 +1,7 @@
 #pragma once
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -37,5 +38,27 @@ std::string cli();
 
 /// Reads a whole file.
 std::string read_file(const std::filesystem::path& file);
+
+}  // namespace quicksand::test
+
+namespace quicksand::test {
+
+/// A CSV file with a header row, read as numbers by column name.
+class Csv {
+ public:
+  explicit Csv(const std::filesystem::path& file);
+  /// Every value of column `name`.
+  std::vector<double> column(const std::string& name) const;
+  std::size_t rows() const { return rows_.size(); }
+
+ private:
+  std::vector<std::string> header_;
+  std::vector<std::vector<double>> rows_;
+};
+
+/// Runs `doc` with the CLI in a fresh folder of `dir` named `name`; returns the output folder
+/// and fails the calling test (via the returned outcome) when the run does not succeed.
+std::filesystem::path run_case(const TempDir& dir, const std::string& name, const nlohmann::json& doc,
+                               Outcome* outcome = nullptr);
 
 }  // namespace quicksand::test

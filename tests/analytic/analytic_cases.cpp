@@ -1,0 +1,61 @@
+#include "analytic_cases.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace quicksand::test {
+
+using nlohmann::json;
+
+double Glass::mass() { return density * std::numbers::pi * diameter * diameter * diameter / 6; }
+double Glass::e_star() { return youngs / (2 * (1 - poisson * poisson)); }
+
+json contact_case(const json& particles, double restitution, double friction, const json& contact,
+                  double duration) {
+  return {
+      {"run",
+       {{"duration", duration},
+        {"dem", {{"rayleigh_fraction", 0.02}}},
+        {"gravity", {0, 0, 0}},
+        {"output", {{"every", 1e-12}, {"progress", "none"}}}}},
+      {"materials",
+       {{"glass",
+         {{"density", Glass::density}, {"youngs_modulus", Glass::youngs}, {"poisson_ratio", Glass::poisson},
+          {"friction", friction}, {"restitution", restitution}}}}},
+      {"sources", {{{"type", "list"}, {"particles", particles}}}},
+      {"contact", contact},
+      {"probes", {{{"type", "particle_trace"}}}},
+  };
+}
+
+json floor_wall() {
+  return json::array({{{"point", {0, 0, 0}}, {"normal", {0, 0, 1}}, {"material", "glass"}}});
+}
+
+Trace read_trace(const std::filesystem::path& file, int tag) {
+  const Csv csv(file);
+  const auto tags = csv.column("tag");
+  const auto t = csv.column("time_s"), x = csv.column("x_m"), z = csv.column("z_m"), vx = csv.column("vx_m_s"),
+             vz = csv.column("vz_m_s"), wy = csv.column("wy_rad_s"), fx = csv.column("fx_N"),
+             fz = csv.column("fz_N");
+  Trace out;
+  for (std::size_t k = 0; k < tags.size(); ++k) {
+    if (static_cast<int>(tags[k]) != tag) continue;
+    out.t.push_back(t[k]);
+    out.x.push_back(x[k]);
+    out.z.push_back(z[k]);
+    out.vx.push_back(vx[k]);
+    out.vz.push_back(vz[k]);
+    out.wy.push_back(wy[k]);
+    out.fx.push_back(fx[k]);
+    out.fz.push_back(fz[k]);
+  }
+  return out;
+}
+
+double dem_time_step(const std::filesystem::path& output) {
+  const auto resolved = json::parse(read_file(output / "resolved.json"));
+  return resolved["provenance"]["derived"]["dem_time_step_s"].get<double>();
+}
+
+}  // namespace quicksand::test

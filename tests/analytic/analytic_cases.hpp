@@ -1,0 +1,36 @@
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cli_support.hpp"
+
+namespace quicksand::test {
+
+/// The glass of the verification cases: d = 1 mm, E = 100 MPa, nu = 0.23, rho = 2500 kg/m^3.
+struct Glass {
+  static constexpr double diameter = 1e-3, radius = 0.5e-3;
+  static constexpr double youngs = 1e8, poisson = 0.23, density = 2500;
+  static double mass();
+  /// E* of two glass bodies: 1/E* = 2 (1 - nu^2) / E.
+  static double e_star();
+};
+
+/// A case with `particles` (list-source entries), contact `contact`, no gravity unless given,
+/// and a particle_trace of every particle at every step.
+nlohmann::json contact_case(const nlohmann::json& particles, double restitution, double friction,
+                            const nlohmann::json& contact, double duration);
+
+/// A horizontal wall at z = 0 facing up, of glass.
+nlohmann::json floor_wall();
+
+/// Rows of one tag in a particle_trace CSV.
+struct Trace {
+  std::vector<double> t, x, z, vx, vz, wy, fx, fz;
+};
+Trace read_trace(const std::filesystem::path& file, int tag);
+
+/// The DEM time step a run used (from its resolved.json).
+double dem_time_step(const std::filesystem::path& output);
+
+}  // namespace quicksand::test
