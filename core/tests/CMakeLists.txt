@@ -20,6 +20,7 @@ add_executable(core_tests
   did_you_mean_test.cpp
   json_pointer_test.cpp
   loader_test.cpp
+  neighbour_list_test.cpp
   parameters_test.cpp
   rayleigh_time_test.cpp
   schema_check_test.cpp

@@ -59,6 +59,29 @@ TEST(SlipToRoll, SlidingSphereRollsFromTwoSeventhsAtFiveSevenths) {
   EXPECT_NEAR(a.wy.back() * Glass::radius, a.vx.back(), 1e-3 * u0);
 }
 
+TEST(RollingResistance, ConstantTorqueDeceleratesARollingSphereAtFiveSeventhsMuRG) {
+  // Torque mu_r R m g against rolling without slip: m a = -(mu_r R m g / R) / (1 + 2/5), so
+  // a = -5/7 mu_r g, until the sphere stops (t = 1.43 s here).
+  const double v0 = 0.1, mu_r = 0.01, g = 9.81;
+  const double k = 4.0 / 3.0 * Glass::e_star() * std::sqrt(Glass::radius);
+  const double rest = std::pow(Glass::mass() * g / k, 2.0 / 3.0);
+  TempDir dir("analytic");
+  const json particles = {{{"position", {0, 0, Glass::radius - rest}}, {"diameter", Glass::diameter},
+                           {"material", "glass"}, {"velocity", {v0, 0, 0}}, {"angular_velocity", {0, v0 / Glass::radius, 0}}}};
+  json c = contact_case(particles, 0.5, 0.5, {{"type", "hertz_mindlin"}, {"rolling_resistance", "constant_torque"}}, 0.5);
+  c["materials"]["glass"]["rolling_friction"] = mu_r;
+  c["walls"] = floor_wall();
+  c["run"]["gravity"] = {0, 0, -g};
+  c["run"]["dem"] = {{"rayleigh_fraction", 0.2}};
+  c["probes"][0]["every"] = 0.05;
+  const auto out = run_case(dir, "rolling", c);
+  const Trace a = read_trace(out / "trace.csv", 0);
+  // The normal force carries the weight to within the small bounce of the start: 1 %.
+  for (std::size_t q = 1; q < a.t.size(); ++q)
+    EXPECT_NEAR(a.vx[q], v0 - 5.0 / 7.0 * mu_r * g * a.t[q], 0.01 * 5.0 / 7.0 * mu_r * g * a.t[q]) << a.t[q];
+  EXPECT_NEAR(a.wy.back() * Glass::radius, a.vx.back(), 1e-3 * v0);  // still rolling, not sliding
+}
+
 double total_energy(const std::filesystem::path& out, std::size_t row) {
   const Csv csv(out / "energy.csv");
   return csv.column("total_J").at(row);
