@@ -33,6 +33,21 @@ TEST(ObliqueImpact, GrossSlidingReboundMatchesImpulseTheory) {
   EXPECT_NEAR(a.wy.back(), 2.5 * mu * (1 + e) * vn / Glass::radius, 0.01 * 2.5 * mu * (1 + e) * vn / Glass::radius);
 }
 
+TEST(MovingWall, ElasticWallMovingUpLaunchesARestingSphereAtTwiceItsSpeed) {
+  // A wall rising at u hits a sphere at rest: in the wall's frame the sphere comes in at u and
+  // leaves at e u, so it leaves at (1 + e) u; with e = 1, 2 u. The wall does not slow down.
+  const double u = 0.5;
+  TempDir dir("analytic");
+  const json particles = {{{"position", {0, 0, 0.000505}}, {"diameter", Glass::diameter}, {"material", "glass"}}};
+  json c = contact_case(particles, 1.0, 0.0, hertz, 2e-4);
+  c["walls"] = floor_wall();
+  c["walls"][0]["velocity"] = {0, 0, u};
+  c["probes"][0]["every"] = 1e-4;
+  const auto out = run_case(dir, "lift", c);
+  const Trace a = read_trace(out / "trace.csv", 0);
+  EXPECT_NEAR(a.vz.back(), 2 * u, 1e-3 * u);  // elastic Hertz contact: only integration error
+}
+
 TEST(SlipToRoll, SlidingSphereRollsFromTwoSeventhsAtFiveSevenths) {
   const double u0 = 1.0, mu = 0.3, g = 9.81;
   // Start at the static overlap (m g / k)^(2/3) so that the sphere does not bounce.
