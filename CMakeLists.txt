@@ -40,14 +40,19 @@ find_path(VALIJSON_INCLUDE_DIR valijson/validator.hpp REQUIRED)
 
 include(QuicksandAddPlugin)
 
+if(QUICKSAND_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  # The workplace's shared folder beside the repository: reference data for regression tests.
+  set(QUICKSAND_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Shared reference data (peers' beds)")
+endif()
+
 add_subdirectory(core)
 add_subdirectory(plugins)
 add_subdirectory(apps)
 
 if(QUICKSAND_BUILD_TESTS)
-  enable_testing()
-  find_package(GTest REQUIRED)
-  include(GoogleTest)
   add_subdirectory(core/tests)
   add_subdirectory(tests)
 endif()

@@ -1,5 +1,6 @@
 #include "case_session.hpp"
 
+#include "quicksand/config/schema_check.hpp"
 #include "quicksand/errors.hpp"
 #include "quicksand/loop/domain_reader.hpp"
 #include "quicksand/loop/run_settings.hpp"
@@ -25,6 +26,13 @@ void load_case_plugins(Framework& framework, json& doc, const fs::path& file) {
     list[i] = p.lexically_normal().string();
   }
 }
+// Paths in model parameters ("x-path" in their schemas) are relative to the case file too.
+void make_paths_absolute(ValidatedCase& validated, const Registry& registry, const fs::path& dir) {
+  for (auto& m : validated.models) {
+    resolve_paths(registry.find(m.family, m.type)->schema, m.params, dir.string());
+    validated.resolved[json::json_pointer(m.pointer)].update(m.params);
+  }
+}
 }  // namespace
 
 CaseSession open_case(Framework& framework, const fs::path& file, const std::vector<std::string>& set_texts,
@@ -42,6 +50,7 @@ CaseSession open_case(Framework& framework, const fs::path& file, const std::vec
   load_case_plugins(framework, doc, file);
 
   session.validated = resolve_case(doc, source, framework.registry(), framework.schemas(), session.overrides);
+  make_paths_absolute(session.validated, framework.registry(), fs::absolute(file).parent_path());
   CaseModels models = build_models(session.validated, framework.registry(), source);
   SimulationState state;
   state.materials = MaterialTable::from_json(session.validated.resolved["materials"]);

@@ -1,4 +1,10 @@
 quicksand_add_plugin(probes_basic
-  SOURCES src/particle_trace.cpp src/plugin.cpp
-  SCHEMAS ${PROJECT_SOURCE_DIR}/schemas/probe/particle_trace.schema.json)
+  SOURCES src/contact_graph.cpp src/coordination_kernel.cpp src/coordination_probe.cpp src/packing_fraction.cpp
+          src/particle_trace.cpp src/plugin.cpp
+  SCHEMAS ${PROJECT_SOURCE_DIR}/schemas/probe/particle_trace.schema.json
+          ${PROJECT_SOURCE_DIR}/schemas/probe/coordination.schema.json
+          ${PROJECT_SOURCE_DIR}/schemas/probe/packing_fraction.schema.json)
 quicksand_set_warnings(quicksand_plugin_probes_basic)
+if(QUICKSAND_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,5 +1,6 @@
 quicksand_add_plugin(sources_basic
-  SOURCES src/lattice.cpp src/particle_list.cpp src/plugin.cpp
+  SOURCES src/lammps_data.cpp src/lattice.cpp src/particle_list.cpp src/plugin.cpp
   SCHEMAS ${PROJECT_SOURCE_DIR}/schemas/source/lattice.schema.json
-          ${PROJECT_SOURCE_DIR}/schemas/source/list.schema.json)
+          ${PROJECT_SOURCE_DIR}/schemas/source/list.schema.json
+          ${PROJECT_SOURCE_DIR}/schemas/source/lammps_data.schema.json)
 quicksand_set_warnings(quicksand_plugin_sources_basic)

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "quicksand/config/schema_check.hpp"
+#include "quicksand/errors.hpp"
 #include "quicksand/framework.hpp"
 
 namespace quicksand {
@@ -38,8 +39,12 @@ TEST(SchemaKeys, EverySchemaKeyIsReadByItsModel) {
     const json params = example_parameters(*type);
     EXPECT_TRUE(check_against_schema(type->schema, params, "").empty()) << params.dump();
     Parameters reader(params);
-    auto model = type->factory(reader);
-    ASSERT_NE(model, nullptr);
+    try {
+      EXPECT_NE(type->factory(reader), nullptr);
+    } catch (const ParameterError& e) {
+      // A reader refuses the example's file, which does not exist here, after reading its keys.
+      EXPECT_EQ(e.diagnostic().pointer, "/file") << e.what();
+    }
     EXPECT_TRUE(reader.unread().empty()) << "declared but never read: " << reader.unread().front();
   }
 }

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <valijson/adapters/nlohmann_json_adapter.hpp>
 #include <valijson/schema.hpp>
 #include <valijson/schema_parser.hpp>
@@ -272,7 +273,24 @@ void check_refs_in(const json& root_schema, const json& schema_in, const json& i
       check_refs_in(root_schema, schema["items"], instance[i], pointer_append(pointer, std::to_string(i)),
                     doc, out);
 }
+void resolve_paths_in(const json& root, const json& schema_in, json& instance, const std::string& base) {
+  const json& schema = resolve_ref(root, schema_in);
+  if (!schema.is_object()) return;
+  if (schema.value("x-path", false) && instance.is_string()) {
+    const std::filesystem::path p = instance.get<std::string>();
+    if (p.is_relative()) instance = (std::filesystem::path(base) / p).lexically_normal().string();
+  }
+  if (instance.is_object() && schema.contains("properties"))
+    for (const auto& [key, prop] : schema["properties"].items())
+      if (instance.contains(key)) resolve_paths_in(root, prop, instance[key], base);
+  if (instance.is_array() && schema.contains("items") && schema["items"].is_object())
+    for (auto& item : instance) resolve_paths_in(root, schema["items"], item, base);
+}
 }  // namespace
+
+void resolve_paths(const json& schema, json& instance, const std::string& base_dir) {
+  resolve_paths_in(schema, schema, instance, base_dir);
+}
 
 void fill_defaults(const json& schema, json& instance) { fill_defaults_in(schema, schema, instance); }
 

@@ -254,6 +254,10 @@ void NeighbourList::carry_history(const ParticleArrays& p) {
   const std::size_t h = settings_.history_size;
   pairs_.history.assign(pairs_.size() * h, 0.0);
   wall_pairs_.history.assign(wall_pairs_.size() * h, 0.0);
+  pairs_.normal_force.assign(pairs_.size(), 0.0);
+  pairs_.tangential_force.assign(pairs_.size(), 0.0);
+  wall_pairs_.normal_force.assign(wall_pairs_.size(), 0.0);
+  wall_pairs_.tangential_force.assign(wall_pairs_.size(), 0.0);
   if (h == 0 || old_keys_a_.empty()) return;
   const HistoryIndex index(old_keys_a_, old_keys_b_);
   auto copy = [&](std::size_t entry, std::vector<double>& to, std::size_t k) {

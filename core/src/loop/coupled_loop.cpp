@@ -65,6 +65,8 @@ void CoupledLoop::prepare() {
   if (models_.contact->needs_pairs()) {
     neighbours_ = std::make_unique<dem::NeighbourList>(
         dem::NeighbourSettings{steps_.skin, models_.contact->history_size(), settings_.reorder_every});
+    state_.pairs = &neighbours_->pairs();
+    state_.wall_pairs = &neighbours_->wall_pairs();
     try {
       neighbours_->build(state_.particles, state_.domain);
     } catch (const std::invalid_argument& e) {

@@ -71,6 +71,7 @@ void add_contact_forces(ContactView& view, const PairTable<C>& table, Rolling ro
     const double d2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
     if (d2 >= reach * reach) {
       for (std::size_t q = 0; q < h; ++q) history[q] = 0.0;
+      pairs.normal_force[k] = pairs.tangential_force[k] = 0.0;
       continue;
     }
     const double d = std::sqrt(d2);
@@ -85,6 +86,9 @@ void add_contact_forces(ContactView& view, const PairTable<C>& table, Rolling ro
     in.velocity[2] = p.vz[i] - p.vz[j] + spin[2];
     const C& c = table.at(p.material[i], p.material[j]);
     const ContactOutput out = kernel(in, c, history);
+    pairs.normal_force[k] = out.normal_force;
+    pairs.tangential_force[k] = std::sqrt(out.tangential[0] * out.tangential[0] + out.tangential[1] * out.tangential[1] +
+                                          out.tangential[2] * out.tangential[2]);
     const double f[3] = {-out.normal_force * in.normal[0] + out.tangential[0],
                          -out.normal_force * in.normal[1] + out.tangential[1],
                          -out.normal_force * in.normal[2] + out.tangential[2]};
@@ -110,6 +114,7 @@ void add_contact_forces(ContactView& view, const PairTable<C>& table, Rolling ro
                      (p.z[i] - wall.point[2]) * wall.normal[2];
     if (s >= p.radius[i]) {
       for (std::size_t q = 0; q < h; ++q) history[q] = 0.0;
+      walls.normal_force[k] = walls.tangential_force[k] = 0.0;
       continue;
     }
     ContactInput in{p.radius[i] - s, {-wall.normal[0], -wall.normal[1], -wall.normal[2]}, {}, p.radius[i], p.mass[i],
@@ -121,6 +126,9 @@ void add_contact_forces(ContactView& view, const PairTable<C>& table, Rolling ro
     for (int q = 0; q < 3; ++q) in.velocity[q] = (q == 0 ? p.vx[i] : q == 1 ? p.vy[i] : p.vz[i]) - wall.velocity[q] + spin[q];
     const C& c = table.at(p.material[i], wall.material);
     const ContactOutput out = kernel(in, c, history);
+    walls.normal_force[k] = out.normal_force;
+    walls.tangential_force[k] = std::sqrt(out.tangential[0] * out.tangential[0] + out.tangential[1] * out.tangential[1] +
+                                          out.tangential[2] * out.tangential[2]);
     double nt[3];
     cross(in.normal, out.tangential, nt);
     double roll[3] = {0, 0, 0};

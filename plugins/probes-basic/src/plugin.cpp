@@ -1,4 +1,6 @@
 // Plugin "probes_basic": analysis probes of particle state.
+#include "coordination_probe.hpp"
+#include "packing_fraction.hpp"
 #include "particle_trace.hpp"
 #include "quicksand/plugin_descriptor.hpp"
 #include "quicksand/plugin_schemas.hpp"
@@ -10,6 +12,11 @@ namespace {
 void register_into(Registrar& r) {
   r.add<AnalysisProbe, ParticleTrace>(
       {"particle_trace", "state of chosen particles over time (CSV)", plugin_schemas::schema("probe/particle_trace"), {}});
+  r.add<AnalysisProbe, CoordinationProbe>({"coordination", "coordination numbers Z and Z_m (CSV)",
+                                           plugin_schemas::schema("probe/coordination"),
+                                           {"Thornton (2000) Geotechnique 50:43"}});
+  r.add<AnalysisProbe, PackingFraction>(
+      {"packing_fraction", "solid fraction of a box (CSV)", plugin_schemas::schema("probe/packing_fraction"), {}});
 }
 
 const PluginDescriptor descriptor = make_plugin_descriptor("probes_basic", QUICKSAND_PLUGIN_VERSION, &register_into);

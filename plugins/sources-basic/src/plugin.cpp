@@ -1,4 +1,5 @@
 // Plugin "sources_basic": particle sources that need no input files.
+#include "lammps_data.hpp"
 #include "lattice.hpp"
 #include "particle_list.hpp"
 #include "quicksand/plugin_descriptor.hpp"
@@ -11,6 +12,9 @@ namespace {
 void register_into(Registrar& r) {
   r.add<ParticleSource, Lattice>(
       {"lattice", "equal spheres on a simple cubic lattice", plugin_schemas::schema("source/lattice"), {}});
+  r.add<ParticleSource, LammpsData>(
+      {"lammps_data", "spheres read from a LAMMPS data file (id type diameter density x y z)",
+       plugin_schemas::schema("source/lammps_data"), {}});
   r.add<ParticleSource, ParticleList>(
       {"list", "spheres given one by one with their velocities", plugin_schemas::schema("source/list"), {}});
 }

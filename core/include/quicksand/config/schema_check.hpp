@@ -26,6 +26,10 @@ std::vector<Diagnostic> check_references(const nlohmann::json& schema,
                                          const std::string& base_pointer,
                                          const nlohmann::json& root);
 
+/// Makes every relative string the schema marks `"x-path": true` absolute against `base_dir`
+/// (paths in a case are relative to the case file).
+void resolve_paths(const nlohmann::json& schema, nlohmann::json& instance, const std::string& base_dir);
+
 /// Describes what a schema allows, for messages: `a number > 0 [s]`, `one of "a", "b"`.
 std::string describe_allowed(const nlohmann::json& schema);
 

@@ -14,6 +14,8 @@ namespace quicksand::dem {
 struct PairList {
   std::vector<std::uint32_t> i, j;  ///< indices into ParticleArrays (j may be a ghost)
   std::vector<double> history;      ///< stride doubles per pair
+  std::vector<double> normal_force;      ///< |F_n| of the last force evaluation, N (0: not touching)
+  std::vector<double> tangential_force;  ///< |F_t| of the last force evaluation, N
   std::size_t stride = 0;
   std::size_t size() const { return i.size(); }
 };
@@ -22,6 +24,7 @@ struct PairList {
 struct WallPairList {
   std::vector<std::uint32_t> particle, wall;
   std::vector<double> history;
+  std::vector<double> normal_force, tangential_force;  ///< as in PairList, N
   std::size_t stride = 0;
   std::size_t size() const { return particle.size(); }
 };

@@ -2,6 +2,7 @@
 #include <array>
 #include <cstdint>
 
+#include "quicksand/dem/neighbour_list.hpp"
 #include "quicksand/state/domain.hpp"
 #include "quicksand/state/material_table.hpp"
 #include "quicksand/state/particle_arrays.hpp"
@@ -24,6 +25,10 @@ struct SimulationState {
   Domain domain;
   std::array<double, 3> gravity = {0.0, 0.0, -9.81};  ///< m/s^2, z up
   StepInfo step;
+  /// The candidate contacts of the current neighbour list, with the forces of the last force
+  /// evaluation (null when the contact model needs no pairs). Set by the loop; read by probes.
+  const dem::PairList* pairs = nullptr;
+  const dem::WallPairList* wall_pairs = nullptr;
 };
 
 }  // namespace quicksand

@@ -1,0 +1,76 @@
+#include "lammps_data.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "quicksand/errors.hpp"
+
+namespace quicksand::sources {
+
+namespace {
+[[noreturn]] void refuse(const std::string& file, const std::string& what) {
+  throw ParameterError({"/file", fmt::format("cannot read {}: {}", file, what),
+                        {"expected a LAMMPS data file with an Atoms section of lines: id type diameter density x y z"}});
+}
+
+// The header count "N atoms", then the lines of the Atoms section.
+std::vector<std::string> atom_lines(std::istream& in, const std::string& file, std::size_t& declared) {
+  std::string line;
+  declared = 0;
+  while (std::getline(in, line)) {
+    std::istringstream s(line);
+    std::size_t n;
+    std::string word;
+    if (s >> n >> word && word == "atoms") declared = n;
+    if (line.rfind("Atoms", 0) == 0) break;
+  }
+  if (in.eof()) refuse(file, "no Atoms section");
+  std::vector<std::string> lines;
+  while (lines.size() < declared && std::getline(in, line))
+    if (line.find_first_not_of(" \t\r") != std::string::npos) lines.push_back(line);
+  return lines;
+}
+}  // namespace
+
+LammpsData::LammpsData(Parameters& params) : material_(params.string("material")) {
+  const std::string file = params.string("file");
+  std::ifstream in(file);
+  if (!in) refuse(file, "the file does not exist or cannot be opened");
+  std::size_t declared = 0;
+  const auto lines = atom_lines(in, file, declared);
+  if (declared == 0 || lines.size() != declared)
+    refuse(file, fmt::format("the header declares {} atoms, the Atoms section has {}", declared, lines.size()));
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    std::istringstream s(lines[k]);
+    Atom a{};
+    int type;
+    if (!(s >> a.id >> type >> a.diameter >> a.density >> a.x >> a.y >> a.z) || !(a.diameter > 0))
+      refuse(file, fmt::format("Atoms line {} is not \"id type diameter density x y z\": {}", k + 1, lines[k]));
+    atoms_.push_back(a);
+  }
+  std::sort(atoms_.begin(), atoms_.end(), [](const Atom& l, const Atom& r) { return l.id < r.id; });
+}
+
+void LammpsData::insert(SimulationState& state) {
+  const std::int32_t material = state.materials.index_of(material_).value();
+  const double density = state.materials[material].density;
+  auto& p = state.particles;
+  p.reserve(p.size() + atoms_.size());
+  for (const auto& a : atoms_) {
+    if (std::abs(a.density - density) > 1e-9 * density)
+      throw ParameterError({"/material", fmt::format("atom {} has density {} kg/m^3 in the file, the material {}", a.id,
+                                                     a.density, density),
+                            {"give the material the file's density"}});
+    ParticleSeed seed;
+    seed.position[0] = a.x, seed.position[1] = a.y, seed.position[2] = a.z;
+    seed.radius = 0.5 * a.diameter;
+    seed.material = material;
+    p.add(seed, density);
+  }
+}
+
+}  // namespace quicksand::sources
