@@ -81,7 +81,7 @@ TEST(CaseErrors, UnknownTypeName) {
                  "config error: case.json at /sources/0/type\n"
                  "  unknown particle source \"latice\"\n"
                  "  did you mean \"lattice\"?\n"
-                 "  available: lattice, list\n");
+                 "  available: lammps_data, lattice, list\n");
 }
 
 TEST(CaseErrors, ParameterOfAPluginTypeOutOfRange) {
