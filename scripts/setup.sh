@@ -2,12 +2,13 @@
 # Installs the Debian packages Quicksand needs (only those missing), then configures and builds
 # into build/ (Release). Idempotent: quick when everything is present and up to date.
 # Usage: scripts/setup.sh [extra cmake arguments, e.g. -DQUICKSAND_NATIVE=ON]
+# QUICKSAND_EXTRA_PACKAGES adds Debian packages (scripts/test.sh adds what the tests read with).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(cmake g++ make libeigen3-dev libboost-dev libboost-filesystem-dev
           libboost-program-options-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
-          libgtest-dev libgmock-dev libvalijson-dev)
+          libgtest-dev libgmock-dev libvalijson-dev ${QUICKSAND_EXTRA_PACKAGES:-})
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -3,6 +3,7 @@ add_subdirectory(support)
 add_subdirectory(cli)
 add_subdirectory(analytic)
 add_subdirectory(regression)
+add_subdirectory(io)
 add_subdirectory(plugins)
 add_subdirectory(install)
 

@@ -1,5 +1,5 @@
 quicksand_add_plugin(probes_basic
-  SOURCES src/contact_graph.cpp src/coordination_kernel.cpp src/coordination_probe.cpp src/packing_fraction.cpp
+  SOURCES src/coordination_kernel.cpp src/coordination_probe.cpp src/packing_fraction.cpp
           src/particle_trace.cpp src/plugin.cpp
   SCHEMAS ${PROJECT_SOURCE_DIR}/schemas/probe/particle_trace.schema.json
           ${PROJECT_SOURCE_DIR}/schemas/probe/coordination.schema.json

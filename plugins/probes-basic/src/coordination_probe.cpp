@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "contact_graph.hpp"
+#include "quicksand/dem/contact_graph.hpp"
 
 namespace quicksand::probes {
 
@@ -29,7 +29,7 @@ void CoordinationProbe::sample(const SimulationState& state) {
   std::uint32_t n = 0;
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p.motion[i] == ParticleMotion::free) vertex[i] = n++;
-  auto edges = touching_contacts(state);
+  auto edges = dem::touching_contacts(state);
   std::vector<std::size_t> count(p.size(), 0);
   for (auto& [a, b] : edges) {
     ++count[a], ++count[b];

@@ -1,6 +1,6 @@
-#include "contact_graph.hpp"
+#include "quicksand/dem/contact_graph.hpp"
 
-namespace quicksand::probes {
+namespace quicksand::dem {
 
 std::vector<std::pair<std::uint32_t, std::uint32_t>> touching_contacts(const SimulationState& state) {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
@@ -19,4 +19,4 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> touching_contacts(const Sim
   return edges;
 }
 
-}  // namespace quicksand::probes
+}  // namespace quicksand::dem

@@ -1,0 +1,97 @@
+#include "vtk_writer.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+
+#include "quicksand/dem/contact_graph.hpp"
+#include "vtp_format.hpp"
+
+namespace quicksand::io {
+
+namespace fs = std::filesystem;
+
+VtkWriter::VtkWriter(Parameters& params) : contacts_(params.boolean("contacts")), folder_(params.string("folder")) {}
+
+void VtkWriter::initialize(const SimulationState&, const RunContext& run) {
+  root_ = run.output_dir;
+  fs::create_directories(root_ / folder_);
+}
+
+void VtkWriter::write(const SimulationState& state) {
+  const std::size_t k = times_.size();
+  const std::string particles = fmt::format("{}/particles_{:06d}.vtp", folder_, k);
+  write_particles(state, root_ / particles);
+  times_.push_back(state.step.time);
+  particle_files_.push_back(particles);
+  if (contacts_) {
+    const std::string contacts = fmt::format("{}/contacts_{:06d}.vtp", folder_, k);
+    write_contacts(state, root_ / contacts);
+    contact_files_.push_back(contacts);
+  }
+  // Rewritten every time, so that the collections are complete even after a failed run.
+  write_collections();
+}
+
+void VtkWriter::write_particles(const SimulationState& state, const fs::path& file) const {
+  const auto& p = state.particles;
+  const std::size_t n = p.size();
+  std::vector<double> points(3 * n), radius(n), v(3 * n), w(3 * n), f(3 * n), turned(n);
+  std::vector<std::int64_t> tag(n), motion(n), coordination(n, 0), connectivity(n), offsets(n);
+  for (const auto& [a, b] : dem::touching_contacts(state)) ++coordination[a], ++coordination[b];
+  for (std::size_t i = 0; i < n; ++i) {
+    const double pos[3] = {p.x[i], p.y[i], p.z[i]}, vel[3] = {p.vx[i], p.vy[i], p.vz[i]},
+                 spin[3] = {p.wx[i], p.wy[i], p.wz[i]}, force[3] = {p.fx[i], p.fy[i], p.fz[i]};
+    for (int c = 0; c < 3; ++c) {
+      points[3 * i + c] = pos[c];
+      v[3 * i + c] = vel[c];
+      w[3 * i + c] = spin[c];
+      f[3 * i + c] = force[c];
+    }
+    radius[i] = p.radius[i];
+    turned[i] = p.turned[i];
+    tag[i] = static_cast<std::int64_t>(p.tag[i]);
+    motion[i] = static_cast<std::int64_t>(p.motion[i]);
+    connectivity[i] = static_cast<std::int64_t>(i);
+    offsets[i] = static_cast<std::int64_t>(i + 1);
+  }
+  std::ofstream out(file, std::ios::binary);
+  write_polydata(out, points, {Cells::verts, connectivity, offsets},
+                 {float64_array("radius", radius), float64_array("velocity", v, 3), float64_array("angular_velocity", w, 3),
+                  float64_array("rotation", turned), int64_array("coordination", coordination),
+                  float64_array("force", f, 3), int64_array("motion", motion), int64_array("tag", tag)},
+                 {});
+}
+
+void VtkWriter::write_contacts(const SimulationState& state, const fs::path& file) const {
+  const auto& p = state.particles;
+  std::vector<double> points, normal, tangential;
+  std::vector<std::int64_t> connectivity, offsets;
+  if (state.pairs) {
+    const auto& pairs = *state.pairs;
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      if (pairs.normal_force[k] <= 0 && pairs.tangential_force[k] <= 0) continue;  // not touching
+      for (std::size_t q : {std::size_t{pairs.i[k]}, std::size_t{pairs.j[k]}}) {
+        points.insert(points.end(), {p.x[q], p.y[q], p.z[q]});  // a ghost end sits at its image
+        connectivity.push_back(static_cast<std::int64_t>(connectivity.size()));
+      }
+      offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
+      normal.push_back(pairs.normal_force[k]);
+      tangential.push_back(pairs.tangential_force[k]);
+    }
+  }
+  std::ofstream out(file, std::ios::binary);
+  write_polydata(out, points, {Cells::lines, connectivity, offsets}, {},
+                 {float64_array("normal_force", normal), float64_array("tangential_force", tangential)});
+}
+
+void VtkWriter::write_collections() const {
+  std::ofstream particles(root_ / "particles.pvd");
+  write_collection(particles, times_, particle_files_);
+  if (contacts_) {
+    std::ofstream contacts(root_ / "contacts.pvd");
+    write_collection(contacts, times_, contact_files_);
+  }
+}
+
+}  // namespace quicksand::io

@@ -1,0 +1,32 @@
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "quicksand/interfaces/writer.hpp"
+#include "quicksand/parameters.hpp"
+
+namespace quicksand::io {
+
+/// Particles (and contacts, as lines: force chains) as VTK XML PolyData with ParaView
+/// collections (schemas/writer/vtk.schema.json).
+class VtkWriter final : public Writer {
+ public:
+  explicit VtkWriter(Parameters& params);
+  void initialize(const SimulationState& state, const RunContext& run) override;
+  void write(const SimulationState& state) override;
+  void finalize() override {}
+
+ private:
+  void write_particles(const SimulationState& state, const std::filesystem::path& file) const;
+  void write_contacts(const SimulationState& state, const std::filesystem::path& file) const;
+  void write_collections() const;
+
+  bool contacts_;
+  std::string folder_;
+  std::filesystem::path root_;
+  std::vector<double> times_;
+  std::vector<std::string> particle_files_, contact_files_;
+};
+
+}  // namespace quicksand::io

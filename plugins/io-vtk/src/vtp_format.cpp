@@ -1,0 +1,67 @@
+#include "vtp_format.hpp"
+
+#include <fmt/format.h>
+
+#include <cstring>
+
+#include "base64.hpp"
+
+namespace quicksand::io {
+
+namespace {
+template <class T>
+std::vector<std::uint8_t> raw(const std::vector<T>& values) {
+  std::vector<std::uint8_t> bytes(values.size() * sizeof(T));
+  if (!values.empty()) std::memcpy(bytes.data(), values.data(), bytes.size());
+  return bytes;
+}
+}  // namespace
+
+DataArray float64_array(const std::string& name, const std::vector<double>& values, int components) {
+  return {name, "Float64", components, raw(values)};
+}
+
+DataArray int64_array(const std::string& name, const std::vector<std::int64_t>& values) {
+  return {name, "Int64", 1, raw(values)};
+}
+
+void write_data_array(std::ostream& out, const DataArray& array) {
+  std::vector<std::uint8_t> block(sizeof(std::uint64_t) + array.bytes.size());
+  const std::uint64_t size = array.bytes.size();
+  std::memcpy(block.data(), &size, sizeof size);
+  if (size) std::memcpy(block.data() + sizeof size, array.bytes.data(), array.bytes.size());
+  out << fmt::format("<DataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\" format=\"binary\">\n", array.type,
+                     array.name, array.components)
+      << base64(block.data(), block.size()) << "\n</DataArray>\n";
+}
+
+void write_polydata(std::ostream& out, const std::vector<double>& points, const Cells& cells,
+                    const std::vector<DataArray>& point_data, const std::vector<DataArray>& cell_data) {
+  const bool verts = cells.kind == Cells::verts;
+  const char* section = verts ? "Verts" : "Lines";
+  out << "<?xml version=\"1.0\"?>\n"
+         "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+         "<PolyData>\n"
+      << fmt::format("<Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\" NumberOfLines=\"{}\" NumberOfStrips=\"0\" "
+                     "NumberOfPolys=\"0\">\n",
+                     points.size() / 3, verts ? cells.offsets.size() : 0, verts ? 0 : cells.offsets.size());
+  out << "<Points>\n";
+  write_data_array(out, float64_array("Points", points, 3));
+  out << "</Points>\n<PointData>\n";
+  for (const auto& a : point_data) write_data_array(out, a);
+  out << "</PointData>\n<CellData>\n";
+  for (const auto& a : cell_data) write_data_array(out, a);
+  out << "</CellData>\n<" << section << ">\n";
+  write_data_array(out, int64_array("connectivity", cells.connectivity));
+  write_data_array(out, int64_array("offsets", cells.offsets));
+  out << "</" << section << ">\n</Piece>\n</PolyData>\n</VTKFile>\n";
+}
+
+void write_collection(std::ostream& out, const std::vector<double>& times, const std::vector<std::string>& files) {
+  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
+  for (std::size_t k = 0; k < files.size(); ++k)
+    out << fmt::format("<DataSet timestep=\"{:.9e}\" part=\"0\" file=\"{}\"/>\n", times[k], files[k]);
+  out << "</Collection>\n</VTKFile>\n";
+}
+
+}  // namespace quicksand::io
