@@ -18,7 +18,8 @@ using ::testing::Not;
 const fs::path build_root = QUICKSAND_BUILD_ROOT;
 const fs::path plugin_subdir = "lib/quicksand/plugins";
 
-// Copies the build's bin/, lib/ and share/ to `dest`, leaving out the plugins named in `skip`.
+// Copies the build's bin/, lib/ and share/ to `dest`, leaving out the plugins named in `skip`
+// ("*": all of them).
 void copy_install(const fs::path& dest, const std::vector<std::string>& skip) {
   fs::create_directories(dest / "bin");
   fs::create_directories(dest / plugin_subdir);
@@ -29,7 +30,7 @@ void copy_install(const fs::path& dest, const std::vector<std::string>& skip) {
   for (const auto& e : fs::directory_iterator(build_root / plugin_subdir)) {
     const auto name = e.path().filename().string();
     bool skipped = false;
-    for (const auto& s : skip) skipped |= name == "libquicksand_" + s + ".so";
+    for (const auto& s : skip) skipped |= s == "*" || name == "libquicksand_" + s + ".so";
     if (!skipped) fs::copy_file(e.path(), dest / plugin_subdir / name);
   }
   fs::copy(build_root / "share", dest / "share", fs::copy_options::recursive);
@@ -57,7 +58,7 @@ TEST(PluginSearch, ARemovedBuiltInPluginIsNamedWhenItsTypeIsUsed) {
 
 TEST(PluginSearch, WithoutPluginLibrariesNoTypeIsRegistered) {
   TempDir dir("search");
-  copy_install(dir.path() / "install", {"contact_hertz_mindlin", "none", "probes_basic", "sources_basic", "template"});
+  copy_install(dir.path() / "install", {"*"});
   const auto o = run_copy(dir, "plugins");
   EXPECT_EQ(o.exit_code, 0);
   EXPECT_THAT(o.out, Not(HasSubstr("lattice")));
