@@ -16,6 +16,7 @@ add_library(quicksand_core SHARED
   src/config/schema_check.cpp
   src/dem/contact_graph.cpp
   src/dem/neighbour_list.cpp
+  src/dem/rigid_plates.cpp
   src/dem/velocity_verlet.cpp
   src/loop/case_models.cpp
   src/loop/coupled_loop.cpp

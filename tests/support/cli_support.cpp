@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -76,7 +78,11 @@ Csv::Csv(const fs::path& file) {
   while (std::getline(in, line)) {
     std::vector<double> row;
     std::istringstream r(line);
-    for (std::string cell; std::getline(r, cell, ',');) row.push_back(std::stod(cell));
+    for (std::string cell; std::getline(r, cell, ',');) {
+      char* end = nullptr;
+      const double v = std::strtod(cell.c_str(), &end);
+      row.push_back(end != cell.c_str() ? v : std::nan(""));  // a text cell (a name) reads as NaN
+    }
     rows_.push_back(std::move(row));
   }
 }

@@ -43,7 +43,7 @@ std::string read_file(const std::filesystem::path& file);
 
 namespace quicksand::test {
 
-/// A CSV file with a header row, read as numbers by column name.
+/// A CSV file with a header row, read as numbers by column name (text cells read as NaN).
 class Csv {
  public:
   explicit Csv(const std::filesystem::path& file);

@@ -172,6 +172,7 @@ void NeighbourList::make_pairs(const ParticleArrays& p) {
             if (b <= a) continue;
             const bool a_local = a < local, b_local = b < local;
             if (!a_local && !b_local) continue;
+            if (p.body[a] >= 0 && p.body[a] == p.body[b]) continue;  // members of one plate
             const std::size_t l = a_local ? a : b, o = a_local ? b : a;  // o: the other one
             if (!b_local || !a_local) {
               if (p.tag[l] >= p.tag[o]) continue;  // the ghost pair is kept from the smaller tag
@@ -194,6 +195,7 @@ void NeighbourList::pair_walls(const ParticleArrays& p, const Domain& domain) {
   for (std::size_t w = 0; w < domain.walls.size(); ++w) {
     const Wall& wall = domain.walls[w];
     for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.body[i] >= 0) continue;  // plates are not held by walls
       const double s = (p.x[i] - wall.point[0]) * wall.normal[0] + (p.y[i] - wall.point[1]) * wall.normal[1] +
                        (p.z[i] - wall.point[2]) * wall.normal[2];
       if (s < p.radius[i] + settings_.skin) {

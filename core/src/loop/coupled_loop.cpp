@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "quicksand/dem/rayleigh_time.hpp"
+#include "quicksand/dem/rigid_plates.hpp"
 #include "quicksand/dem/velocity_verlet.hpp"
 #include "quicksand/errors.hpp"
 
@@ -58,6 +59,7 @@ double CoupledLoop::choose_skin() const {
 void CoupledLoop::prepare() {
   ScopedPhase timed(timer_, Phase::setup);
   for (auto& source : models_.sources) source->insert(state_);
+  form_plates();
   steps_ = choose_time_steps();
   steps_.skin = choose_skin();
   state_.step.dem_dt = steps_.dem;
@@ -87,6 +89,34 @@ void CoupledLoop::contact_forces() {
   ContactView view{p, state_.materials, state_.domain, neighbours_->pairs(), neighbours_->wall_pairs(), steps_.dem};
   models_.contact->add_forces(view);
   p.fold_ghost_forces();
+  dem::gather_plate_forces(p, state_.plates);
+}
+
+void CoupledLoop::form_plates() {
+  auto& p = state_.particles;
+  for (const auto& spec : state_.domain.plates) {
+    const auto index = static_cast<std::int32_t>(state_.plates.size());
+    RigidPlate plate = spec.plate;
+    double members_mass = 0;
+    std::size_t members = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double q[3] = {p.x[i], p.y[i], p.z[i]};
+      bool inside = p.body[i] < 0;
+      for (int k = 0; k < 3; ++k) inside = inside && q[k] >= spec.lower[k] && q[k] <= spec.upper[k];
+      if (!inside) continue;
+      p.body[i] = index;
+      p.motion[i] = ParticleMotion::rigid_body;
+      p.vx[i] = plate.velocity[0], p.vy[i] = plate.velocity[1], p.vz[i] = plate.velocity[2];
+      p.wx[i] = p.wy[i] = p.wz[i] = 0.0;
+      members_mass += p.mass[i];
+      ++members;
+    }
+    if (members == 0)
+      throw ParameterError({fmt::format("/plates/{}/region", index), "no particle lies in the plate's region",
+                            {"widen the region, or check where the particles are"}});
+    if (plate.mass == 0) plate.mass = members_mass;
+    state_.plates.push_back(plate);
+  }
 }
 
 void CoupledLoop::initialize() {
@@ -135,7 +165,9 @@ void CoupledLoop::dem_substep() {
   {
     ScopedPhase timed(timer_, Phase::integration);
     dem::half_kick(p, state_.gravity, dt);
+    dem::plate_half_kick(state_.plates, state_.gravity, dt);
     dem::drift(p, dt);
+    dem::plate_drift(p, state_.plates, dt);
     dem::move_walls(state_.domain.walls, dt);
     p.clear_forces();
   }
@@ -147,6 +179,7 @@ void CoupledLoop::dem_substep() {
   {
     ScopedPhase timed(timer_, Phase::integration);
     dem::half_kick(p, state_.gravity, dt);
+    dem::plate_half_kick(state_.plates, state_.gravity, dt);
   }
   ++state_.step.dem_step;
   state_.step.time = static_cast<double>(state_.step.dem_step) * dt;

@@ -32,6 +32,25 @@ Domain read_domain(const nlohmann::json& resolved, const MaterialTable& material
     wall.material = materials.index_of(walls[w].at("material").get<std::string>()).value();
     d.walls.push_back(wall);
   }
+  const auto& plates = resolved.at("plates");
+  for (std::size_t k = 0; k < plates.size(); ++k) {
+    const auto& j = plates[k];
+    PlateSpec spec;
+    spec.plate.name = j.at("name").get<std::string>();
+    spec.lower = j.at("region").at("lower").get<std::array<double, 3>>();
+    spec.upper = j.at("region").at("upper").get<std::array<double, 3>>();
+    spec.plate.mass = j.contains("mass") ? j["mass"].get<double>() : 0.0;
+    spec.plate.gravity = j.at("gravity").get<bool>();
+    spec.plate.area = j.contains("area") ? j["area"].get<double>() : d.box.length(0) * d.box.length(1);
+    const auto free = j.at("free_axes").get<std::array<bool, 3>>();
+    spec.plate.velocity = j.at("velocity").get<std::array<double, 3>>();
+    spec.plate.external_force = j.at("external_force").get<std::array<double, 3>>();
+    for (int a = 0; a < 3; ++a) spec.plate.axis[a] = free[a] ? PlateAxis::free : PlateAxis::prescribed;
+    if (!(spec.plate.area > 0))
+      throw ParameterError({fmt::format("/plates/{}/area", k), "the plate has no area for its stress",
+                            {"set /domain/lower and /domain/upper (the default area is the box's x-y footprint) or /area"}});
+    d.plates.push_back(spec);
+  }
   return d;
 }
 

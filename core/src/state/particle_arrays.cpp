@@ -14,6 +14,7 @@ void for_each_array(ParticleArrays& p, F&& f) {
   f(p.tag);
   f(p.material);
   f(p.motion);
+  f(p.body);
 }
 
 template <class T>
@@ -53,6 +54,7 @@ void ParticleArrays::add(const ParticleSeed& seed, double density) {
   tag[i] = next_tag_++;
   material[i] = seed.material;
   motion[i] = ParticleMotion::free;
+  body[i] = -1;
 }
 
 void ParticleArrays::clear_forces() {
@@ -76,6 +78,7 @@ void ParticleArrays::add_ghost(std::size_t i, const std::array<double, 3>& shift
   tag[g] = tag[i];
   material[g] = material[i];
   motion[g] = motion[i];
+  body[g] = body[i];
   x[g] = x[i] + shift[0];
   y[g] = y[i] + shift[1];
   z[g] = z[i] + shift[2];

@@ -2,6 +2,7 @@
 #include "coordination_probe.hpp"
 #include "packing_fraction.hpp"
 #include "particle_trace.hpp"
+#include "plate_probe.hpp"
 #include "quicksand/plugin_descriptor.hpp"
 #include "quicksand/plugin_schemas.hpp"
 #include "quicksand/registrar.hpp"
@@ -15,6 +16,8 @@ void register_into(Registrar& r) {
   r.add<AnalysisProbe, CoordinationProbe>({"coordination", "coordination numbers Z and Z_m (CSV)",
                                            plugin_schemas::schema("probe/coordination"),
                                            {"Thornton (2000) Geotechnique 50:43"}});
+  r.add<AnalysisProbe, PlateProbe>(
+      {"plates", "motion and contact force of the rigid plates (CSV)", plugin_schemas::schema("probe/plates"), {}});
   r.add<AnalysisProbe, PackingFraction>(
       {"packing_fraction", "solid fraction of a box (CSV)", plugin_schemas::schema("probe/packing_fraction"), {}});
 }

@@ -52,6 +52,7 @@ class CoupledLoop {
   void sample_due();
   void check_finite() const;
   void contact_forces();
+  void form_plates();
   TimeSteps choose_time_steps() const;
   double choose_skin() const;
 

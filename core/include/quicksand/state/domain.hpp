@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "quicksand/state/rigid_plate.hpp"
+
 namespace quicksand {
 
 /// The simulation box, m. Along a periodic axis a particle leaving at `upper` re-enters at
@@ -23,10 +25,17 @@ struct Wall {
   std::int32_t material = 0;                   ///< index into the material table
 };
 
-/// The box and the walls of a case.
+/// A plate to form from the particles whose centres lie in a box, once they are inserted.
+struct PlateSpec {
+  RigidPlate plate;                    ///< its motion; mass 0 means the members' sum
+  std::array<double, 3> lower, upper;  ///< m
+};
+
+/// The box, the walls and the plates of a case.
 struct Domain {
   Box box;
   std::vector<Wall> walls;
+  std::vector<PlateSpec> plates;
 };
 
 }  // namespace quicksand

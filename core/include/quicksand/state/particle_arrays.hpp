@@ -40,6 +40,7 @@ struct ParticleArrays {
   std::vector<std::uint64_t> tag;  ///< identity, unique and stable (reordering keeps it)
   std::vector<std::int32_t> material;   ///< index into the material table
   std::vector<ParticleMotion> motion;   ///< how the integrator treats the particle
+  std::vector<std::int32_t> body;       ///< rigid plate the particle belongs to, -1 for none
   std::vector<std::uint32_t> owner;     ///< for ghost g (index size() + k): owner[k], a local index
   std::vector<std::array<double, 3>> ghost_shift;  ///< for ghost k: position = owner's + shift, m
 

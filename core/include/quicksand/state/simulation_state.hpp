@@ -1,11 +1,13 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "quicksand/dem/neighbour_list.hpp"
 #include "quicksand/state/domain.hpp"
 #include "quicksand/state/material_table.hpp"
 #include "quicksand/state/particle_arrays.hpp"
+#include "quicksand/state/rigid_plate.hpp"
 
 namespace quicksand {
 
@@ -23,6 +25,7 @@ struct SimulationState {
   ParticleArrays particles;
   MaterialTable materials;
   Domain domain;
+  std::vector<RigidPlate> plates;  ///< indexed by ParticleArrays::body
   std::array<double, 3> gravity = {0.0, 0.0, -9.81};  ///< m/s^2, z up
   StepInfo step;
   /// The candidate contacts of the current neighbour list, with the forces of the last force
