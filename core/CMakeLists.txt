@@ -19,6 +19,7 @@ add_library(quicksand_core SHARED
   src/dem/rigid_plates.cpp
   src/dem/velocity_verlet.cpp
   src/loop/case_models.cpp
+  src/loop/checkpoint.cpp
   src/loop/coupled_loop.cpp
   src/loop/domain_reader.cpp
   src/loop/phase_timer.cpp

@@ -1,7 +1,11 @@
 #include "case_session.hpp"
 
 #include "quicksand/config/schema_check.hpp"
+#include <fstream>
+
 #include "quicksand/errors.hpp"
+#include "quicksand/io/binary_stream.hpp"
+#include "quicksand/loop/checkpoint.hpp"
 #include "quicksand/loop/domain_reader.hpp"
 #include "quicksand/loop/run_settings.hpp"
 
@@ -33,7 +37,24 @@ void make_paths_absolute(ValidatedCase& validated, const Registry& registry, con
     validated.resolved[json::json_pointer(m.pointer)].update(m.params);
   }
 }
+// What a checkpoint must agree with: the physics of the case, not its duration or outputs.
+std::uint64_t case_fingerprint(const json& resolved) {
+  std::string text;
+  for (const char* key : {"materials", "contact", "domain", "walls", "plates"}) text += resolved[key].dump();
+  for (const char* key : {"dem", "fluid", "gravity"}) text += resolved["run"][key].dump();
+  return fingerprint(text);
+}
 }  // namespace
+
+void restore_from(CaseSession& session, const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ConfigError("--restart " + file.string(), {{"", "cannot open the checkpoint", {}}});
+  try {
+    session.loop->restore_checkpoint(in);
+  } catch (const io::CheckpointError& e) {
+    throw ConfigError("--restart " + file.string(), {{"", "cannot resume from this checkpoint", {e.what()}}});
+  }
+}
 
 CaseSession open_case(Framework& framework, const fs::path& file, const std::vector<std::string>& set_texts,
                       const fs::path& output_dir) {
@@ -55,6 +76,7 @@ CaseSession open_case(Framework& framework, const fs::path& file, const std::vec
   SimulationState state;
   state.materials = MaterialTable::from_json(session.validated.resolved["materials"]);
   auto settings = RunSettings::from_json(session.validated.resolved["run"]);
+  settings.case_fingerprint = case_fingerprint(session.validated.resolved);
   try {
     state.domain = read_domain(session.validated.resolved, state.materials);
     session.loop = std::make_unique<CoupledLoop>(settings, std::move(models), std::move(state),

@@ -26,4 +26,8 @@ CaseSession open_case(Framework& framework, const std::filesystem::path& file,
                       const std::vector<std::string>& set_texts,
                       const std::filesystem::path& output_dir);
 
+/// Replaces the session's prepared state by the checkpoint `file`'s; throws ConfigError (naming
+/// the file) when it cannot be read or belongs to another case.
+void restore_from(CaseSession& session, const std::filesystem::path& file);
+
 }  // namespace quicksand::cli

@@ -24,6 +24,7 @@ struct RunOptions {
   bool overwrite = false;
   bool verbose = false;
   std::vector<std::string> sets;
+  fs::path restart;
 };
 
 // Refuses an existing folder unless --overwrite, and even then one that is not a run's output.
@@ -49,6 +50,7 @@ int execute(const RunOptions& o, const std::vector<std::string>& args) {
   log_to_console(o.verbose);
   Framework framework;
   CaseSession session = open_case(framework, o.case_file, o.sets, o.output);
+  if (!o.restart.empty()) restore_from(session, o.restart);
   check_output_folder(o);
   // Validation passed: from here on the run writes into its folder and keeps what it wrote.
   fs::remove_all(o.output);
@@ -100,6 +102,7 @@ int run_command(const std::vector<std::string>& args) {
       "overwrite", "replace an existing output folder of an earlier run")(
       "set", po::value<std::vector<std::string>>()->composing(),
       "override a value: /json/pointer=VALUE (VALUE parsed as JSON, else a string); repeatable")(
+      "restart", po::value<std::string>(), "resume from a checkpoint of this case (checkpoints/step_N.qsc)")(
       "verbose,v", "show debug messages");
   po::options_description hidden;
   hidden.add_options()("case", po::value<std::string>());
@@ -122,6 +125,7 @@ int run_command(const std::vector<std::string>& args) {
     o.overwrite = vm.count("overwrite") > 0;
     o.verbose = vm.count("verbose") > 0;
     if (vm.count("set")) o.sets = vm["set"].as<std::vector<std::string>>();
+    if (vm.count("restart")) o.restart = vm["restart"].as<std::string>();
     return execute(o, args);
   });
 }

@@ -13,7 +13,7 @@ namespace {
 constexpr const char* usage = R"(usage: quicksand COMMAND [ARGS] [--help]
 
 commands:
-  run CASE.json [--output DIR] [--overwrite] [--set /json/pointer=VALUE ...]
+  run CASE.json [--output DIR] [--overwrite] [--set /json/pointer=VALUE ...] [--restart FILE]
                       validate the case, then run it into an output folder
   validate CASE.json [--set ...]
                       check a case without running it or writing anything

@@ -275,4 +275,22 @@ void NeighbourList::carry_history(const ParticleArrays& p) {
     copy(index.find(p.tag[wall_pairs_.particle[k]], wall_flag | wall_pairs_.wall[k]), wall_pairs_.history, k);
 }
 
+void NeighbourList::save(io::BinaryWriter& out) const {
+  for (const auto* v : {&pairs_.i, &pairs_.j, &wall_pairs_.particle, &wall_pairs_.wall}) out.vector(*v);
+  for (const auto* v : {&pairs_.history, &pairs_.normal_force, &pairs_.tangential_force, &wall_pairs_.history,
+                        &wall_pairs_.normal_force, &wall_pairs_.tangential_force, &x0_, &y0_, &z0_})
+    out.vector(*v);
+  out.vector(wall0_);
+  out.value(builds_);
+}
+
+void NeighbourList::restore(io::BinaryReader& in) {
+  for (auto* v : {&pairs_.i, &pairs_.j, &wall_pairs_.particle, &wall_pairs_.wall}) in.vector(*v);
+  for (auto* v : {&pairs_.history, &pairs_.normal_force, &pairs_.tangential_force, &wall_pairs_.history,
+                  &wall_pairs_.normal_force, &wall_pairs_.tangential_force, &x0_, &y0_, &z0_})
+    in.vector(*v);
+  in.vector(wall0_);
+  in.value(builds_);
+}
+
 }  // namespace quicksand::dem

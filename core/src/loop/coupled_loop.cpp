@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string_view>
 #include <cmath>
 #include <limits>
 
@@ -10,6 +13,8 @@
 #include "quicksand/dem/rigid_plates.hpp"
 #include "quicksand/dem/velocity_verlet.hpp"
 #include "quicksand/errors.hpp"
+#include "quicksand/io/binary_stream.hpp"
+#include "quicksand/loop/checkpoint.hpp"
 
 namespace quicksand {
 
@@ -126,17 +131,20 @@ void CoupledLoop::initialize() {
   for (auto& p : models_.probes) p.model->initialize(state_, run_);
   for (auto& w : models_.writers) w.model->initialize(state_, run_);
   models_.contact->initialize(state_);
-  // Forces of the initial configuration, for the first half kick.
-  state_.particles.clear_forces();
-  contact_forces();
-  if (models_.fluid->has_fluid()) models_.coupling->add_fluid_forces(state_, *models_.fluid, *models_.drag);
-  next_probe_.assign(models_.probes.size(), 0.0);
-  next_writer_.assign(models_.writers.size(), 0.0);
+  if (!restored_) {
+    // Forces of the initial configuration, for the first half kick (a checkpoint has them).
+    state_.particles.clear_forces();
+    contact_forces();
+    if (models_.fluid->has_fluid()) models_.coupling->add_fluid_forces(state_, *models_.fluid, *models_.drag);
+    next_probe_.assign(models_.probes.size(), 0.0);
+    next_writer_.assign(models_.writers.size(), 0.0);
+    next_checkpoint_ = settings_.checkpoint_every.value_or(0.0);
+  }
   sample_due();
 }
 
 void CoupledLoop::run(const ProgressCallback& progress) {
-  for (std::uint64_t n = 0; n < steps_.fluid_steps; ++n) {
+  for (std::uint64_t n = state_.step.fluid_step; n < steps_.fluid_steps; ++n) {
     fluid_step();
     if (progress) progress(state_.step, settings_.duration);
   }
@@ -153,6 +161,7 @@ void CoupledLoop::fluid_step() {
   }
   for (std::size_t k = 0; k < steps_.substeps; ++k) dem_substep();
   ++state_.step.fluid_step;
+  checkpoint_due();  // at fluid-step boundaries only, where a restart can resume
 }
 
 void CoupledLoop::dem_substep() {
@@ -187,6 +196,95 @@ void CoupledLoop::dem_substep() {
   sample_due();
 }
 
+void CoupledLoop::checkpoint_due() {
+  if (!settings_.checkpoint_every || state_.step.time + time_epsilon * steps_.dem < next_checkpoint_) return;
+  ScopedPhase timed(timer_, Phase::checkpoints);
+  write_checkpoint_file();
+  next_checkpoint_ += *settings_.checkpoint_every;
+}
+
+void CoupledLoop::write_checkpoint_file() const {
+  const auto folder = run_.output_dir / "checkpoints";
+  std::filesystem::create_directories(folder);
+  const auto file = folder / fmt::format("step_{:09d}.qsc", state_.step.dem_step);
+  std::ofstream out(file, std::ios::binary);
+  save_checkpoint(out);
+}
+
+namespace {
+constexpr char checkpoint_magic[8] = {'Q', 'S', 'C', 'H', 'K', 'P', 'T', '\0'};
+
+void save_plates(io::BinaryWriter& out, const std::vector<RigidPlate>& plates) {
+  out.value<std::uint64_t>(plates.size());
+  for (const auto& p : plates) {
+    out.string(p.name);
+    out.value(p.mass), out.value(p.area), out.value(p.gravity), out.value(p.axis), out.value(p.velocity);
+    out.value(p.displacement), out.value(p.external_force), out.value(p.contact_force);
+  }
+}
+
+void restore_plates(io::BinaryReader& in, std::vector<RigidPlate>& plates) {
+  plates.resize(in.value<std::uint64_t>());
+  for (auto& p : plates) {
+    in.string(p.name);
+    in.value(p.mass), in.value(p.area), in.value(p.gravity), in.value(p.axis), in.value(p.velocity);
+    in.value(p.displacement), in.value(p.external_force), in.value(p.contact_force);
+  }
+}
+}  // namespace
+
+void CoupledLoop::save_checkpoint(std::ostream& stream) const {
+  io::BinaryWriter out(stream);
+  out.value(checkpoint_magic);
+  out.value(checkpoint_format_version);
+  out.value(settings_.case_fingerprint);
+  out.value(state_.step);
+  out.value(steps_);
+  state_.particles.save(out);
+  save_plates(out, state_.plates);
+  out.vector(state_.domain.walls);
+  out.vector(next_probe_);
+  out.vector(next_writer_);
+  out.value(next_checkpoint_);
+  out.value<std::uint8_t>(neighbours_ ? 1 : 0);
+  if (neighbours_) neighbours_->save(out);
+}
+
+void CoupledLoop::restore_checkpoint(std::istream& stream) {
+  io::BinaryReader in(stream);
+  char magic[8];
+  in.value(magic);
+  if (std::string_view(magic, 8) != std::string_view(checkpoint_magic, 8))
+    throw io::CheckpointError("not a quicksand checkpoint (it does not start with QSCHKPT)");
+  const auto version = in.value<std::uint32_t>();
+  if (version != checkpoint_format_version)
+    throw io::CheckpointError(fmt::format(
+        "the checkpoint has format version {}; this quicksand reads version {} only\n"
+        "  rerun the case from its start with this quicksand, or resume it with the quicksand that wrote it",
+        version, checkpoint_format_version));
+  if (in.value<std::uint64_t>() != settings_.case_fingerprint)
+    throw io::CheckpointError(
+        "the checkpoint was written by a case with other materials, contact model, domain, walls, plates or DEM settings\n"
+        "  resume it with the case that wrote it (its resolved.json)");
+  in.value(state_.step);
+  TimeSteps saved;
+  in.value(saved);
+  state_.particles.restore(in);
+  restore_plates(in, state_.plates);
+  in.vector(state_.domain.walls);
+  in.vector(next_probe_);
+  in.vector(next_writer_);
+  in.value(next_checkpoint_);
+  const bool had_neighbours = in.value<std::uint8_t>() != 0;
+  if (had_neighbours != (neighbours_ != nullptr))
+    throw io::CheckpointError("the checkpoint's contact model needs other neighbour lists than this case's");
+  if (neighbours_) neighbours_->restore(in);
+  // The run may be longer than the one that wrote the checkpoint; the steps themselves are equal.
+  saved.fluid_steps = steps_.fluid_steps;
+  steps_ = saved;
+  restored_ = true;
+}
+
 void CoupledLoop::sample_due() {
   const double t = state_.step.time;
   for (std::size_t i = 0; i < models_.probes.size(); ++i) {
@@ -217,6 +315,10 @@ void CoupledLoop::check_finite() const {
 void CoupledLoop::finalize() {
   if (finalized_) return;
   finalized_ = true;
+  if (settings_.checkpoint_at_end) {
+    ScopedPhase timed(timer_, Phase::checkpoints);
+    write_checkpoint_file();
+  }
   ScopedPhase timed(timer_, Phase::finalize);
   for (auto& p : models_.probes) p.model->finalize();
   for (auto& w : models_.writers) w.model->finalize();

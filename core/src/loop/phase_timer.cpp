@@ -7,7 +7,7 @@ namespace quicksand {
 std::string_view phase_name(Phase phase) {
   static constexpr std::string_view names[] = {
       "setup",         "particles_to_grid", "fluid_advance", "controllers", "neighbour_update", "contact_forces",
-      "fluid_forces",  "integration",       "probes",        "writers",     "finalize"};
+      "fluid_forces",  "integration",       "probes",        "writers",     "checkpoints",      "finalize"};
   return names[static_cast<std::size_t>(phase)];
 }
 

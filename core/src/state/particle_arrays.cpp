@@ -6,8 +6,8 @@
 namespace quicksand {
 
 namespace {
-template <class F>
-void for_each_array(ParticleArrays& p, F&& f) {
+template <class P, class F>
+void for_each_array(P& p, F&& f) {
   for (auto* v : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz, &p.fx, &p.fy, &p.fz, &p.tx,
                   &p.ty, &p.tz, &p.rx, &p.ry, &p.rz, &p.turned, &p.radius, &p.mass, &p.inertia})
     f(*v);
@@ -111,6 +111,22 @@ void ParticleArrays::fold_ghost_forces() {
     ty[i] += ty[g];
     tz[i] += tz[g];
   }
+}
+
+void ParticleArrays::save(io::BinaryWriter& out) const {
+  out.value<std::uint64_t>(local_);
+  out.value(next_tag_);
+  for_each_array(*this, [&](const auto& v) { out.vector(v); });
+  out.vector(owner);
+  out.vector(ghost_shift);
+}
+
+void ParticleArrays::restore(io::BinaryReader& in) {
+  local_ = in.value<std::uint64_t>();
+  in.value(next_tag_);
+  for_each_array(*this, [&](auto& v) { in.vector(v); });
+  in.vector(owner);
+  in.vector(ghost_shift);
 }
 
 void ParticleArrays::permute(const std::vector<std::uint32_t>& order) {

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "quicksand/io/binary_stream.hpp"
 #include "quicksand/state/domain.hpp"
 #include "quicksand/state/particle_arrays.hpp"
 
@@ -55,6 +56,11 @@ class NeighbourList {
   WallPairList& wall_pairs() { return wall_pairs_; }
   const PairList& pairs() const { return pairs_; }
   std::uint64_t builds() const { return builds_; }
+
+  /// Writes the lists, their history and forces, and the reference positions (a checkpoint).
+  void save(io::BinaryWriter& out) const;
+  /// Reads what save() wrote: the next rebuild happens exactly when it would have.
+  void restore(io::BinaryReader& in);
   double skin() const { return settings_.skin; }
 
  private:

@@ -1,5 +1,7 @@
 #pragma once
 #include <functional>
+#include <istream>
+#include <ostream>
 #include <memory>
 
 #include "quicksand/dem/neighbour_list.hpp"
@@ -33,6 +35,12 @@ class CoupledLoop {
   /// Inserts the particles and chooses the time steps; writes nothing. Throws ParameterError
   /// (pointer into the case) when no time step can be chosen.
   void prepare();
+  /// Replaces the prepared state by that of a checkpoint (particles, plates, walls, neighbour
+  /// lists with history, time, schedules); throws io::CheckpointError for another format version,
+  /// another case, or a damaged file. Call between prepare() and initialize().
+  void restore_checkpoint(std::istream& in);
+  /// Writes the whole state as a checkpoint.
+  void save_checkpoint(std::ostream& out) const;
   /// Initializes every model (probes and writers open their files) and takes the first samples.
   void initialize();
   /// Runs to the end of the duration; throws RunDiverged when the state turns non-finite.
@@ -53,6 +61,8 @@ class CoupledLoop {
   void check_finite() const;
   void contact_forces();
   void form_plates();
+  void checkpoint_due();
+  void write_checkpoint_file() const;
   TimeSteps choose_time_steps() const;
   double choose_skin() const;
 
@@ -65,6 +75,8 @@ class CoupledLoop {
   std::unique_ptr<dem::NeighbourList> neighbours_;
   std::vector<double> next_probe_;
   std::vector<double> next_writer_;
+  double next_checkpoint_ = 0;
+  bool restored_ = false;
   bool finalized_ = false;
 };
 

@@ -19,6 +19,7 @@ enum class Phase {
   integration,
   probes,
   writers,
+  checkpoints,
   finalize,
   count_
 };

@@ -1,5 +1,6 @@
 #pragma once
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -21,6 +22,9 @@ struct RunSettings {
   std::string progress = "auto";          ///< auto | bar | log | none
   double log_every = 10;                  ///< wall seconds between progress log lines
   std::size_t check_every = 100;          ///< DEM substeps between checks for NaN
+  std::optional<double> checkpoint_every; ///< simulated time between checkpoints, s
+  bool checkpoint_at_end = false;         ///< write a checkpoint when the run ends
+  std::uint64_t case_fingerprint = 0;     ///< identifies the case's physics in its checkpoints
 
   /// Reads the resolved `run` object.
   static RunSettings from_json(const nlohmann::json& run);

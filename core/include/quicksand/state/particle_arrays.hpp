@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "quicksand/io/binary_stream.hpp"
+
 namespace quicksand {
 
 /// What a particle is doing: integrated freely, held fixed, or moved as part of a rigid body.
@@ -65,6 +67,11 @@ struct ParticleArrays {
   void fold_ghost_forces();
   /// Reorders the local particles as `order` (a permutation of 0..size()-1); drops ghosts.
   void permute(const std::vector<std::uint32_t>& order);
+
+  /// Writes every array, ghosts included, for a checkpoint.
+  void save(io::BinaryWriter& out) const;
+  /// Reads what save() wrote.
+  void restore(io::BinaryReader& in);
 
  private:
   void resize_all(std::size_t n);
