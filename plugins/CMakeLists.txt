@@ -1,5 +1,7 @@
 # Built-in models are ordinary plugins, loaded at run time like third-party ones.
 add_subdirectory(contact-hertz-mindlin)
+add_subdirectory(controllers-basic)
+add_subdirectory(io-text)
 add_subdirectory(io-vtk)
 add_subdirectory(none)
 add_subdirectory(probes-basic)
@@ -8,5 +10,5 @@ add_subdirectory(template)
 
 # Everything the tests need of the built-in plugins.
 add_custom_target(quicksand_builtin_plugins)
-add_dependencies(quicksand_builtin_plugins quicksand_plugin_contact_hertz_mindlin quicksand_plugin_io_vtk quicksand_plugin_none
+add_dependencies(quicksand_builtin_plugins quicksand_plugin_contact_hertz_mindlin quicksand_plugin_controllers_basic quicksand_plugin_io_text quicksand_plugin_io_vtk quicksand_plugin_none
                  quicksand_plugin_probes_basic quicksand_plugin_sources_basic quicksand_plugin_template)

@@ -26,6 +26,7 @@ CaseModels build_models(const ValidatedCase& validated, const Registry& registry
     switch (m.family) {
       case Family::particle_source:
         models.sources.push_back(build<ParticleSource>(m, registry, source));
+        models.source_pointers.push_back(m.pointer);
         break;
       case Family::contact_model:
         models.contact = build<ContactModel>(m, registry, source);

@@ -63,7 +63,15 @@ double CoupledLoop::choose_skin() const {
 
 void CoupledLoop::prepare() {
   ScopedPhase timed(timer_, Phase::setup);
-  for (auto& source : models_.sources) source->insert(state_);
+  for (std::size_t k = 0; k < models_.sources.size(); ++k) {
+    try {
+      models_.sources[k]->insert(state_);
+    } catch (const ParameterError& e) {  // a source refusing its parameters: say where it sits
+      Diagnostic d = e.diagnostic();
+      d.pointer = (k < models_.source_pointers.size() ? models_.source_pointers[k] : "") + d.pointer;
+      throw ParameterError(d);
+    }
+  }
   form_plates();
   steps_ = choose_time_steps();
   steps_.skin = choose_skin();
@@ -321,7 +329,7 @@ void CoupledLoop::finalize() {
   }
   ScopedPhase timed(timer_, Phase::finalize);
   for (auto& p : models_.probes) p.model->finalize();
-  for (auto& w : models_.writers) w.model->finalize();
+  for (auto& w : models_.writers) w.model->finalize(state_);
   models_.fluid->finalize();
 }
 

@@ -15,7 +15,7 @@ class VtkWriter final : public Writer {
   explicit VtkWriter(Parameters& params);
   void initialize(const SimulationState& state, const RunContext& run) override;
   void write(const SimulationState& state) override;
-  void finalize() override {}
+  void finalize(const SimulationState&) override {}
 
  private:
   void write_particles(const SimulationState& state, const std::filesystem::path& file) const;

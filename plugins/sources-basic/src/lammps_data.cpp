@@ -53,6 +53,27 @@ LammpsData::LammpsData(Parameters& params) : material_(params.string("material")
     atoms_.push_back(a);
   }
   std::sort(atoms_.begin(), atoms_.end(), [](const Atom& l, const Atom& r) { return l.id < r.id; });
+  read_velocities(in, file);
+}
+
+void LammpsData::read_velocities(std::istream& in, const std::string& file) {
+  std::string line;
+  while (std::getline(in, line) && line.rfind("Velocities", 0) != 0) {
+  }
+  if (!in) return;  // no Velocities section: the spheres start at rest
+  std::size_t read = 0;
+  while (read < atoms_.size() && std::getline(in, line)) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    std::istringstream s(line);
+    long long id;
+    double v[6];
+    if (!(s >> id >> v[0] >> v[1] >> v[2] >> v[3] >> v[4] >> v[5]))
+      refuse(file, "a Velocities line is not \"id vx vy vz wx wy wz\": " + line);
+    auto it = std::lower_bound(atoms_.begin(), atoms_.end(), id, [](const Atom& a, long long k) { return a.id < k; });
+    if (it == atoms_.end() || it->id != id) refuse(file, fmt::format("Velocities name atom {}, which is not in Atoms", id));
+    for (int k = 0; k < 3; ++k) it->v[k] = v[k], it->w[k] = v[3 + k];
+    ++read;
+  }
 }
 
 void LammpsData::insert(SimulationState& state) {
@@ -69,6 +90,7 @@ void LammpsData::insert(SimulationState& state) {
     seed.position[0] = a.x, seed.position[1] = a.y, seed.position[2] = a.z;
     seed.radius = 0.5 * a.diameter;
     seed.material = material;
+    for (int k = 0; k < 3; ++k) seed.velocity[k] = a.v[k], seed.angular_velocity[k] = a.w[k];
     p.add(seed, density);
   }
 }

@@ -6,8 +6,8 @@
 
 namespace quicksand::sources {
 
-/// Spheres from a LAMMPS data file, Atoms lines "id type diameter density x y z"
-/// (schemas/source/lammps_data.schema.json).
+/// Spheres from a LAMMPS data file, Atoms lines "id type diameter density x y z" and, if the
+/// file has one, a Velocities section "id vx vy vz wx wy wz" (schemas/source/lammps_data.schema.json).
 class LammpsData final : public ParticleSource {
  public:
   /// Reads and checks the whole file now, so that a bad file is refused before the run.
@@ -18,7 +18,9 @@ class LammpsData final : public ParticleSource {
   struct Atom {
     long long id;
     double diameter, density, x, y, z;
+    double v[3] = {0, 0, 0}, w[3] = {0, 0, 0};  // from a Velocities section, if any
   };
+  void read_velocities(std::istream& in, const std::string& file);
   std::string material_;
   std::vector<Atom> atoms_;
 };

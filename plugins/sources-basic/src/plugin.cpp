@@ -2,6 +2,7 @@
 #include "lammps_data.hpp"
 #include "lattice.hpp"
 #include "particle_list.hpp"
+#include "random_spheres.hpp"
 #include "quicksand/plugin_descriptor.hpp"
 #include "quicksand/plugin_schemas.hpp"
 #include "quicksand/registrar.hpp"
@@ -15,6 +16,9 @@ void register_into(Registrar& r) {
   r.add<ParticleSource, LammpsData>(
       {"lammps_data", "spheres read from a LAMMPS data file (id type diameter density x y z)",
        plugin_schemas::schema("source/lammps_data"), {}});
+  r.add<ParticleSource, RandomSpheres>(
+      {"random_spheres", "random non-overlapping spheres, truncated Gaussian diameters (seeded)",
+       plugin_schemas::schema("source/random_spheres"), {}});
   r.add<ParticleSource, ParticleList>(
       {"list", "spheres given one by one with their velocities", plugin_schemas::schema("source/list"), {}});
 }

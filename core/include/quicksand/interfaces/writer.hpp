@@ -14,8 +14,9 @@ class Writer : public Pluggable {
   virtual void initialize(const SimulationState& state, const RunContext& run) = 0;
   /// Writes one snapshot of `state`.
   virtual void write(const SimulationState& state) = 0;
-  /// Completes the files (collections, indices); called at the end of a run and after a failed one.
-  virtual void finalize() = 0;
+  /// Completes the files (collections, indices) with the final `state`; called at the end of a
+  /// run and after a failed one.
+  virtual void finalize(const SimulationState& state) = 0;
 };
 
 }  // namespace quicksand

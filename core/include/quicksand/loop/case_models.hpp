@@ -25,6 +25,7 @@ struct Scheduled {
 /// The models a case selects, built from their validated parameters.
 struct CaseModels {
   std::vector<std::shared_ptr<ParticleSource>> sources;
+  std::vector<std::string> source_pointers;  ///< where each source sits in the case, for messages
   std::shared_ptr<ContactModel> contact;
   std::shared_ptr<DragLaw> drag;
   std::shared_ptr<FluidSolver> fluid;

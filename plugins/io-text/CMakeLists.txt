@@ -1,0 +1,5 @@
+quicksand_add_plugin(io_text
+  SOURCES src/lammps_data_writer.cpp src/time_series_writer.cpp src/plugin.cpp
+  SCHEMAS ${PROJECT_SOURCE_DIR}/schemas/writer/lammps_data.schema.json
+          ${PROJECT_SOURCE_DIR}/schemas/writer/time_series.schema.json)
+quicksand_set_warnings(quicksand_plugin_io_text)

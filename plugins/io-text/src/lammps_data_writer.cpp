@@ -1,0 +1,54 @@
+#include "lammps_data_writer.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+namespace quicksand::io {
+
+LammpsDataWriter::LammpsDataWriter(Parameters& params)
+    : file_(params.string("file")), at_end_(params.boolean("at_end")), zero_velocities_(params.boolean("zero_velocities")) {
+  if (params.has("keep_below")) keep_below_ = params.number("keep_below");
+}
+
+void LammpsDataWriter::initialize(const SimulationState&, const RunContext& run) { root_ = run.output_dir; }
+
+void LammpsDataWriter::finalize(const SimulationState& state) {
+  if (at_end_) write(state);
+}
+
+void LammpsDataWriter::write(const SimulationState& state) {
+  const auto& p = state.particles;
+  const auto& box = state.domain.box;
+  std::vector<std::size_t> kept;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.motion[i] == ParticleMotion::free && (!keep_below_ || p.z[i] < *keep_below_)) kept.push_back(i);
+  auto wrapped = [&](double v, int k) {
+    if (!box.periodic[k]) return v;
+    return v - std::floor((v - box.lower[k]) / box.length(k)) * box.length(k);
+  };
+  std::ofstream out(root_ / file_);
+  out << fmt::format("quicksand particles at t = {:.9g} s\n\n{} atoms\n1 atom types\n\n", state.step.time, kept.size());
+  for (int k = 0; k < 3; ++k)
+    out << fmt::format("{:.12g} {:.12g} {}lo {}hi\n", box.lower[k], box.upper[k], "xyz"[k], "xyz"[k]);
+  out << "\nAtoms\n\n";
+  for (std::size_t n = 0; n < kept.size(); ++n) {
+    const std::size_t i = kept[n];
+    const double volume = 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[i], 3);
+    out << fmt::format("{} 1 {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", n + 1, 2 * p.radius[i], p.mass[i] / volume,
+                       wrapped(p.x[i], 0), wrapped(p.y[i], 1), wrapped(p.z[i], 2));
+  }
+  out << "\nVelocities\n\n";
+  for (std::size_t n = 0; n < kept.size(); ++n) {
+    const std::size_t i = kept[n];
+    if (zero_velocities_)
+      out << fmt::format("{} 0 0 0 0 0 0\n", n + 1);
+    else
+      out << fmt::format("{} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", n + 1, p.vx[i], p.vy[i], p.vz[i], p.wx[i],
+                         p.wy[i], p.wz[i]);
+  }
+}
+
+}  // namespace quicksand::io

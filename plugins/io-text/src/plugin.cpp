@@ -1,0 +1,23 @@
+// Plugin "io_text": text outputs (LAMMPS data files, CSV time series).
+#include "lammps_data_writer.hpp"
+#include "quicksand/plugin_descriptor.hpp"
+#include "quicksand/plugin_schemas.hpp"
+#include "quicksand/registrar.hpp"
+#include "time_series_writer.hpp"
+
+namespace quicksand::io {
+namespace {
+
+void register_into(Registrar& r) {
+  r.add<Writer, LammpsDataWriter>({"lammps_data", "free particles as a LAMMPS data file (a bed for the next stage)",
+                                   plugin_schemas::schema("writer/lammps_data"), {}});
+  r.add<Writer, TimeSeriesWriter>({"time_series", "whole-system scalars over time (CSV)",
+                                   plugin_schemas::schema("writer/time_series"), {}});
+}
+
+const PluginDescriptor descriptor = make_plugin_descriptor("io_text", QUICKSAND_PLUGIN_VERSION, &register_into);
+
+}  // namespace
+}  // namespace quicksand::io
+
+QUICKSAND_EXPORT_PLUGIN(quicksand::io::descriptor)
