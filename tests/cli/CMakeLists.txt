@@ -2,6 +2,7 @@ add_executable(cli_tests case_errors_test.cpp plugin_search_test.cpp run_test.cp
 target_link_libraries(cli_tests PRIVATE quicksand_test_support GTest::gtest_main GTest::gmock)
 target_compile_definitions(cli_tests PRIVATE
   QUICKSAND_BUILD_ROOT="${PROJECT_BINARY_DIR}"
+  QUICKSAND_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   QUICKSAND_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/docs/examples")
 add_dependencies(cli_tests quicksand quicksand_builtin_plugins)
 quicksand_set_warnings(cli_tests)

@@ -3,6 +3,7 @@
 // exit code is 2; no output folder is made.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "cli_support.hpp"
