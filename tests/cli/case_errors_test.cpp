@@ -75,6 +75,19 @@ TEST(CaseErrors, BadEnum) {
                  "  did you mean \"log\"?\n");
 }
 
+// The built-in particle sources, from their schema files: "a, b, c".
+std::string built_in_sources() {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(fs::path(QUICKSAND_SOURCE_DIR) / "schemas" / "source")) {
+    const auto name = e.path().filename().string();
+    names.push_back(name.substr(0, name.size() - std::string(".schema.json").size()));
+  }
+  std::sort(names.begin(), names.end());
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
 TEST(CaseErrors, UnknownTypeName) {
   json c = small_case();
   c["sources"][0]["type"] = "latice";
@@ -82,7 +95,7 @@ TEST(CaseErrors, UnknownTypeName) {
                  "config error: case.json at /sources/0/type\n"
                  "  unknown particle source \"latice\"\n"
                  "  did you mean \"lattice\"?\n"
-                 "  available: lammps_data, lattice, list\n");
+                 "  available: " + built_in_sources() + "\n");
 }
 
 TEST(CaseErrors, ParameterOfAPluginTypeOutOfRange) {
