@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 
 #include "analytic_cases.hpp"
 
@@ -76,6 +77,29 @@ TEST(GravitySchedule, AFreeSphereFollowsTheIntegratedSchedule) {
   EXPECT_NEAR(t.vz.back(), -0.45, 1e-4);
 }
 
+TEST(StopAtRest, ARunEndsOnceTheBedHasComeToRest) {
+  // 27 spheres dropped 0.5 mm onto the floor, e = 0.5: at rest within ~0.1 s of the 1 s asked.
+  json c = contact_case(json::array(), 0.5, 0.5, {{"type", "hertz_mindlin"}}, 1.0);
+  c["sources"] = {{{"type", "lattice"}, {"material", "glass"}, {"diameter", Glass::diameter}, {"counts", {3, 3, 3}},
+                   {"lower", {0, 0, 0.0005}}}};
+  c["walls"] = floor_wall();
+  c["run"]["gravity"] = {0, 0, -9.81};
+  c["run"]["dem"] = {{"rayleigh_fraction", 0.2}};
+  c["run"]["stop"] = {{"kinetic_energy_per_particle", 1e-13}, {"after", 0.005}};
+  c["probes"] = json::array();
+  c["writers"] = {{{"type", "time_series"}, {"every", 1e-3}}};
+  TempDir dir("packing");
+  const auto out = run_case(dir, "rest", c);
+  const auto derived = json::parse(read_file(out / "resolved.json"))["provenance"]["derived"];
+  EXPECT_TRUE(derived["stopped_at_rest"].get<bool>());
+  EXPECT_LT(derived["end_time_s"].get<double>(), 0.5);
+  EXPECT_GT(derived["end_time_s"].get<double>(), 0.005);
+  // A mean kinetic energy of 1e-13 J is a speed of about 0.4 mm/s for these 1.3 mg spheres.
+  const Csv series(out / "time_series.csv");
+  const double last = series.column("kinetic_translational_J").back() + series.column("kinetic_rotational_J").back();
+  EXPECT_LT(last / 27, 1e-12);
+}
+
 TEST(LammpsData, AWrittenBedReadsBackExactly) {
   TempDir dir("packing");
   json c = random_bed(100, 9);
@@ -91,6 +115,20 @@ TEST(LammpsData, AWrittenBedReadsBackExactly) {
   ASSERT_EQ(a.rows(), 100u);
   for (const char* column : {"x_m", "y_m", "z_m", "vx_m_s", "vy_m_s", "vz_m_s", "radius_m"})
     EXPECT_EQ(a.column(column), b.column(column)) << column;
+}
+
+TEST(CsvSource, ReadsNamedColumnsInAnyOrder) {
+  TempDir dir("packing");
+  std::ofstream(dir.path() / "spheres.csv") << "id,diameter,z,y,x,vz\n1,0.001,0.002,0.003,0.004,-0.5\n2,0.0012,0.005,0.003,0.004,0\n";
+  json c = contact_case(json::array(), 0.5, 0.5, {{"type", "none"}}, 1e-9);
+  c["run"]["dem"] = {{"time_step", 1e-9}};
+  c["sources"] = {{{"type", "csv"}, {"file", "spheres.csv"}, {"material", "glass"}}};
+  c["probes"][0]["every"] = 1.0;
+  const Csv t(run_case(dir, "csv", c) / "trace.csv");
+  EXPECT_EQ(t.column("x_m"), (std::vector<double>{0.004, 0.004}));
+  EXPECT_EQ(t.column("z_m"), (std::vector<double>{0.002, 0.005}));
+  EXPECT_EQ(t.column("radius_m"), (std::vector<double>{0.0005, 0.0006}));
+  EXPECT_EQ(t.column("vz_m_s"), (std::vector<double>{-0.5, 0.0}));
 }
 
 }  // namespace

@@ -152,7 +152,7 @@ void CoupledLoop::initialize() {
 }
 
 void CoupledLoop::run(const ProgressCallback& progress) {
-  for (std::uint64_t n = state_.step.fluid_step; n < steps_.fluid_steps; ++n) {
+  for (std::uint64_t n = state_.step.fluid_step; n < steps_.fluid_steps && !stopped_; ++n) {
     fluid_step();
     if (progress) progress(state_.step, settings_.duration);
   }
@@ -200,7 +200,10 @@ void CoupledLoop::dem_substep() {
   }
   ++state_.step.dem_step;
   state_.step.time = static_cast<double>(state_.step.dem_step) * dt;
-  if (state_.step.dem_step % settings_.check_every == 0) check_finite();
+  if (state_.step.dem_step % settings_.check_every == 0) {
+    check_finite();
+    stopped_ = at_rest();
+  }
   sample_due();
 }
 
@@ -307,6 +310,20 @@ void CoupledLoop::sample_due() {
     models_.writers[i].model->write(state_);
     next_writer_[i] += models_.writers[i].every;
   }
+}
+
+bool CoupledLoop::at_rest() const {
+  if (!settings_.stop_kinetic_energy || state_.step.time < settings_.stop_after) return false;
+  const auto& p = state_.particles;
+  double energy = 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.motion[i] != ParticleMotion::free) continue;
+    ++n;
+    energy += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]) +
+              0.5 * p.inertia[i] * (p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i]);
+  }
+  return n > 0 && energy / static_cast<double>(n) < *settings_.stop_kinetic_energy;
 }
 
 void CoupledLoop::check_finite() const {

@@ -21,6 +21,9 @@ RunSettings RunSettings::from_json(const nlohmann::json& run) {
   s.progress = output.at("progress").get<std::string>();
   s.log_every = output.at("log_every").get<double>();
   s.check_every = run.at("check").at("every_steps").get<std::size_t>();
+  const auto& stop = run.at("stop");
+  if (stop.contains("kinetic_energy_per_particle")) s.stop_kinetic_energy = stop["kinetic_energy_per_particle"].get<double>();
+  s.stop_after = stop.at("after").get<double>();
   const auto& checkpoint = run.at("checkpoint");
   if (checkpoint.contains("every")) s.checkpoint_every = checkpoint["every"].get<double>();
   s.checkpoint_at_end = checkpoint.at("at_end").get<bool>();

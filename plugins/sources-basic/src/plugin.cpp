@@ -1,4 +1,5 @@
 // Plugin "sources_basic": particle sources that need no input files.
+#include "csv_spheres.hpp"
 #include "lammps_data.hpp"
 #include "lattice.hpp"
 #include "particle_list.hpp"
@@ -13,6 +14,8 @@ namespace {
 void register_into(Registrar& r) {
   r.add<ParticleSource, Lattice>(
       {"lattice", "equal spheres on a simple cubic lattice", plugin_schemas::schema("source/lattice"), {}});
+  r.add<ParticleSource, CsvSpheres>(
+      {"csv", "spheres read from a CSV file with x, y, z, diameter columns", plugin_schemas::schema("source/csv"), {}});
   r.add<ParticleSource, LammpsData>(
       {"lammps_data", "spheres read from a LAMMPS data file (id type diameter density x y z)",
        plugin_schemas::schema("source/lammps_data"), {}});

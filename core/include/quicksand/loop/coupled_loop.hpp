@@ -43,12 +43,15 @@ class CoupledLoop {
   void save_checkpoint(std::ostream& out) const;
   /// Initializes every model (probes and writers open their files) and takes the first samples.
   void initialize();
-  /// Runs to the end of the duration; throws RunDiverged when the state turns non-finite.
+  /// Runs to the end of the duration, or until the stop criterion holds; throws RunDiverged when
+  /// the state turns non-finite.
   void run(const ProgressCallback& progress = {});
   /// Finalizes probes, writers and the fluid (also after a failed run, keeping their output).
   void finalize();
 
   const TimeSteps& time_steps() const { return steps_; }
+  /// Whether the run ended early because the particles came to rest (run/stop).
+  bool stopped_at_rest() const { return stopped_; }
   /// Neighbour-list builds so far (0 when the contact model needs no pairs).
   std::uint64_t neighbour_builds() const { return neighbours_ ? neighbours_->builds() : 0; }
   const SimulationState& state() const { return state_; }
@@ -59,6 +62,7 @@ class CoupledLoop {
   void dem_substep();
   void sample_due();
   void check_finite() const;
+  bool at_rest() const;
   void contact_forces();
   void form_plates();
   void checkpoint_due();
@@ -77,6 +81,7 @@ class CoupledLoop {
   std::vector<double> next_writer_;
   double next_checkpoint_ = 0;
   bool restored_ = false;
+  bool stopped_ = false;
   bool finalized_ = false;
 };
 

@@ -22,6 +22,8 @@ struct RunSettings {
   std::string progress = "auto";          ///< auto | bar | log | none
   double log_every = 10;                  ///< wall seconds between progress log lines
   std::size_t check_every = 100;          ///< DEM substeps between checks for NaN
+  std::optional<double> stop_kinetic_energy;  ///< stop below this mean kinetic energy per particle, J
+  double stop_after = 0;                  ///< but not before this time, s
   std::optional<double> checkpoint_every; ///< simulated time between checkpoints, s
   bool checkpoint_at_end = false;         ///< write a checkpoint when the run ends
   std::uint64_t case_fingerprint = 0;     ///< identifies the case's physics in its checkpoints
