@@ -41,5 +41,6 @@ z = open("measure/coordination.csv").read().splitlines()[1].split(",")
 phi = open("measure/packing_fraction.csv").read().splitlines()[1].split(",")[1]
 print(f"RESULT N={len(atoms)} bed_height/d={top / d:.2f} phi_core={float(phi):.4f} Z_all={float(z[3]):.3f} "
       f"Z_core={float(z[7]):.3f} Z_m={float(z[4]):.3f} rattlers={z[5]}")
-print("peers (settled_10k_mu0.0): bed_height/d=14.6 phi_core=0.642 Z_all=5.08 Z_core=5.44")
+print("peers: settled_10k_mu0.0 bed_height/d=14.6 phi_core=0.642 Z_all=5.08 Z_core=5.44; "
+      "settled_10k_mu0.5 bed_height/d=15.8 phi_core=0.588 Z_all=4.35 Z_core=4.52")
 PY
