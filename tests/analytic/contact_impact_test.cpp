@@ -83,9 +83,10 @@ TEST(HertzImpact, ParticleWallMatchesHertzTheory) {
 
 // Rebound ratio of a sphere dropped on the floor at 1 m/s with restitution e and damping `form`.
 // The dashpot acts on the half-step velocity of velocity Verlet, a lag of first order in dt that
-// lowers the rebound of strongly damped contacts: e = 0.1 rebounds at 0.082 with 0.2 Rayleigh
-// times per step (15 steps per contact), 0.0985 with 0.02 and 0.0998 with 0.005. These checks are
-// of the damping law, so they resolve the contact: 0.005 Rayleigh times (~600 steps per contact).
+// lowers the rebound of strongly damped contacts: e = 0.1 rebounds at about 0.082 with 0.2
+// Rayleigh times per step (some 18 steps per elastic contact), 0.098-0.099 with 0.02 and
+// 0.0996-0.0998 with 0.005 (depending on where the first contact step falls). These checks are of
+// the damping law, so they resolve the contact: 0.005 Rayleigh times (~700 steps per contact).
 double rebound(const std::string& form, double e) {
   TempDir dir("analytic");
   const json particles = {{{"position", {0, 0, 0.000502}}, {"diameter", Glass::diameter}, {"material", "glass"},

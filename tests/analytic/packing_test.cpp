@@ -100,6 +100,30 @@ TEST(StopAtRest, ARunEndsOnceTheBedHasComeToRest) {
   EXPECT_LT(last / 27, 1e-12);
 }
 
+TEST(FrictionSchedule, FrictionSwitchedOnMidwayStartsTheSlipToRoll) {
+  // A sphere slides at u0 on a frictionless floor; at 40 ms friction becomes 0.3 (over 1 ms):
+  // from then on it is the slip-to-roll case, rolling at 5/7 u0 about 2 u0/(7 mu g) = 97 ms later.
+  const double u0 = 1.0, mu = 0.3, g = 9.81;
+  const double k = 4.0 / 3.0 * Glass::e_star() * std::sqrt(Glass::radius);
+  const double rest = std::pow(Glass::mass() * g / k, 2.0 / 3.0);
+  json c = contact_case({{{"position", {0, 0, Glass::radius - rest}}, {"diameter", Glass::diameter},
+                          {"material", "glass"}, {"velocity", {u0, 0, 0}}}},
+                        0.5, 0.0, {{"type", "hertz_mindlin"}}, 0.2);
+  c["walls"] = floor_wall();
+  c["run"]["gravity"] = {0, 0, -g};
+  c["run"]["dem"] = {{"rayleigh_fraction", 0.2}};
+  c["controllers"] = {{{"type", "friction_schedule"}, {"material", "glass"},
+                       {"points", {{{"time", 0.04}, {"friction", 0.0}}, {{"time", 0.041}, {"friction", mu}}}}}};
+  c["probes"][0]["every"] = 0.005;
+  TempDir dir("packing");
+  const Trace t = read_trace(run_case(dir, "schedule", c) / "trace.csv", 0);
+  for (std::size_t q = 0; q < t.t.size(); ++q)
+    if (t.t[q] < 0.04) EXPECT_NEAR(t.vx[q], u0, 1e-9) << "frictionless until 40 ms, at " << t.t[q];
+  // Rolling from about 0.04 + 0.097 s: by 0.2 s the sphere rolls at 5/7 u0 (0.5 %, as in SlipToRoll).
+  EXPECT_NEAR(t.vx.back(), 5 * u0 / 7, 5e-3 * 5 * u0 / 7);
+  EXPECT_NEAR(t.wy.back() * Glass::radius, t.vx.back(), 1e-3 * u0);
+}
+
 TEST(LammpsData, AWrittenBedReadsBackExactly) {
   TempDir dir("packing");
   json c = random_bed(100, 9);

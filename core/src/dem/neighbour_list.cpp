@@ -57,10 +57,10 @@ bool NeighbourList::needs_rebuild(const ParticleArrays& p, const Domain& domain)
     const double dx = p.x[i] - x0_[i], dy = p.y[i] - y0_[i], dz = p.z[i] - z0_[i];
     if (dx * dx + dy * dy + dz * dz > limit) return true;
   }
-  for (std::size_t w = 0; w < wall0_.size(); ++w) {
-    double d2 = 0;
-    for (int k = 0; k < 3; ++k) d2 += std::pow(domain.walls[w].point[k] - wall0_[w][k], 2);
-    if (d2 > limit) return true;
+  for (std::size_t w = 0; w < wall0_.size(); ++w) {  // only motion along the normal matters
+    double along = 0;
+    for (int k = 0; k < 3; ++k) along += (domain.walls[w].point[k] - wall0_[w][k]) * domain.walls[w].normal[k];
+    if (along * along > limit) return true;
   }
   return false;
 }
@@ -83,7 +83,7 @@ void NeighbourList::make_ghosts(ParticleArrays& p, const Box& box, double reach)
   for (int k = 0; k < 3; ++k) {
     if (!box.periodic[k]) continue;
     const double len = box.length(k);
-    if (len < 2 * reach)
+    if (len < 2 * reach * (1 - 1e-12))  // exactly twice is allowed despite rounding
       throw std::invalid_argument(fmt::format(
           "the periodic length along {} ({} m) is less than twice the interaction distance ({} m)",
           "xyz"[k], len, reach));

@@ -139,6 +139,7 @@ void CoupledLoop::initialize() {
   for (auto& p : models_.probes) p.model->initialize(state_, run_);
   for (auto& w : models_.writers) w.model->initialize(state_, run_);
   models_.contact->initialize(state_);
+  materials_version_ = state_.materials.version();
   if (!restored_) {
     // Forces of the initial configuration, for the first half kick (a checkpoint has them).
     state_.particles.clear_forces();
@@ -178,6 +179,10 @@ void CoupledLoop::dem_substep() {
   {
     ScopedPhase timed(timer_, Phase::controllers);
     for (auto& c : models_.controllers) c->apply(state_);
+    if (state_.materials.version() != materials_version_) {  // a schedule changed a material
+      models_.contact->initialize(state_);
+      materials_version_ = state_.materials.version();
+    }
   }
   {
     ScopedPhase timed(timer_, Phase::integration);
@@ -202,7 +207,7 @@ void CoupledLoop::dem_substep() {
   state_.step.time = static_cast<double>(state_.step.dem_step) * dt;
   if (state_.step.dem_step % settings_.check_every == 0) {
     check_finite();
-    stopped_ = at_rest();
+    stopped_ = stopped_ || at_rest();
   }
   sample_due();
 }

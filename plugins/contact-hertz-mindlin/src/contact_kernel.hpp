@@ -37,10 +37,11 @@ inline void advance_spring(double* spring, const double* n, const double* v_t, d
 
 /// Tangential force of a spring (stiffness kt, N/m) and dashpot (ct, kg/s) with a Coulomb cap
 /// mu F_n applied to their sum; on sliding the spring is reset so that spring plus dashpot equals
-/// the capped force (conventions.md). Where the dashpot alone exceeds the cap (the first steps
-/// of a fast sliding contact) that reset would leave a spring pushing along the slip, which the
-/// next step (stiffer, as the overlap grows) turns into friction along the sliding direction:
-/// the spring is then set to zero instead. `spring` is the stored tangential displacement, m.
+/// the capped force (conventions.md). Where that reset would leave a spring pushing along the
+/// slip (spring . v_t < 0: the dashpot alone exceeds the cap, as in the first steps of a fast
+/// sliding contact), the next step, stiffer as the overlap grows, would turn it into friction
+/// along the sliding direction: the spring is set to zero instead. `spring` is the stored
+/// tangential displacement, m.
 inline void coulomb_tangential(double* spring, const double* v_t, double kt, double ct, double mu,
                                double normal_force, double* out) {
   double magnitude2 = 0;

@@ -17,6 +17,13 @@ HertzMindlin::HertzMindlin(Parameters& params)
       tangential_factor_(params.string("tangential_stiffness") == "mfix" ? 16.0 / 3.0 : 8.0),
       rolling_(params.string("rolling_resistance") == "constant_torque" ? Rolling::constant_torque : Rolling::none) {}
 
+double HertzMindlin::damping_for(double restitution) {
+  for (const auto& [e, alpha] : damping_cache_)
+    if (e == restitution) return alpha;
+  damping_cache_.emplace_back(restitution, hertz_damping(restitution, damping_));
+  return damping_cache_.back().second;
+}
+
 void HertzMindlin::initialize(const SimulationState& state) {
   const auto& m = state.materials;
   table_.resize(m.size());
@@ -28,7 +35,7 @@ void HertzMindlin::initialize(const SimulationState& state) {
                         (1 - mb.poisson_ratio * mb.poisson_ratio) / mb.youngs_modulus);
       c.g_star = 1.0 / ((2 - ma.poisson_ratio) / ma.shear_modulus() + (2 - mb.poisson_ratio) / mb.shear_modulus());
       c.friction = std::min(ma.friction, mb.friction);
-      c.damping = hertz_damping(std::min(ma.restitution, mb.restitution), damping_);
+      c.damping = damping_for(std::min(ma.restitution, mb.restitution));
       c.tangential_factor = tangential_factor_;
       c.rolling_friction = std::min(ma.rolling_friction, mb.rolling_friction);
       table_.at(a, b) = c;

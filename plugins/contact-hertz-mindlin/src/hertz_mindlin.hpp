@@ -1,4 +1,7 @@
 #pragma once
+#include <utility>
+#include <vector>
+
 #include "contact_loop.hpp"
 #include "hertz_mindlin_kernel.hpp"
 #include "quicksand/interfaces/contact_model.hpp"
@@ -23,7 +26,10 @@ class HertzMindlin final : public ContactModel {
   };
 
  private:
+  double damping_for(double restitution);
+
   DampingForm damping_;
+  std::vector<std::pair<double, double>> damping_cache_;  // (e, alpha): a schedule re-initializes often
   double tangential_factor_;
   Rolling rolling_;
   PairTable<Coefficients> table_;

@@ -13,7 +13,8 @@ void register_into(Registrar& r) {
       {"hertz_mindlin", "Hertz normal, Mindlin tangential with Coulomb cap, restitution dashpots",
        plugin_schemas::schema("contact/hertz_mindlin"),
        {"Hertz (1882) J. reine angew. Math. 92:156", "Mindlin (1949) J. Appl. Mech. 16:259",
-        "Tsuji, Tanaka & Ishida (1992) Powder Technol. 71:239"}});
+        "Tsuji, Tanaka & Ishida (1992) Powder Technol. 71:239",
+        "Ai, Chen, Rotter & Ooi (2011) Powder Technol. 206:269 (rolling resistance, model A)"}});
   r.add<ContactModel, LinearSpringDashpot>(
       {"linear_spring_dashpot", "linear spring-dashpot with Coulomb cap (MFIX-DEM default)",
        plugin_schemas::schema("contact/linear_spring_dashpot"),

@@ -1,4 +1,5 @@
-// Plugin "controllers_basic": controllers of the whole system (gravity schedules).
+// Plugin "controllers_basic": controllers of the whole system (gravity and friction schedules).
+#include "friction_schedule.hpp"
 #include "gravity_schedule.hpp"
 #include "quicksand/plugin_descriptor.hpp"
 #include "quicksand/plugin_schemas.hpp"
@@ -10,6 +11,8 @@ namespace {
 void register_into(Registrar& r) {
   r.add<BoundaryController, GravitySchedule>({"gravity_schedule", "gravity as a piecewise-linear function of time",
                                               plugin_schemas::schema("controller/gravity_schedule"), {}});
+  r.add<BoundaryController, FrictionSchedule>({"friction_schedule", "a material's friction as a piecewise-linear function of time",
+                                               plugin_schemas::schema("controller/friction_schedule"), {}});
 }
 
 const PluginDescriptor descriptor =

@@ -29,7 +29,8 @@ class ContactModel : public Pluggable {
   virtual std::size_t history_size() const = 0;
   /// Whether the model needs the neighbour lists at all (false for `none`).
   virtual bool needs_pairs() const { return true; }
-  /// Precomputes per-material-pair coefficients, once the materials and particles are known.
+  /// Precomputes per-material-pair coefficients, once the materials and particles are known;
+  /// called again whenever the material table changes (MaterialTable::version()).
   virtual void initialize(const SimulationState& state) = 0;
   /// Adds the contact forces of the current configuration.
   virtual void add_forces(ContactView& view) = 0;

@@ -82,6 +82,7 @@ class CoupledLoop {
   double next_checkpoint_ = 0;
   bool restored_ = false;
   bool stopped_ = false;
+  std::uint64_t materials_version_ = 0;  // of the table the contact model was initialized with
   bool finalized_ = false;
 };
 

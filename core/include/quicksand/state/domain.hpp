@@ -8,7 +8,8 @@
 namespace quicksand {
 
 /// The simulation box, m. Along a periodic axis a particle leaving at `upper` re-enters at
-/// `lower`; along the others the box only bounds the neighbour grid (walls confine particles).
+/// `lower`; along the others the box confines nothing (walls do) and gives only the default
+/// plate area (its x-y footprint).
 struct Box {
   std::array<double, 3> lower = {0, 0, 0};
   std::array<double, 3> upper = {0, 0, 0};

@@ -33,9 +33,17 @@ class MaterialTable {
   const Material& operator[](std::int32_t index) const { return materials_[index]; }
   /// Number of materials.
   std::size_t size() const { return materials_.size(); }
+  /// Sets the friction coefficient of material `index` (a schedule); bumps version().
+  void set_friction(std::int32_t index, double friction) {
+    materials_[index].friction = friction;
+    ++version_;
+  }
+  /// Counts changes since the start, so that models caching pair coefficients can refresh them.
+  std::uint64_t version() const { return version_; }
 
  private:
   std::vector<Material> materials_;
+  std::uint64_t version_ = 0;
 };
 
 }  // namespace quicksand
