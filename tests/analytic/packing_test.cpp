@@ -141,6 +141,22 @@ TEST(LammpsData, AWrittenBedReadsBackExactly) {
     EXPECT_EQ(a.column(column), b.column(column)) << column;
 }
 
+TEST(LammpsData, KeepBelowTrimsTheBedToAHeight) {
+  TempDir dir("packing");
+  json c = random_bed(300, 5);
+  c["writers"] = {{{"type", "lammps_data"}, {"every", 1.0}, {"at_end", false}, {"keep_below", 0.004}}};
+  const auto out = run_case(dir, "trim", c);
+  const Csv trace(out / "trace.csv");
+  std::size_t below = 0;
+  for (double z : trace.column("z_m")) below += z < 0.004;
+  json again = random_bed(1, 1);
+  again["sources"] = {{{"type", "lammps_data"}, {"file", "trim/particles.data"}, {"material", "glass"}}};
+  const Csv trimmed(run_case(dir, "again", again) / "trace.csv");
+  EXPECT_GT(below, 50u);
+  EXPECT_EQ(trimmed.rows(), below);  // exactly the spheres whose centres lie below 4 mm
+  for (double z : trimmed.column("z_m")) EXPECT_LT(z, 0.004);
+}
+
 TEST(CsvSource, ReadsNamedColumnsInAnyOrder) {
   TempDir dir("packing");
   std::ofstream(dir.path() / "spheres.csv") << "id,diameter,z,y,x,vz\n1,0.001,0.002,0.003,0.004,-0.5\n2,0.0012,0.005,0.003,0.004,0\n";
