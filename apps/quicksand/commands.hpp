@@ -10,5 +10,6 @@ int validate_command(const std::vector<std::string>& args);
 int plugins_command(const std::vector<std::string>& args);
 int describe_command(const std::vector<std::string>& args);
 int schema_command(const std::vector<std::string>& args);
+int bench_command(const std::vector<std::string>& args);
 
 }  // namespace quicksand::cli

@@ -22,6 +22,8 @@ commands:
                       the parameters of a type: defaults, units, ranges, descriptions
   schema [FAMILY.NAME] [--dump DIR]
                       print the case schema or a type's schema, or write them all
+  bench CASE.json [--warmup N] [--steps M]
+                      time the DEM substep: particle-steps per second, memory, phase split
   --version           print the version and source revision
 )";
 
@@ -46,6 +48,7 @@ int main(int argc, char** argv) {
   if (command == "plugins") return plugins_command(args);
   if (command == "describe") return describe_command(args);
   if (command == "schema") return schema_command(args);
+  if (command == "bench") return bench_command(args);
   std::cerr << "usage error: unknown command \"" << command << "\"\n" << usage;
   return exit_usage;
 }

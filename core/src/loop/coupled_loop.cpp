@@ -159,6 +159,11 @@ void CoupledLoop::run(const ProgressCallback& progress) {
   }
 }
 
+void CoupledLoop::advance(std::uint64_t fluid_steps) {
+  steps_.fluid_steps = std::max(steps_.fluid_steps, state_.step.fluid_step + fluid_steps);
+  for (std::uint64_t n = 0; n < fluid_steps; ++n) fluid_step();
+}
+
 void CoupledLoop::fluid_step() {
   if (models_.fluid->has_fluid()) {
     {

@@ -46,6 +46,8 @@ class CoupledLoop {
   /// Runs to the end of the duration, or until the stop criterion holds; throws RunDiverged when
   /// the state turns non-finite.
   void run(const ProgressCallback& progress = {});
+  /// Runs `fluid_steps` more fluid steps, past the case's duration if need be (benchmarks).
+  void advance(std::uint64_t fluid_steps);
   /// Finalizes probes, writers and the fluid (also after a failed run, keeping their output).
   void finalize();
 

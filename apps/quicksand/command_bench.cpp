@@ -1,0 +1,105 @@
+// quicksand bench: times the DEM substep of a case the way the peer benchmarks do (untimed
+// warm-up, then a timed run) and reports throughput, memory and where the time goes.
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <boost/program_options.hpp>
+#include <chrono>
+#include <fstream>
+#include <iostream>
+
+#include "case_session.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "logging.hpp"
+#include "quicksand/dem/contact_graph.hpp"
+
+namespace quicksand::cli {
+
+namespace fs = std::filesystem;
+namespace po = boost::program_options;
+
+namespace {
+
+// Peak resident memory of this process, bytes (VmHWM of /proc/self/status), 0 when unknown.
+double peak_memory_bytes() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return 1024.0 * std::stod(line.substr(6));
+  return 0;
+}
+
+struct PhaseSplit {
+  double neighbour, contact, integration, other;
+};
+
+PhaseSplit split_since(const PhaseTimer& now, const PhaseTimer& before, double total) {
+  auto delta = [&](Phase p) { return now.seconds(p) - before.seconds(p); };
+  PhaseSplit s{delta(Phase::neighbour_update), delta(Phase::contact_forces), delta(Phase::integration), 0};
+  s.other = total - s.neighbour - s.contact - s.integration;
+  return s;
+}
+
+int bench(const fs::path& file, const std::vector<std::string>& sets, std::uint64_t warmup, std::uint64_t steps) {
+  log_to_console(false);
+  Framework framework;
+  const fs::path scratch = fs::temp_directory_path() / fmt::format("quicksand_bench_{}", ::getpid());
+  fs::create_directories(scratch);
+  CaseSession session = open_case(framework, file, sets, scratch);
+  auto& loop = *session.loop;
+  loop.initialize();
+  loop.advance(warmup);
+  const PhaseTimer before = loop.timer();
+  const auto start = std::chrono::steady_clock::now();
+  loop.advance(steps);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto split = split_since(loop.timer(), before, seconds);
+  const auto& state = loop.state();
+  const double n = static_cast<double>(state.particles.size());
+  const double z = n > 0 ? 2.0 * static_cast<double>(dem::touching_contacts(state).size()) / n : 0.0;
+  const double substeps = static_cast<double>(steps * loop.time_steps().substeps);
+  std::cout << fmt::format(
+      "BENCH particles={} steps={:.0f} seconds={:.3f} particle_steps_per_s={:.4g} bytes_per_particle={:.0f} "
+      "neighbour_s={:.3f} contact_s={:.3f} integration_s={:.3f} other_s={:.3f} neighbour_builds={} Z={:.3f}\n",
+      state.particles.size(), substeps, seconds, n * substeps / seconds, peak_memory_bytes() / n, split.neighbour,
+      split.contact, split.integration, split.other, loop.neighbour_builds(), z);
+  loop.finalize();
+  fs::remove_all(scratch);
+  return exit_ok;
+}
+
+}  // namespace
+
+int bench_command(const std::vector<std::string>& args) {
+  po::options_description opts(
+      "usage: quicksand bench CASE.json [--warmup N] [--steps M] [--set ...]\n\n"
+      "Runs N untimed fluid steps, then times M more, and prints one BENCH line: particle-steps per\n"
+      "second, peak memory per particle, the time in neighbour search, contact forces, integration\n"
+      "and the rest, the neighbour-list builds, and the final mean coordination number (centre\n"
+      "distance < r_i + r_j, walls excluded: the proof of equal work beside the peers). Probes and\n"
+      "writers of the case run too; for a clean figure leave them out.\n\noptions");
+  opts.add_options()("help,h", "show this help")("warmup", po::value<std::uint64_t>()->default_value(2000),
+                                                 "untimed fluid steps first")(
+      "steps", po::value<std::uint64_t>()->default_value(10000), "timed fluid steps")(
+      "set", po::value<std::vector<std::string>>()->composing(), "override a value: /json/pointer=VALUE; repeatable");
+  po::options_description hidden;
+  hidden.add_options()("case", po::value<std::string>());
+  po::positional_options_description positional;
+  positional.add("case", 1);
+  return guarded([&] {
+    po::options_description all;
+    all.add(opts).add(hidden);
+    po::variables_map vm;
+    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+    if (vm.count("help")) {
+      std::cout << opts;
+      return static_cast<int>(exit_ok);
+    }
+    if (!vm.count("case")) throw po::error("missing the case file: quicksand bench CASE.json");
+    const auto sets = vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
+    return bench(vm["case"].as<std::string>(), sets, vm["warmup"].as<std::uint64_t>(), vm["steps"].as<std::uint64_t>());
+  });
+}
+
+}  // namespace quicksand::cli
