@@ -4,33 +4,64 @@
 
 namespace quicksand::dem {
 
+// The loops read and write through restrict-qualified pointers and weigh each update by
+// `free` (1 or 0) instead of branching, so that the compiler vectorises them.
+
 void half_kick(ParticleArrays& p, const std::array<double, 3>& gravity, double dt) {
-  const double h = 0.5 * dt;
+  const double h = 0.5 * dt, gx = gravity[0], gy = gravity[1], gz = gravity[2];
   const std::size_t n = p.size();
+  double* __restrict vx = p.vx.data();
+  double* __restrict vy = p.vy.data();
+  double* __restrict vz = p.vz.data();
+  double* __restrict wx = p.wx.data();
+  double* __restrict wy = p.wy.data();
+  double* __restrict wz = p.wz.data();
+  const double* __restrict fx = p.fx.data();
+  const double* __restrict fy = p.fy.data();
+  const double* __restrict fz = p.fz.data();
+  const double* __restrict tx = p.tx.data();
+  const double* __restrict ty = p.ty.data();
+  const double* __restrict tz = p.tz.data();
+  const double* __restrict mass = p.mass.data();
+  const double* __restrict inertia = p.inertia.data();
+  const ParticleMotion* __restrict motion = p.motion.data();
   for (std::size_t i = 0; i < n; ++i) {
-    if (p.motion[i] != ParticleMotion::free) continue;
-    const double inv_m = 1.0 / p.mass[i];
-    p.vx[i] += h * (p.fx[i] * inv_m + gravity[0]);
-    p.vy[i] += h * (p.fy[i] * inv_m + gravity[1]);
-    p.vz[i] += h * (p.fz[i] * inv_m + gravity[2]);
-    const double inv_i = 1.0 / p.inertia[i];
-    p.wx[i] += h * p.tx[i] * inv_i;
-    p.wy[i] += h * p.ty[i] * inv_i;
-    p.wz[i] += h * p.tz[i] * inv_i;
+    const double weight = motion[i] == ParticleMotion::free ? h : 0.0;
+    const double inv_m = 1.0 / mass[i], inv_i = 1.0 / inertia[i];
+    vx[i] += weight * (fx[i] * inv_m + gx);
+    vy[i] += weight * (fy[i] * inv_m + gy);
+    vz[i] += weight * (fz[i] * inv_m + gz);
+    wx[i] += weight * tx[i] * inv_i;
+    wy[i] += weight * ty[i] * inv_i;
+    wz[i] += weight * tz[i] * inv_i;
   }
 }
 
 void drift(ParticleArrays& p, double dt) {
   const std::size_t n = p.size();
+  double* __restrict x = p.x.data();
+  double* __restrict y = p.y.data();
+  double* __restrict z = p.z.data();
+  double* __restrict rx = p.rx.data();
+  double* __restrict ry = p.ry.data();
+  double* __restrict rz = p.rz.data();
+  double* __restrict turned = p.turned.data();
+  const double* __restrict vx = p.vx.data();
+  const double* __restrict vy = p.vy.data();
+  const double* __restrict vz = p.vz.data();
+  const double* __restrict wx = p.wx.data();
+  const double* __restrict wy = p.wy.data();
+  const double* __restrict wz = p.wz.data();
+  const ParticleMotion* __restrict motion = p.motion.data();
   for (std::size_t i = 0; i < n; ++i) {
-    if (p.motion[i] != ParticleMotion::free) continue;
-    p.x[i] += dt * p.vx[i];
-    p.y[i] += dt * p.vy[i];
-    p.z[i] += dt * p.vz[i];
-    p.rx[i] += dt * p.wx[i];
-    p.ry[i] += dt * p.wy[i];
-    p.rz[i] += dt * p.wz[i];
-    p.turned[i] += dt * std::sqrt(p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i]);
+    const double step = motion[i] == ParticleMotion::free ? dt : 0.0;
+    x[i] += step * vx[i];
+    y[i] += step * vy[i];
+    z[i] += step * vz[i];
+    rx[i] += step * wx[i];
+    ry[i] += step * wy[i];
+    rz[i] += step * wz[i];
+    turned[i] += step * std::sqrt(wx[i] * wx[i] + wy[i] * wy[i] + wz[i] * wz[i]);
   }
 }
 

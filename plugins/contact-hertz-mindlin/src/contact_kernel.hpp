@@ -24,13 +24,15 @@ struct ContactOutput {
 /// Projects the stored tangential spring onto the plane normal to `n`, keeping its length, then
 /// adds the tangential relative displacement v_t dt (Mindlin incremental spring).
 inline void advance_spring(double* spring, const double* n, const double* v_t, double dt) {
-  const double before = std::sqrt(spring[0] * spring[0] + spring[1] * spring[1] + spring[2] * spring[2]);
   const double along = spring[0] * n[0] + spring[1] * n[1] + spring[2] * n[2];
-  for (int k = 0; k < 3; ++k) spring[k] -= along * n[k];
-  const double after = std::sqrt(spring[0] * spring[0] + spring[1] * spring[1] + spring[2] * spring[2]);
-  if (after > 0) {
-    const double scale = before / after;
-    for (int k = 0; k < 3; ++k) spring[k] *= scale;
+  if (along != 0) {  // rotate into the tangent plane, keeping |spring|
+    const double before2 = spring[0] * spring[0] + spring[1] * spring[1] + spring[2] * spring[2];
+    for (int k = 0; k < 3; ++k) spring[k] -= along * n[k];
+    const double after2 = before2 - along * along;  // |s - (s.n) n|^2, n a unit vector
+    if (after2 > 0) {
+      const double scale = std::sqrt(before2 / after2);
+      for (int k = 0; k < 3; ++k) spring[k] *= scale;
+    }
   }
   for (int k = 0; k < 3; ++k) spring[k] += v_t[k] * dt;
 }

@@ -69,9 +69,13 @@ void add_contact_forces(ContactView& view, const PairTable<C>& table, Rolling ro
     const double r[3] = {p.x[j] - p.x[i], p.y[j] - p.y[i], p.z[j] - p.z[i]};
     const double reach = p.radius[i] + p.radius[j];
     const double d2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-    if (d2 >= reach * reach) {
-      for (std::size_t q = 0; q < h; ++q) history[q] = 0.0;
-      pairs.normal_force[k] = pairs.tangential_force[k] = 0.0;
+    if (d2 >= reach * reach) {  // not touching: forget the history (writing only what is not zero)
+      bool stale = pairs.normal_force[k] != 0.0 || pairs.tangential_force[k] != 0.0;
+      for (std::size_t q = 0; q < h; ++q) stale = stale || history[q] != 0.0;
+      if (stale) {
+        for (std::size_t q = 0; q < h; ++q) history[q] = 0.0;
+        pairs.normal_force[k] = pairs.tangential_force[k] = 0.0;
+      }
       continue;
     }
     const double d = std::sqrt(d2);

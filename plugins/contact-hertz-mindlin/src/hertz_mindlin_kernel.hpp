@@ -21,16 +21,16 @@ inline ContactOutput hertz_mindlin(const ContactInput& in, const HertzMindlinCoe
   ContactOutput out;
   double v_t[3];
   const double vn = split_velocity(in, v_t);
-  const double root = std::sqrt(in.r_eff * in.overlap);            // contact radius a
-  const double k = 4.0 / 3.0 * c.e_star * std::sqrt(in.r_eff);     // F_el = k delta^(3/2)
-  const double elastic = k * in.overlap * std::sqrt(in.overlap);
+  const double root = std::sqrt(in.r_eff * in.overlap);  // contact radius a = sqrt(R* delta)
+  // k delta^(3/2) with k = 4/3 E* sqrt(R*) is 4/3 E* a delta.
+  const double elastic = 4.0 / 3.0 * c.e_star * root * in.overlap;
   // alpha sqrt(m* k) delta^(1/4) = alpha sqrt(m* S_n / 1.5) with S_n = 2 E* a: the damping ratio
   // that the tangential dashpot shares, with S_t = k_t.
-  const double ratio = c.damping * std::sqrt(in.m_eff / 1.5);
-  const double cn = ratio * std::sqrt(2.0 * c.e_star * root);
+  const double mass_ratio = c.damping * c.damping * in.m_eff / 1.5;  // alpha^2 m* / 1.5
+  const double cn = std::sqrt(mass_ratio * 2.0 * c.e_star * root);
   out.normal_force = std::fmax(0.0, elastic + cn * vn);
   const double kt = c.tangential_factor * c.g_star * root;
-  const double ct = ratio * std::sqrt(kt);
+  const double ct = std::sqrt(mass_ratio * kt);
   advance_spring(spring, in.normal, v_t, in.dt);
   coulomb_tangential(spring, v_t, kt, ct, c.friction, out.normal_force, out.tangential);
   return out;
