@@ -28,7 +28,8 @@ inline ContactOutput hertz_mindlin(const ContactInput& in, const HertzMindlinCoe
   // that the tangential dashpot shares, with S_t = k_t.
   const double mass_ratio = c.damping * c.damping * in.m_eff / 1.5;  // alpha^2 m* / 1.5
   const double cn = std::sqrt(mass_ratio * 2.0 * c.e_star * root);
-  out.normal_force = std::fmax(0.0, elastic + cn * vn);
+  const double total = elastic + cn * vn;
+  out.normal_force = total > 0.0 ? total : 0.0;  // never attractive (an inline max: std::fmax is a libm call)
   const double kt = c.tangential_factor * c.g_star * root;
   const double ct = std::sqrt(mass_ratio * kt);
   advance_spring(spring, in.normal, v_t, in.dt);

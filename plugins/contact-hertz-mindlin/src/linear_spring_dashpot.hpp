@@ -27,7 +27,8 @@ inline ContactOutput linear_spring_dashpot(const ContactInput& in, const LinearC
   double v_t[3];
   const double vn = split_velocity(in, v_t);
   const double eta_n = 2 * std::sqrt(in.m_eff * c.kn) * c.log_e / std::sqrt(std::numbers::pi * std::numbers::pi + c.log_e * c.log_e);
-  out.normal_force = std::fmax(0.0, c.kn * in.overlap + eta_n * vn);
+  const double total = c.kn * in.overlap + eta_n * vn;
+  out.normal_force = total > 0.0 ? total : 0.0;  // never attractive
   advance_spring(spring, in.normal, v_t, in.dt);
   coulomb_tangential(spring, v_t, c.kt, c.eta_t_factor * eta_n, c.friction, out.normal_force, out.tangential);
   return out;
