@@ -25,7 +25,8 @@ add_library(quicksand_core SHARED
   src/loop/phase_timer.cpp
   src/loop/run_settings.cpp
   src/state/material_table.cpp
-  src/state/particle_arrays.cpp)
+  src/state/particle_arrays.cpp
+  src/state/particle_measures.cpp)
 add_library(Quicksand::core ALIAS quicksand_core)
 set_target_properties(quicksand_core PROPERTIES EXPORT_NAME core OUTPUT_NAME quicksand_core
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})

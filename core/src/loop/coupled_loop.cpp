@@ -15,6 +15,7 @@
 #include "quicksand/errors.hpp"
 #include "quicksand/io/binary_stream.hpp"
 #include "quicksand/loop/checkpoint.hpp"
+#include "quicksand/state/particle_measures.hpp"
 
 namespace quicksand {
 
@@ -113,10 +114,7 @@ void CoupledLoop::form_plates() {
     double members_mass = 0;
     std::size_t members = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
-      const double q[3] = {p.x[i], p.y[i], p.z[i]};
-      bool inside = p.body[i] < 0;
-      for (int k = 0; k < 3; ++k) inside = inside && q[k] >= spec.lower[k] && q[k] <= spec.upper[k];
-      if (!inside) continue;
+      if (p.body[i] >= 0 || !centre_inside(p, i, spec.lower, spec.upper)) continue;
       p.body[i] = index;
       p.motion[i] = ParticleMotion::rigid_body;
       p.vx[i] = plate.velocity[0], p.vy[i] = plate.velocity[1], p.vz[i] = plate.velocity[2];
@@ -324,16 +322,9 @@ void CoupledLoop::sample_due() {
 
 bool CoupledLoop::at_rest() const {
   if (!settings_.stop_kinetic_energy || state_.step.time < settings_.stop_after) return false;
-  const auto& p = state_.particles;
-  double energy = 0;
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.motion[i] != ParticleMotion::free) continue;
-    ++n;
-    energy += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]) +
-              0.5 * p.inertia[i] * (p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i]);
-  }
-  return n > 0 && energy / static_cast<double>(n) < *settings_.stop_kinetic_energy;
+  const KineticEnergy e = kinetic_energy(state_.particles);
+  return e.particles > 0 &&
+         (e.translational + e.rotational) / static_cast<double>(e.particles) < *settings_.stop_kinetic_energy;
 }
 
 void CoupledLoop::check_finite() const {

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "quicksand/state/particle_measures.hpp"
+
 namespace quicksand::io {
 
 namespace {
@@ -16,12 +18,10 @@ struct Scalars {
 Scalars measure(const SimulationState& state) {
   const auto& p = state.particles;
   Scalars s;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.motion[i] != ParticleMotion::free) continue;
-    ++s.particles;
-    s.kinetic += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
-    s.rotational += 0.5 * p.inertia[i] * (p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i]);
-  }
+  const KineticEnergy e = kinetic_energy(p);
+  s.particles = e.particles;
+  s.kinetic = e.translational;
+  s.rotational = e.rotational;
   if (state.pairs) {
     const auto& pairs = *state.pairs;
     for (std::size_t k = 0; k < pairs.size(); ++k) {

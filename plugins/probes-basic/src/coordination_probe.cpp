@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "quicksand/dem/contact_graph.hpp"
+#include "quicksand/state/particle_measures.hpp"
 
 namespace quicksand::probes {
 
@@ -40,11 +41,8 @@ void CoordinationProbe::sample(const SimulationState& state) {
   if (region_) {
     std::size_t inside = 0, sum = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
-      if (p.motion[i] != ParticleMotion::free) continue;
-      const double q[3] = {p.x[i], p.y[i], p.z[i]};
-      bool in = true;
-      for (int k = 0; k < 3; ++k) in = in && q[k] >= region_->lower[k] && q[k] <= region_->upper[k];
-      if (in) ++inside, sum += count[i];
+      if (p.motion[i] == ParticleMotion::free && centre_inside(p, i, region_->lower, region_->upper))
+        ++inside, sum += count[i];
     }
     out_ << fmt::format(",{},{:.6f}", inside, inside ? static_cast<double>(sum) / static_cast<double>(inside) : 0.0);
   }

@@ -5,17 +5,14 @@
 #include <numbers>
 
 #include "quicksand/errors.hpp"
+#include "quicksand/state/particle_measures.hpp"
 
 namespace quicksand::probes {
 
 double packing_fraction(const ParticleArrays& p, const std::array<double, 3>& lower, const std::array<double, 3>& upper) {
   double solid = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const double q[3] = {p.x[i], p.y[i], p.z[i]};
-    bool in = true;
-    for (int k = 0; k < 3; ++k) in = in && q[k] >= lower[k] && q[k] <= upper[k];
-    if (in) solid += 4.0 / 3.0 * std::numbers::pi * p.radius[i] * p.radius[i] * p.radius[i];
-  }
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (centre_inside(p, i, lower, upper)) solid += 4.0 / 3.0 * std::numbers::pi * p.radius[i] * p.radius[i] * p.radius[i];
   return solid / ((upper[0] - lower[0]) * (upper[1] - lower[1]) * (upper[2] - lower[2]));
 }
 
