@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -29,10 +31,20 @@ void LammpsDataWriter::write(const SimulationState& state) {
     if (!box.periodic[k]) return v;
     return v - std::floor((v - box.lower[k]) / box.length(k)) * box.length(k);
   };
+  // The box along each axis: the domain's where it has one, else the particles' extent (LAMMPS
+  // needs lo < hi and every atom inside along non-periodic axes).
+  std::array<double, 3> lo = box.lower, hi = box.upper;
+  const std::vector<double>* pos[3] = {&p.x, &p.y, &p.z};
+  for (int k = 0; k < 3; ++k) {
+    if (box.periodic[k]) continue;
+    for (std::size_t i : kept) {
+      lo[k] = std::min(lo[k], (*pos[k])[i] - p.radius[i]);
+      hi[k] = std::max(hi[k], (*pos[k])[i] + p.radius[i]);
+    }
+  }
   std::ofstream out(root_ / file_);
   out << fmt::format("quicksand particles at t = {:.9g} s\n\n{} atoms\n1 atom types\n\n", state.step.time, kept.size());
-  for (int k = 0; k < 3; ++k)
-    out << fmt::format("{:.12g} {:.12g} {}lo {}hi\n", box.lower[k], box.upper[k], "xyz"[k], "xyz"[k]);
+  for (int k = 0; k < 3; ++k) out << fmt::format("{:.17g} {:.17g} {}lo {}hi\n", lo[k], hi[k], "xyz"[k], "xyz"[k]);
   out << "\nAtoms\n\n";
   for (std::size_t n = 0; n < kept.size(); ++n) {
     const std::size_t i = kept[n];

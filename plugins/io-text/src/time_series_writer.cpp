@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "quicksand/dem/contact_graph.hpp"
 #include "quicksand/state/particle_measures.hpp"
 
 namespace quicksand::io {
@@ -22,15 +23,14 @@ Scalars measure(const SimulationState& state) {
   s.particles = e.particles;
   s.kinetic = e.translational;
   s.rotational = e.rotational;
-  if (state.pairs) {
+  s.contacts = dem::touching_contacts(state).size();  // between free particles, as probe.coordination
+  if (state.pairs) {  // the largest overlap of any pair, plate members included (a blow-up warning)
     const auto& pairs = *state.pairs;
     for (std::size_t k = 0; k < pairs.size(); ++k) {
       const std::size_t i = pairs.i[k], j = pairs.j[k];
       const double reach = p.radius[i] + p.radius[j];
       const double d = std::sqrt(std::pow(p.x[j] - p.x[i], 2) + std::pow(p.y[j] - p.y[i], 2) + std::pow(p.z[j] - p.z[i], 2));
-      if (d >= reach) continue;
-      ++s.contacts;
-      s.max_overlap = std::max(s.max_overlap, (reach - d) / reach);
+      if (d < reach) s.max_overlap = std::max(s.max_overlap, (reach - d) / reach);
     }
   }
   if (state.wall_pairs)
