@@ -3,6 +3,7 @@ add_executable(quicksand
   main.cpp
   case_session.cpp
   command_bench.cpp
+  command_line.cpp
   command_describe.cpp
   command_plugins.cpp
   command_run.cpp

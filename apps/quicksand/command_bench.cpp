@@ -11,6 +11,7 @@
 
 #include "case_session.hpp"
 #include "commands.hpp"
+#include "command_line.hpp"
 #include "exit_codes.hpp"
 #include "logging.hpp"
 #include "quicksand/dem/contact_graph.hpp"
@@ -83,22 +84,12 @@ int bench_command(const std::vector<std::string>& args) {
                                                  "untimed fluid steps first")(
       "steps", po::value<std::uint64_t>()->default_value(10000), "timed fluid steps")(
       "set", po::value<std::vector<std::string>>()->composing(), "override a value: /json/pointer=VALUE; repeatable");
-  po::options_description hidden;
-  hidden.add_options()("case", po::value<std::string>());
-  po::positional_options_description positional;
-  positional.add("case", 1);
   return guarded([&] {
-    po::options_description all;
-    all.add(opts).add(hidden);
-    po::variables_map vm;
-    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
-    if (vm.count("help")) {
-      std::cout << opts;
-      return static_cast<int>(exit_ok);
-    }
+    const auto parsed = parse_arguments(args, opts, "case", 1);
+    if (!parsed) return static_cast<int>(exit_ok);
+    const auto& vm = *parsed;
     if (!vm.count("case")) throw po::error("missing the case file: quicksand bench CASE.json");
-    const auto sets = vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
-    return bench(vm["case"].as<std::string>(), sets, vm["warmup"].as<std::uint64_t>(), vm["steps"].as<std::uint64_t>());
+    return bench(vm["case"].as<std::string>(), set_values(vm), vm["warmup"].as<std::uint64_t>(), vm["steps"].as<std::uint64_t>());
   });
 }
 

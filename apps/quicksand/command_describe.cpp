@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "command_line.hpp"
 #include "exit_codes.hpp"
 #include "logging.hpp"
 #include "quicksand/config/case_validator.hpp"
@@ -42,19 +43,10 @@ int describe_command(const std::vector<std::string>& args) {
       "descriptions, read from its JSON Schema.\n\noptions");
   opts.add_options()("help,h", "show this help")("all", "describe every registered type")(
       "markdown", "write Markdown (for docs/)");
-  po::options_description hidden;
-  hidden.add_options()("what", po::value<std::string>());
-  po::positional_options_description positional;
-  positional.add("what", 1);
   return guarded([&] {
-    po::options_description all;
-    all.add(opts).add(hidden);
-    po::variables_map vm;
-    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
-    if (vm.count("help")) {
-      std::cout << opts;
-      return static_cast<int>(exit_ok);
-    }
+    const auto parsed = parse_arguments(args, opts, "what", 1);
+    if (!parsed) return static_cast<int>(exit_ok);
+    const auto& vm = *parsed;
     const bool markdown = vm.count("markdown") > 0;
     if (vm.count("what") && vm["what"].as<std::string>() == "case") {
       std::cout << (markdown ? parameter_markdown(case_schema()) : "case file:\n" + parameter_text(case_schema()));

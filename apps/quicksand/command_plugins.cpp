@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "command_line.hpp"
 #include "exit_codes.hpp"
 #include "logging.hpp"
 #include "quicksand/framework.hpp"
@@ -18,19 +19,10 @@ int plugins_command(const std::vector<std::string>& args) {
                                "Lists every registered type: family, name, plugin, version, library and summary.\n"
                                "PATHs (libraries or folders) are loaded after the default search path.\n\noptions");
   opts.add_options()("help,h", "show this help");
-  po::options_description hidden;
-  hidden.add_options()("path", po::value<std::vector<std::string>>());
-  po::positional_options_description positional;
-  positional.add("path", -1);
   return guarded([&] {
-    po::options_description all;
-    all.add(opts).add(hidden);
-    po::variables_map vm;
-    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
-    if (vm.count("help")) {
-      std::cout << opts;
-      return static_cast<int>(exit_ok);
-    }
+    const auto parsed = parse_arguments(args, opts, "path", -1);
+    if (!parsed) return static_cast<int>(exit_ok);
+    const auto& vm = *parsed;
     log_to_console(false);
     Framework framework;
     framework.load_default_plugins();

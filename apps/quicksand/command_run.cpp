@@ -5,6 +5,7 @@
 
 #include "case_session.hpp"
 #include "commands.hpp"
+#include "command_line.hpp"
 #include "exit_codes.hpp"
 #include "logging.hpp"
 #include "progress.hpp"
@@ -104,19 +105,10 @@ int run_command(const std::vector<std::string>& args) {
       "override a value: /json/pointer=VALUE (VALUE parsed as JSON, else a string); repeatable")(
       "restart", po::value<std::string>(), "resume from a checkpoint of this case (checkpoints/step_N.qsc)")(
       "verbose,v", "show debug messages");
-  po::options_description hidden;
-  hidden.add_options()("case", po::value<std::string>());
-  po::positional_options_description positional;
-  positional.add("case", 1);
   return guarded([&] {
-    po::options_description all;
-    all.add(opts).add(hidden);
-    po::variables_map vm;
-    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
-    if (vm.count("help")) {
-      std::cout << opts;
-      return static_cast<int>(exit_ok);
-    }
+    const auto parsed = parse_arguments(args, opts, "case", 1);
+    if (!parsed) return static_cast<int>(exit_ok);
+    const auto& vm = *parsed;
     if (!vm.count("case")) throw po::error("missing the case file: quicksand run CASE.json");
     RunOptions o;
     o.case_file = vm["case"].as<std::string>();
@@ -124,7 +116,7 @@ int run_command(const std::vector<std::string>& args) {
                                   : fs::path(o.case_file.stem().string() + "_output");
     o.overwrite = vm.count("overwrite") > 0;
     o.verbose = vm.count("verbose") > 0;
-    if (vm.count("set")) o.sets = vm["set"].as<std::vector<std::string>>();
+    o.sets = set_values(vm);
     if (vm.count("restart")) o.restart = vm["restart"].as<std::string>();
     return execute(o, args);
   });

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "command_line.hpp"
 #include "exit_codes.hpp"
 #include "logging.hpp"
 #include "quicksand/config/case_validator.hpp"
@@ -33,19 +34,10 @@ int schema_command(const std::vector<std::string>& args) {
                                "Prints the JSON Schema of a case (default) or of a registered type, or writes\n"
                                "them all under DIR (for editors and documentation).\n\noptions");
   opts.add_options()("help,h", "show this help")("dump", po::value<std::string>(), "write every schema under DIR");
-  po::options_description hidden;
-  hidden.add_options()("what", po::value<std::string>());
-  po::positional_options_description positional;
-  positional.add("what", 1);
   return guarded([&] {
-    po::options_description all;
-    all.add(opts).add(hidden);
-    po::variables_map vm;
-    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
-    if (vm.count("help")) {
-      std::cout << opts;
-      return static_cast<int>(exit_ok);
-    }
+    const auto parsed = parse_arguments(args, opts, "what", 1);
+    if (!parsed) return static_cast<int>(exit_ok);
+    const auto& vm = *parsed;
     log_to_console(false);
     Framework framework;
     framework.load_default_plugins();

@@ -3,6 +3,7 @@
 
 #include "case_session.hpp"
 #include "commands.hpp"
+#include "command_line.hpp"
 #include "exit_codes.hpp"
 #include "logging.hpp"
 
@@ -16,22 +17,13 @@ int validate_command(const std::vector<std::string>& args) {
   opts.add_options()("help,h", "show this help")("set", po::value<std::vector<std::string>>()->composing(),
                                                  "override a value: /json/pointer=VALUE; repeatable")(
       "print", "print the resolved case (every default filled in)");
-  po::options_description hidden;
-  hidden.add_options()("case", po::value<std::string>());
-  po::positional_options_description positional;
-  positional.add("case", 1);
   return guarded([&] {
-    po::options_description all;
-    all.add(opts).add(hidden);
-    po::variables_map vm;
-    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
-    if (vm.count("help")) {
-      std::cout << opts;
-      return static_cast<int>(exit_ok);
-    }
+    const auto parsed = parse_arguments(args, opts, "case", 1);
+    if (!parsed) return static_cast<int>(exit_ok);
+    const auto& vm = *parsed;
     if (!vm.count("case")) throw po::error("missing the case file: quicksand validate CASE.json");
     log_to_console(false);
-    const auto sets = vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
+    const auto sets = set_values(vm);
     Framework framework;
     const std::string file = vm["case"].as<std::string>();
     CaseSession session = open_case(framework, file, sets, {});
