@@ -72,6 +72,26 @@ TEST(Checkpoint, ARestartedRunEndsBitwiseEqualToTheUninterruptedOne) {
   EXPECT_EQ(builds(dir.path() / "resumed"), builds(whole));
 }
 
+// The contact plugin evaluates blocks of pairs with AVX2 where the processor has it (chosen at run
+// time) and one pair after another otherwise; without FMA both must give the same bits, so
+// results do not depend on the machine's vector unit. Skipped where there is no AVX2.
+TEST(Checkpoint, TheAvx2ContactPathEndsBitwiseEqualToTheScalarOne) {
+  if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "no AVX2 on this processor: one path only";
+  const double duration = 0.002;
+  TempDir dir("simd");
+  dir.write("bed.json", sheared_bed(duration));
+  for (const std::string& prefix : {std::string(), std::string("QUICKSAND_NO_AVX2=1 ")}) {
+    const auto o = run_shell(prefix + cli() + " run bed.json --output " + (prefix.empty() ? "avx2" : "scalar"), dir.path());
+    ASSERT_EQ(o.exit_code, 0) << o.err;
+  }
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir.path() / "avx2" / "checkpoints")) names.push_back(e.path().filename());
+  ASSERT_FALSE(names.empty());
+  for (const auto& name : names)
+    EXPECT_TRUE(bytes(dir.path() / "avx2" / "checkpoints" / name) == bytes(dir.path() / "scalar" / "checkpoints" / name))
+        << name << ": the two contact paths disagree";
+}
+
 TEST(Checkpoint, AnotherFormatVersionIsRefused) {
   TempDir dir("checkpoint");
   const auto out = run_case(dir, "bed", sheared_bed(0.0004));

@@ -22,19 +22,15 @@ struct ContactOutput {
 };
 
 /// Projects the stored tangential spring onto the plane normal to `n`, keeping its length, then
-/// adds the tangential relative displacement v_t dt (Mindlin incremental spring).
+/// adds the tangential relative displacement v_t dt (Mindlin incremental spring). Written with
+/// selects instead of branches, so that a loop over contacts vectorises.
 inline void advance_spring(double* spring, const double* n, const double* v_t, double dt) {
   const double along = spring[0] * n[0] + spring[1] * n[1] + spring[2] * n[2];
-  if (along != 0) {  // rotate into the tangent plane, keeping |spring|
-    const double before2 = spring[0] * spring[0] + spring[1] * spring[1] + spring[2] * spring[2];
-    for (int k = 0; k < 3; ++k) spring[k] -= along * n[k];
-    const double after2 = before2 - along * along;  // |s - (s.n) n|^2, n a unit vector
-    if (after2 > 0) {
-      const double scale = std::sqrt(before2 / after2);
-      for (int k = 0; k < 3; ++k) spring[k] *= scale;
-    }
-  }
-  for (int k = 0; k < 3; ++k) spring[k] += v_t[k] * dt;
+  const double before2 = spring[0] * spring[0] + spring[1] * spring[1] + spring[2] * spring[2];
+  const double after2 = before2 - along * along;  // |s - (s.n) n|^2, n a unit vector
+  // Rotated into the tangent plane with |spring| kept (scale 1 exactly when s.n = 0).
+  const double scale = after2 > 0 ? std::sqrt(before2 / (after2 > 0 ? after2 : 1.0)) : 1.0;
+  for (int k = 0; k < 3; ++k) spring[k] = (spring[k] - along * n[k]) * scale + v_t[k] * dt;
 }
 
 /// Tangential force of a spring (stiffness kt, N/m) and dashpot (ct, kg/s) with a Coulomb cap
@@ -43,7 +39,7 @@ inline void advance_spring(double* spring, const double* n, const double* v_t, d
 /// slip (spring . v_t < 0: the dashpot alone exceeds the cap, as in the first steps of a fast
 /// sliding contact), the next step, stiffer as the overlap grows, would turn it into friction
 /// along the sliding direction: the spring is set to zero instead. `spring` is the stored
-/// tangential displacement, m.
+/// tangential displacement, m. Branch-free (selects), like advance_spring().
 inline void coulomb_tangential(double* spring, const double* v_t, double kt, double ct, double mu,
                                double normal_force, double* out) {
   double magnitude2 = 0;
@@ -52,16 +48,17 @@ inline void coulomb_tangential(double* spring, const double* v_t, double kt, dou
     magnitude2 += out[k] * out[k];
   }
   const double cap = mu * normal_force;
-  if (magnitude2 <= cap * cap) return;
-  const double scale = magnitude2 > 0 ? cap / std::sqrt(magnitude2) : 0.0;
-  double along_slip = 0;
+  const bool slip = magnitude2 > cap * cap;  // implies magnitude2 > 0
+  const double scale = slip ? cap / std::sqrt(slip ? magnitude2 : 1.0) : 1.0;
+  const double inv_kt = kt > 0 ? 1.0 / (kt > 0 ? kt : 1.0) : 0.0;
+  double reset[3], along_slip = 0;
   for (int k = 0; k < 3; ++k) {
     out[k] *= scale;
-    spring[k] = kt > 0 ? -(out[k] + ct * v_t[k]) / kt : 0.0;
-    along_slip += spring[k] * v_t[k];
+    reset[k] = -(out[k] + ct * v_t[k]) * inv_kt;
+    along_slip += reset[k] * v_t[k];
   }
-  if (along_slip < 0)  // the spring force -kt spring would point along the slip
-    for (int k = 0; k < 3; ++k) spring[k] = 0.0;
+  const double keep = along_slip < 0 ? 0.0 : 1.0;  // the spring force -kt spring would point along the slip
+  for (int k = 0; k < 3; ++k) spring[k] = slip ? keep * reset[k] : spring[k];
 }
 
 /// Splits `in.velocity` into its normal speed (positive when approaching) and tangential part.

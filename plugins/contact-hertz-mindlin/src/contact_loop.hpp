@@ -1,6 +1,9 @@
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstdlib>
 #include <vector>
 
 #include "contact_kernel.hpp"
@@ -48,65 +51,184 @@ inline void cross(const double* a, const double* b, double* out) {
   out[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-/// Effective mass of a pair, a particle that is not free counting as infinitely heavy.
-inline double effective_mass(const ParticleArrays& p, std::size_t i, std::size_t j) {
-  const bool fi = p.motion[i] == ParticleMotion::free, fj = p.motion[j] == ParticleMotion::free;
-  if (fi && fj) return p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-  return fi ? p.mass[i] : p.mass[j];
+/// Indices of the candidate pairs of `pairs` that touch (centre distance below r_i + r_j),
+/// written without a branch per pair into the first (returned) count entries of `touching`; the history and forces of the pairs that
+/// do not touch are reset to zero (written only where they are not zero already).
+inline std::size_t screen_pairs(const ParticleArrays& p, dem::PairList& pairs, std::vector<std::uint32_t>& touching) {
+  const std::size_t n = pairs.size(), h = pairs.stride;
+  if (touching.size() < n) touching.resize(n);  // grows only: no clearing on every call
+  const std::uint32_t* __restrict pi = pairs.i.data();
+  const std::uint32_t* __restrict pj = pairs.j.data();
+  const double *__restrict x = p.x.data(), *__restrict y = p.y.data(), *__restrict z = p.z.data();
+  const double* __restrict radius = p.radius.data();
+  std::uint32_t* __restrict out = touching.data();
+  std::size_t count = 0, apart = n;  // touching from the front, apart from the back
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = pi[k], j = pj[k];
+    const double rx = x[j] - x[i], ry = y[j] - y[i], rz = z[j] - z[i];
+    const double reach = radius[i] + radius[j];
+    const bool touch = rx * rx + ry * ry + rz * rz < reach * reach;
+    // Both slots are written; only the one whose cursor advances is kept.
+    out[count] = static_cast<std::uint32_t>(k);
+    out[apart - 1] = static_cast<std::uint32_t>(k);
+    count += touch;
+    apart -= !touch;
+  }
+  for (std::size_t a = count; a < n; ++a) {  // not touching: forget the history
+    const std::size_t k = out[a];
+    double* history = pairs.history.data() + k * h;
+    bool stale = pairs.normal_force[k] != 0.0 || pairs.tangential_force[k] != 0.0;
+    for (std::size_t q = 0; q < h; ++q) stale = stale || history[q] != 0.0;
+    if (stale) {
+      for (std::size_t q = 0; q < h; ++q) history[q] = 0.0;
+      pairs.normal_force[k] = pairs.tangential_force[k] = 0.0;
+    }
+  }
+  return count;
+}
+
+/// One block of touching pairs in structure-of-arrays form: the force pass gathers a block,
+/// evaluates it lane by lane in a loop without indirection or branches (which the compiler
+/// vectorises), then scatters it.
+template <class C>
+struct PairBlock {
+  static constexpr std::size_t lanes = 32;
+  // gathered: centre offset j - i, radii, masses and whether free (1/0), relative velocity, spins, spring
+  double rx[lanes], ry[lanes], rz[lanes], ri[lanes], rj[lanes], mi[lanes], mj[lanes], free_i[lanes], free_j[lanes];
+  double vx[lanes], vy[lanes], vz[lanes], wix[lanes], wiy[lanes], wiz[lanes], wjx[lanes], wjy[lanes], wjz[lanes];
+  double s0[lanes], s1[lanes], s2[lanes];
+  const C* coefficients[lanes];  // of the pair's two materials
+  // evaluated: normal force, |F_t|, force on i, n x F_t, lever arms, normal, R*
+  double fn[lanes], ft[lanes], fx[lanes], fy[lanes], fz[lanes], nt0[lanes], nt1[lanes], nt2[lanes];
+  double ai[lanes], aj[lanes], n0[lanes], n1[lanes], n2[lanes], r_eff[lanes];
+};
+
+/// Evaluates lane `l` of `b` with `kernel` and the coefficients `c` (see add_contact_forces()).
+template <class C, class Kernel>
+[[gnu::always_inline]] inline void evaluate_lane(PairBlock<C>& b, std::size_t l, double dt, const C& c, Kernel& kernel) {
+    const double reach = b.ri[l] + b.rj[l];
+    const double d = std::sqrt(b.rx[l] * b.rx[l] + b.ry[l] * b.ry[l] + b.rz[l] * b.rz[l]);
+    const double inv_d = 1.0 / d;
+    // Effective mass, a particle that is not free counting as infinitely heavy.
+    const double mi = b.mi[l], mj = b.mj[l];
+    const bool both = b.free_i[l] > 0 && b.free_j[l] > 0;
+    const double m_eff = both ? mi * mj / (mi + mj) : (b.free_i[l] > 0 ? mi : mj);
+    ContactInput in{reach - d, {b.rx[l] * inv_d, b.ry[l] * inv_d, b.rz[l] * inv_d}, {}, b.ri[l] * b.rj[l] / reach,
+                    m_eff, dt};
+    const double ai = b.ri[l] - 0.5 * in.overlap, aj = b.rj[l] - 0.5 * in.overlap;
+    const double w_sum[3] = {ai * b.wix[l] + aj * b.wjx[l], ai * b.wiy[l] + aj * b.wjy[l], ai * b.wiz[l] + aj * b.wjz[l]};
+    double spin[3];
+    cross(w_sum, in.normal, spin);
+    in.velocity[0] = b.vx[l] + spin[0];
+    in.velocity[1] = b.vy[l] + spin[1];
+    in.velocity[2] = b.vz[l] + spin[2];
+    double spring[3] = {b.s0[l], b.s1[l], b.s2[l]};
+    const ContactOutput out = kernel(in, c, spring);
+    b.s0[l] = spring[0], b.s1[l] = spring[1], b.s2[l] = spring[2];
+    b.fn[l] = out.normal_force;
+    b.ft[l] = std::sqrt(out.tangential[0] * out.tangential[0] + out.tangential[1] * out.tangential[1] +
+                        out.tangential[2] * out.tangential[2]);
+    b.fx[l] = -out.normal_force * in.normal[0] + out.tangential[0];
+    b.fy[l] = -out.normal_force * in.normal[1] + out.tangential[1];
+    b.fz[l] = -out.normal_force * in.normal[2] + out.tangential[2];
+    double nt[3];
+    cross(in.normal, out.tangential, nt);  // n x F_t: torque per unit lever arm, same on i and j
+    b.nt0[l] = nt[0], b.nt1[l] = nt[1], b.nt2[l] = nt[2];
+    b.ai[l] = ai, b.aj[l] = aj;
+    b.n0[l] = in.normal[0], b.n1[l] = in.normal[1], b.n2[l] = in.normal[2];
+    b.r_eff[l] = in.r_eff;
+}
+
+/// Evaluates lanes [0, count) of `b`, all with the coefficients `c`, one lane after another.
+template <class C, class Kernel>
+[[gnu::optimize("no-tree-vectorize")]] void evaluate_block_scalar(PairBlock<C>& b, std::size_t count, double dt,
+                                                                 const C c, Kernel& kernel) {
+  for (std::size_t l = 0; l < count; ++l) evaluate_lane(b, l, dt, c, kernel);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define QUICKSAND_HAVE_AVX2_PATH 1
+/// As evaluate_block_scalar(), compiled for AVX2 so that the loop runs 4 lanes at a time (the
+/// kernels are branch-free). No FMA: every lane computes bit for bit what the scalar loop does.
+template <class C, class Kernel>
+[[gnu::target("avx2")]] void evaluate_block_avx2(PairBlock<C>& b, std::size_t count, double dt, const C c,
+                                                 Kernel& kernel) {
+  for (std::size_t l = 0; l < count; ++l) evaluate_lane(b, l, dt, c, kernel);
+}
+#endif
+
+/// True when the AVX2 path can run on this processor (decided once, at run time: the plugin
+/// itself stays a portable x86-64 build) and the environment variable QUICKSAND_NO_AVX2 is not
+/// set (a switch for tests and benchmarks).
+inline bool use_avx2_path() {
+#ifdef QUICKSAND_HAVE_AVX2_PATH
+  static const bool avx2 = __builtin_cpu_supports("avx2") && std::getenv("QUICKSAND_NO_AVX2") == nullptr;
+  return avx2;
+#else
+  return false;
+#endif
+}
+
+/// Evaluates lanes [0, count) of `b`, all with the coefficients `c`.
+template <class C, class Kernel>
+void evaluate_block(PairBlock<C>& b, std::size_t count, double dt, const C& c, Kernel& kernel) {
+#ifdef QUICKSAND_HAVE_AVX2_PATH
+  if (use_avx2_path()) return evaluate_block_avx2(b, count, dt, c, kernel);
+#endif
+  evaluate_block_scalar(b, count, dt, c, kernel);
 }
 
 /// Runs `kernel(input, coefficients, history) -> ContactOutput` over every touching pair and
 /// particle-wall contact of `view`, applying forces and torques (tangential and rolling).
 /// History of pairs that do not touch is reset to zero. `C` must have a `rolling_friction` member.
+/// `touching` and `block` are scratch space kept by the caller between calls. The pairs are screened first
+/// (a branch-free pass) so that the force pass has no unpredictable branch on contact, and the
+/// force pass runs in blocks (PairBlock). The kernel must store 3 doubles of history.
 template <class C, class Kernel>
-void add_contact_forces(ContactView& view, const PairTable<C>& table, Rolling rolling, Kernel&& kernel) {
+void add_contact_forces(ContactView& view, const PairTable<C>& table, Rolling rolling,
+                        std::vector<std::uint32_t>& touching, PairBlock<C>& block, Kernel&& kernel) {
   auto& p = view.particles;
   auto& pairs = view.pairs;
   const std::size_t h = pairs.stride;
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    const std::size_t i = pairs.i[k], j = pairs.j[k];
-    double* history = pairs.history.data() + k * h;
-    const double r[3] = {p.x[j] - p.x[i], p.y[j] - p.y[i], p.z[j] - p.z[i]};
-    const double reach = p.radius[i] + p.radius[j];
-    const double d2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-    if (d2 >= reach * reach) {  // not touching: forget the history (writing only what is not zero)
-      bool stale = pairs.normal_force[k] != 0.0 || pairs.tangential_force[k] != 0.0;
-      for (std::size_t q = 0; q < h; ++q) stale = stale || history[q] != 0.0;
-      if (stale) {
-        for (std::size_t q = 0; q < h; ++q) history[q] = 0.0;
-        pairs.normal_force[k] = pairs.tangential_force[k] = 0.0;
+  const std::size_t touching_count = screen_pairs(p, pairs, touching);
+  PairBlock<C>& b = block;
+  for (std::size_t first = 0; first < touching_count; first += PairBlock<C>::lanes) {
+    const std::size_t count = std::min(PairBlock<C>::lanes, touching_count - first);
+    for (std::size_t l = 0; l < count; ++l) {  // gather
+      const std::size_t k = touching[first + l], i = pairs.i[k], j = pairs.j[k];
+      b.rx[l] = p.x[j] - p.x[i], b.ry[l] = p.y[j] - p.y[i], b.rz[l] = p.z[j] - p.z[i];
+      b.ri[l] = p.radius[i], b.rj[l] = p.radius[j];
+      b.mi[l] = p.mass[i], b.mj[l] = p.mass[j];
+      b.free_i[l] = p.motion[i] == ParticleMotion::free ? 1.0 : 0.0;
+      b.free_j[l] = p.motion[j] == ParticleMotion::free ? 1.0 : 0.0;
+      b.vx[l] = p.vx[i] - p.vx[j], b.vy[l] = p.vy[i] - p.vy[j], b.vz[l] = p.vz[i] - p.vz[j];
+      b.wix[l] = p.wx[i], b.wiy[l] = p.wy[i], b.wiz[l] = p.wz[i];
+      b.wjx[l] = p.wx[j], b.wjy[l] = p.wy[j], b.wjz[l] = p.wz[j];
+      const double* history = pairs.history.data() + k * h;
+      b.s0[l] = history[0], b.s1[l] = history[1], b.s2[l] = history[2];
+      b.coefficients[l] = &table.at(p.material[i], p.material[j]);
+    }
+    std::size_t run = 1;  // lanes [0, run) share the first lane's material pair
+    while (run < count && b.coefficients[run] == b.coefficients[0]) ++run;
+    evaluate_block(b, run, view.dt, *b.coefficients[0], kernel);  // vectorised
+    for (std::size_t l = run; l < count; ++l) evaluate_lane(b, l, view.dt, *b.coefficients[l], kernel);
+    for (std::size_t l = 0; l < count; ++l) {  // scatter
+      const std::size_t k = touching[first + l], i = pairs.i[k], j = pairs.j[k];
+      double* history = pairs.history.data() + k * h;
+      history[0] = b.s0[l], history[1] = b.s1[l], history[2] = b.s2[l];
+      pairs.normal_force[k] = b.fn[l];
+      pairs.tangential_force[k] = b.ft[l];
+      double roll[3] = {0, 0, 0};
+      if (rolling == Rolling::constant_torque) {
+        const double w_rel[3] = {b.wix[l] - b.wjx[l], b.wiy[l] - b.wjy[l], b.wiz[l] - b.wjz[l]};
+        const double n[3] = {b.n0[l], b.n1[l], b.n2[l]};
+        rolling_torque(w_rel, n, b.coefficients[l]->rolling_friction, b.r_eff[l], b.fn[l], roll);
       }
-      continue;
+      p.fx[i] += b.fx[l], p.fy[i] += b.fy[l], p.fz[i] += b.fz[l];
+      p.fx[j] -= b.fx[l], p.fy[j] -= b.fy[l], p.fz[j] -= b.fz[l];
+      p.tx[i] += b.ai[l] * b.nt0[l] + roll[0], p.ty[i] += b.ai[l] * b.nt1[l] + roll[1], p.tz[i] += b.ai[l] * b.nt2[l] + roll[2];
+      p.tx[j] += b.aj[l] * b.nt0[l] - roll[0], p.ty[j] += b.aj[l] * b.nt1[l] - roll[1], p.tz[j] += b.aj[l] * b.nt2[l] - roll[2];
     }
-    const double d = std::sqrt(d2);
-    ContactInput in{reach - d, {r[0] / d, r[1] / d, r[2] / d}, {}, p.radius[i] * p.radius[j] / reach,
-                    effective_mass(p, i, j), view.dt};
-    const double ai = p.radius[i] - 0.5 * in.overlap, aj = p.radius[j] - 0.5 * in.overlap;
-    const double w_sum[3] = {ai * p.wx[i] + aj * p.wx[j], ai * p.wy[i] + aj * p.wy[j], ai * p.wz[i] + aj * p.wz[j]};
-    double spin[3];
-    cross(w_sum, in.normal, spin);
-    in.velocity[0] = p.vx[i] - p.vx[j] + spin[0];
-    in.velocity[1] = p.vy[i] - p.vy[j] + spin[1];
-    in.velocity[2] = p.vz[i] - p.vz[j] + spin[2];
-    const C& c = table.at(p.material[i], p.material[j]);
-    const ContactOutput out = kernel(in, c, history);
-    pairs.normal_force[k] = out.normal_force;
-    pairs.tangential_force[k] = std::sqrt(out.tangential[0] * out.tangential[0] + out.tangential[1] * out.tangential[1] +
-                                          out.tangential[2] * out.tangential[2]);
-    const double f[3] = {-out.normal_force * in.normal[0] + out.tangential[0],
-                         -out.normal_force * in.normal[1] + out.tangential[1],
-                         -out.normal_force * in.normal[2] + out.tangential[2]};
-    double nt[3];
-    cross(in.normal, out.tangential, nt);  // n x F_t: torque per unit lever arm, same on i and j
-    double roll[3] = {0, 0, 0};
-    if (rolling == Rolling::constant_torque) {
-      const double w_rel[3] = {p.wx[i] - p.wx[j], p.wy[i] - p.wy[j], p.wz[i] - p.wz[j]};
-      rolling_torque(w_rel, in.normal, c.rolling_friction, in.r_eff, out.normal_force, roll);
-    }
-    p.fx[i] += f[0], p.fy[i] += f[1], p.fz[i] += f[2];
-    p.fx[j] -= f[0], p.fy[j] -= f[1], p.fz[j] -= f[2];
-    p.tx[i] += ai * nt[0] + roll[0], p.ty[i] += ai * nt[1] + roll[1], p.tz[i] += ai * nt[2] + roll[2];
-    p.tx[j] += aj * nt[0] - roll[0], p.ty[j] += aj * nt[1] - roll[1], p.tz[j] += aj * nt[2] - roll[2];
   }
 
   auto& walls = view.wall_pairs;

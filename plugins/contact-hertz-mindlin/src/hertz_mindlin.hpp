@@ -33,6 +33,8 @@ class HertzMindlin final : public ContactModel {
   double tangential_factor_;
   Rolling rolling_;
   PairTable<Coefficients> table_;
+  std::vector<std::uint32_t> touching_;  ///< scratch: indices of the touching pairs
+  PairBlock<Coefficients> block_;        ///< scratch: one block of the force pass
 };
 
 }  // namespace quicksand::contact

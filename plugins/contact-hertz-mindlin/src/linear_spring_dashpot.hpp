@@ -46,6 +46,8 @@ class LinearSpringDashpot final : public ContactModel {
   double kn_, kt_ratio_, eta_t_factor_;
   Rolling rolling_;
   PairTable<LinearCoefficients> table_;
+  std::vector<std::uint32_t> touching_;  ///< scratch: indices of the touching pairs
+  PairBlock<LinearCoefficients> block_;  ///< scratch: one block of the force pass
 };
 
 }  // namespace quicksand::contact
