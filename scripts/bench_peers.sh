@@ -66,6 +66,9 @@ for rep in $(seq 1 "$reps"); do
     done
     make_case "$work/peers/data/settled_${size}_mu0.0.data" "$work/case_${size}.json"
     "$cli" bench "$work/case_${size}.json" --warmup "$neq" --steps "$nrun" | tee "$work/bench_quicksand_${size}_rep${rep}.txt"
+    # The same binary with its run-time AVX2 contact path switched off (the scalar path).
+    QUICKSAND_NO_AVX2=1 "$cli" bench "$work/case_${size}.json" --warmup "$neq" --steps "$nrun" |
+      tee "$work/bench_scalar_${size}_rep${rep}.txt"
   done
 done
 
@@ -80,18 +83,21 @@ def peer(path):
 def ours(path):
     line = open(path).read()
     return float(re.search(r"particle_steps_per_s=(\S+)", line).group(1)), line
-print("| bed | N | LIGGGHTS 1 core | LAMMPS 1 core | quicksand 1 core | quicksand / best peer | quicksand phase split (neighbour / contact / integration s) | Z at end (quicksand) |")
-print("|---|---|---|---|---|---|---|---|")
+print("| bed | N | LIGGGHTS 1 core | LAMMPS 1 core | quicksand 1 core | quicksand / best peer | quicksand, scalar path | scalar / best peer | quicksand phase split (neighbour / contact / integration s) | Z at end (quicksand) | peak memory per particle |")
+print("|---|---|---|---|---|---|---|---|---|---|---|")
 for size in sizes:
     lig = [peer(p) for p in sorted(glob.glob(f"{work}/bench_liggghts_{size}_mu0.0_np1_rep*.log"))]
     lmp = [peer(p) for p in sorted(glob.glob(f"{work}/bench_lammps_{size}_mu0.0_np1_rep*.log"))]
     qs = [ours(p) for p in sorted(glob.glob(f"{work}/bench_quicksand_{size}_rep*.txt"))]
-    if not (lig and lmp and qs):
+    sc = [ours(p)[0] for p in sorted(glob.glob(f"{work}/bench_scalar_{size}_rep*.txt"))]
+    if not (lig and lmp and qs and sc):
         continue
     m_lig, m_lmp, m_qs = statistics.median(lig), statistics.median(lmp), statistics.median([q[0] for q in qs])
+    m_sc, best = statistics.median(sc), max(m_lig, m_lmp)
     last = qs[-1][1]
     get = lambda k: re.search(k + r"=(\S+)", last).group(1)
-    print(f"| {size} | {get('particles')} | {m_lig:.3g} | {m_lmp:.3g} | {m_qs:.3g} | {m_qs / max(m_lig, m_lmp):.2f} | "
-          f"{get('neighbour_s')} / {get('contact_s')} / {get('integration_s')} | {get('Z')} |")
+    print(f"| {size} | {get('particles')} | {m_lig:.3g} | {m_lmp:.3g} | {m_qs:.3g} | {m_qs / best:.2f} | {m_sc:.3g} | "
+          f"{m_sc / best:.2f} | {get('neighbour_s')} / {get('contact_s')} / {get('integration_s')} | {get('Z')} | "
+          f"{float(get('bytes_per_particle')) / 1000:.1f} kB |")
 print(f"\nmedians of {len(qs)} repeats, particle-steps per second, one sitting")
 PY

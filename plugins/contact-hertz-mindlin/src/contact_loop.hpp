@@ -139,20 +139,18 @@ template <class C, class Kernel>
     b.r_eff[l] = in.r_eff;
 }
 
-/// Evaluates lanes [0, count) of `b`, all with the coefficients `c`, one lane after another.
-template <class C, class Kernel>
-[[gnu::optimize("no-tree-vectorize")]] void evaluate_block_scalar(PairBlock<C>& b, std::size_t count, double dt,
-                                                                 const C c, Kernel& kernel) {
-  for (std::size_t l = 0; l < count; ++l) evaluate_lane(b, l, dt, c, kernel);
-}
-
 #if defined(__x86_64__) && defined(__GNUC__)
 #define QUICKSAND_HAVE_AVX2_PATH 1
-/// As evaluate_block_scalar(), compiled for AVX2 so that the loop runs 4 lanes at a time (the
-/// kernels are branch-free). No FMA: every lane computes bit for bit what the scalar loop does.
+/// Evaluates lanes [0, count) of `b`, all with the coefficients `c`, compiled for AVX2 so that
+/// the loop runs 4 lanes at a time (the kernels are branch-free). No FMA: every lane computes
+/// bit for bit what evaluate_lane() does in the portable code.
 template <class C, class Kernel>
-[[gnu::target("avx2")]] void evaluate_block_avx2(PairBlock<C>& b, std::size_t count, double dt, const C c,
-                                                 Kernel& kernel) {
+[[gnu::target("avx2")]] void evaluate_block(PairBlock<C>& b, std::size_t count, double dt, const C c, Kernel& kernel) {
+  for (std::size_t l = 0; l < count; ++l) evaluate_lane(b, l, dt, c, kernel);
+}
+#else
+template <class C, class Kernel>
+void evaluate_block(PairBlock<C>& b, std::size_t count, double dt, const C c, Kernel& kernel) {
   for (std::size_t l = 0; l < count; ++l) evaluate_lane(b, l, dt, c, kernel);
 }
 #endif
@@ -169,21 +167,54 @@ inline bool use_avx2_path() {
 #endif
 }
 
-/// Evaluates lanes [0, count) of `b`, all with the coefficients `c`.
-template <class C, class Kernel>
-void evaluate_block(PairBlock<C>& b, std::size_t count, double dt, const C& c, Kernel& kernel) {
-#ifdef QUICKSAND_HAVE_AVX2_PATH
-  if (use_avx2_path()) return evaluate_block_avx2(b, count, dt, c, kernel);
-#endif
-  evaluate_block_scalar(b, count, dt, c, kernel);
+/// Copies touching pair k of `pairs` into lane l of `b`.
+template <class C>
+inline void gather_lane(PairBlock<C>& b, std::size_t l, const ParticleArrays& p, const dem::PairList& pairs,
+                        const PairTable<C>& table, std::size_t k) {
+  const std::size_t i = pairs.i[k], j = pairs.j[k];
+  b.rx[l] = p.x[j] - p.x[i], b.ry[l] = p.y[j] - p.y[i], b.rz[l] = p.z[j] - p.z[i];
+  b.ri[l] = p.radius[i], b.rj[l] = p.radius[j];
+  b.mi[l] = p.mass[i], b.mj[l] = p.mass[j];
+  b.free_i[l] = p.motion[i] == ParticleMotion::free ? 1.0 : 0.0;
+  b.free_j[l] = p.motion[j] == ParticleMotion::free ? 1.0 : 0.0;
+  b.vx[l] = p.vx[i] - p.vx[j], b.vy[l] = p.vy[i] - p.vy[j], b.vz[l] = p.vz[i] - p.vz[j];
+  b.wix[l] = p.wx[i], b.wiy[l] = p.wy[i], b.wiz[l] = p.wz[i];
+  b.wjx[l] = p.wx[j], b.wjy[l] = p.wy[j], b.wjz[l] = p.wz[j];
+  const double* history = pairs.history.data() + k * pairs.stride;
+  b.s0[l] = history[0], b.s1[l] = history[1], b.s2[l] = history[2];
+  b.coefficients[l] = &table.at(p.material[i], p.material[j]);
+}
+
+/// Writes lane l of `b` back: the history and forces of pair k, and its forces and torques
+/// (with rolling resistance if selected) on both particles.
+template <class C>
+inline void scatter_lane(const PairBlock<C>& b, std::size_t l, ParticleArrays& p, dem::PairList& pairs, std::size_t k,
+                         Rolling rolling) {
+  const std::size_t i = pairs.i[k], j = pairs.j[k];
+  double* history = pairs.history.data() + k * pairs.stride;
+  history[0] = b.s0[l], history[1] = b.s1[l], history[2] = b.s2[l];
+  pairs.normal_force[k] = b.fn[l];
+  pairs.tangential_force[k] = b.ft[l];
+  double roll[3] = {0, 0, 0};
+  if (rolling == Rolling::constant_torque) {
+    const double w_rel[3] = {b.wix[l] - b.wjx[l], b.wiy[l] - b.wjy[l], b.wiz[l] - b.wjz[l]};
+    const double n[3] = {b.n0[l], b.n1[l], b.n2[l]};
+    rolling_torque(w_rel, n, b.coefficients[l]->rolling_friction, b.r_eff[l], b.fn[l], roll);
+  }
+  p.fx[i] += b.fx[l], p.fy[i] += b.fy[l], p.fz[i] += b.fz[l];
+  p.fx[j] -= b.fx[l], p.fy[j] -= b.fy[l], p.fz[j] -= b.fz[l];
+  p.tx[i] += b.ai[l] * b.nt0[l] + roll[0], p.ty[i] += b.ai[l] * b.nt1[l] + roll[1], p.tz[i] += b.ai[l] * b.nt2[l] + roll[2];
+  p.tx[j] += b.aj[l] * b.nt0[l] - roll[0], p.ty[j] += b.aj[l] * b.nt1[l] - roll[1], p.tz[j] += b.aj[l] * b.nt2[l] - roll[2];
 }
 
 /// Runs `kernel(input, coefficients, history) -> ContactOutput` over every touching pair and
 /// particle-wall contact of `view`, applying forces and torques (tangential and rolling).
 /// History of pairs that do not touch is reset to zero. `C` must have a `rolling_friction` member.
-/// `touching` and `block` are scratch space kept by the caller between calls. The pairs are screened first
-/// (a branch-free pass) so that the force pass has no unpredictable branch on contact, and the
-/// force pass runs in blocks (PairBlock). The kernel must store 3 doubles of history.
+/// `touching` and `block` are scratch space kept by the caller between calls. The pairs are
+/// screened first (a branch-free pass) so that the force pass has no unpredictable branch on
+/// contact. With AVX2 the force pass runs in blocks (gather, a vectorised evaluation, scatter);
+/// without, one pair at a time through lane 0 (no round trip through memory). Both paths do the
+/// same arithmetic. The kernel must store 3 doubles of history.
 template <class C, class Kernel>
 void add_contact_forces(ContactView& view, const PairTable<C>& table, Rolling rolling,
                         std::vector<std::uint32_t>& touching, PairBlock<C>& block, Kernel&& kernel) {
@@ -192,43 +223,21 @@ void add_contact_forces(ContactView& view, const PairTable<C>& table, Rolling ro
   const std::size_t h = pairs.stride;
   const std::size_t touching_count = screen_pairs(p, pairs, touching);
   PairBlock<C>& b = block;
-  for (std::size_t first = 0; first < touching_count; first += PairBlock<C>::lanes) {
-    const std::size_t count = std::min(PairBlock<C>::lanes, touching_count - first);
-    for (std::size_t l = 0; l < count; ++l) {  // gather
-      const std::size_t k = touching[first + l], i = pairs.i[k], j = pairs.j[k];
-      b.rx[l] = p.x[j] - p.x[i], b.ry[l] = p.y[j] - p.y[i], b.rz[l] = p.z[j] - p.z[i];
-      b.ri[l] = p.radius[i], b.rj[l] = p.radius[j];
-      b.mi[l] = p.mass[i], b.mj[l] = p.mass[j];
-      b.free_i[l] = p.motion[i] == ParticleMotion::free ? 1.0 : 0.0;
-      b.free_j[l] = p.motion[j] == ParticleMotion::free ? 1.0 : 0.0;
-      b.vx[l] = p.vx[i] - p.vx[j], b.vy[l] = p.vy[i] - p.vy[j], b.vz[l] = p.vz[i] - p.vz[j];
-      b.wix[l] = p.wx[i], b.wiy[l] = p.wy[i], b.wiz[l] = p.wz[i];
-      b.wjx[l] = p.wx[j], b.wjy[l] = p.wy[j], b.wjz[l] = p.wz[j];
-      const double* history = pairs.history.data() + k * h;
-      b.s0[l] = history[0], b.s1[l] = history[1], b.s2[l] = history[2];
-      b.coefficients[l] = &table.at(p.material[i], p.material[j]);
+  if (!use_avx2_path()) {
+    for (std::size_t t = 0; t < touching_count; ++t) {
+      gather_lane(b, 0, p, pairs, table, touching[t]);
+      evaluate_lane(b, 0, view.dt, *b.coefficients[0], kernel);
+      scatter_lane(b, 0, p, pairs, touching[t], rolling);
     }
+  }
+  for (std::size_t first = 0; use_avx2_path() && first < touching_count; first += PairBlock<C>::lanes) {
+    const std::size_t count = std::min(PairBlock<C>::lanes, touching_count - first);
+    for (std::size_t l = 0; l < count; ++l) gather_lane(b, l, p, pairs, table, touching[first + l]);
     std::size_t run = 1;  // lanes [0, run) share the first lane's material pair
     while (run < count && b.coefficients[run] == b.coefficients[0]) ++run;
     evaluate_block(b, run, view.dt, *b.coefficients[0], kernel);  // vectorised
     for (std::size_t l = run; l < count; ++l) evaluate_lane(b, l, view.dt, *b.coefficients[l], kernel);
-    for (std::size_t l = 0; l < count; ++l) {  // scatter
-      const std::size_t k = touching[first + l], i = pairs.i[k], j = pairs.j[k];
-      double* history = pairs.history.data() + k * h;
-      history[0] = b.s0[l], history[1] = b.s1[l], history[2] = b.s2[l];
-      pairs.normal_force[k] = b.fn[l];
-      pairs.tangential_force[k] = b.ft[l];
-      double roll[3] = {0, 0, 0};
-      if (rolling == Rolling::constant_torque) {
-        const double w_rel[3] = {b.wix[l] - b.wjx[l], b.wiy[l] - b.wjy[l], b.wiz[l] - b.wjz[l]};
-        const double n[3] = {b.n0[l], b.n1[l], b.n2[l]};
-        rolling_torque(w_rel, n, b.coefficients[l]->rolling_friction, b.r_eff[l], b.fn[l], roll);
-      }
-      p.fx[i] += b.fx[l], p.fy[i] += b.fy[l], p.fz[i] += b.fz[l];
-      p.fx[j] -= b.fx[l], p.fy[j] -= b.fy[l], p.fz[j] -= b.fz[l];
-      p.tx[i] += b.ai[l] * b.nt0[l] + roll[0], p.ty[i] += b.ai[l] * b.nt1[l] + roll[1], p.tz[i] += b.ai[l] * b.nt2[l] + roll[2];
-      p.tx[j] += b.aj[l] * b.nt0[l] - roll[0], p.ty[j] += b.aj[l] * b.nt1[l] - roll[1], p.tz[j] += b.aj[l] * b.nt2[l] - roll[2];
-    }
+    for (std::size_t l = 0; l < count; ++l) scatter_lane(b, l, p, pairs, touching[first + l], rolling);
   }
 
   auto& walls = view.wall_pairs;
