@@ -8,6 +8,7 @@ add_library(quicksand_core SHARED
   src/registrar.cpp
   src/registry.cpp
   src/schema_library.cpp
+  src/time_function.cpp
   src/version.cpp
   src/config/case_file.cpp
   src/config/case_validator.cpp
@@ -18,6 +19,9 @@ add_library(quicksand_core SHARED
   src/dem/neighbour_list.cpp
   src/dem/rigid_plates.cpp
   src/dem/velocity_verlet.cpp
+  src/fluid/fluid_audit.cpp
+  src/fluid/fluid_grid.cpp
+  src/fluid/grid_builder.cpp
   src/loop/case_models.cpp
   src/loop/checkpoint.cpp
   src/loop/coupled_loop.cpp

@@ -41,6 +41,7 @@ void make_paths_absolute(ValidatedCase& validated, const Registry& registry, con
 std::uint64_t case_fingerprint(const json& resolved) {
   std::string text;
   for (const char* key : {"materials", "contact", "domain", "walls", "plates"}) text += resolved[key].dump();
+  if (resolved.contains("grid")) text += resolved["grid"].dump();
   for (const char* key : {"dem", "fluid", "gravity"}) text += resolved["run"][key].dump();
   return fingerprint(text);
 }

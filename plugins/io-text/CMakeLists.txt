@@ -1,5 +1,6 @@
 quicksand_add_plugin(io_text
-  SOURCES src/lammps_data_writer.cpp src/time_series_writer.cpp src/plugin.cpp
+  SOURCES src/fluid_profiles_writer.cpp src/lammps_data_writer.cpp src/time_series_writer.cpp src/plugin.cpp
   SCHEMAS ${PROJECT_SOURCE_DIR}/schemas/writer/lammps_data.schema.json
-          ${PROJECT_SOURCE_DIR}/schemas/writer/time_series.schema.json)
+          ${PROJECT_SOURCE_DIR}/schemas/writer/time_series.schema.json
+          ${PROJECT_SOURCE_DIR}/schemas/writer/fluid_profiles.schema.json)
 quicksand_set_warnings(quicksand_plugin_io_text)

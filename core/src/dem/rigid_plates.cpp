@@ -18,7 +18,7 @@ void plate_half_kick(std::vector<RigidPlate>& plates, const std::array<double, 3
   for (auto& plate : plates)
     for (int k = 0; k < 3; ++k) {
       if (plate.axis[k] != PlateAxis::free) continue;
-      const double force = plate.contact_force[k] + plate.external_force[k] + (plate.gravity ? plate.mass * gravity[k] : 0.0);
+      const double force = plate.contact_force[k] + plate.fluid_force[k] + plate.external_force[k] + (plate.gravity ? plate.mass * gravity[k] : 0.0);
       plate.velocity[k] += 0.5 * dt * force / plate.mass;
     }
 }

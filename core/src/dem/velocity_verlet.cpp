@@ -70,6 +70,17 @@ void move_walls(std::vector<Wall>& walls, double dt) {
     for (int k = 0; k < 3; ++k) w.point[k] += dt * w.velocity[k];
 }
 
+void add_fluid_forces(ParticleArrays& p) {
+  const std::size_t n = p.size();
+  double* __restrict fx = p.fx.data();
+  double* __restrict fy = p.fy.data();
+  double* __restrict fz = p.fz.data();
+  const double* __restrict gx = p.fluid_fx.data();
+  const double* __restrict gy = p.fluid_fy.data();
+  const double* __restrict gz = p.fluid_fz.data();
+  for (std::size_t i = 0; i < n; ++i) fx[i] += gx[i], fy[i] += gy[i], fz[i] += gz[i];
+}
+
 std::size_t first_non_finite(const ParticleArrays& p) {
   const std::size_t n = p.size();
   for (std::size_t i = 0; i < n; ++i) {

@@ -13,6 +13,8 @@
 #include "quicksand/dem/rigid_plates.hpp"
 #include "quicksand/dem/velocity_verlet.hpp"
 #include "quicksand/errors.hpp"
+#include "quicksand/fluid/fluid_audit.hpp"
+#include "quicksand/fluid/grid_builder.hpp"
 #include "quicksand/io/binary_stream.hpp"
 #include "quicksand/loop/checkpoint.hpp"
 #include "quicksand/state/particle_measures.hpp"
@@ -46,7 +48,6 @@ TimeSteps CoupledLoop::choose_time_steps() const {
     t.dem = settings_.rayleigh_fraction * smallest;
   }
   double fluid = settings_.fluid_time_step.value_or(t.dem);
-  fluid = std::min(fluid, models_.fluid->max_time_step());
   t.substeps = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(fluid / t.dem - time_epsilon)));
   t.fluid = fluid;
   t.dem = fluid / static_cast<double>(t.substeps);
@@ -74,6 +75,12 @@ void CoupledLoop::prepare() {
     }
   }
   form_plates();
+  if (models_.fluid->has_fluid()) {
+    if (!state_.domain.grid)
+      throw ParameterError({"/grid", "the fluid solver needs a grid, and the case sets none",
+                            {"add /grid with cell_size, bottom and top (see docs/cases.md)"}});
+    state_.fluid = make_fluid_grid(*state_.domain.grid, state_);
+  }
   steps_ = choose_time_steps();
   steps_.skin = choose_skin();
   state_.step.dem_dt = steps_.dem;
@@ -132,7 +139,9 @@ void CoupledLoop::form_plates() {
 
 void CoupledLoop::initialize() {
   ScopedPhase timed(timer_, Phase::setup);
-  models_.fluid->initialize(state_, run_);
+  run_.restarted = restored_;
+  models_.fluid->initialize(state_, run_, *models_.drag);
+  if (state_.fluid.active) open_fluid_audit();
   for (auto& c : models_.controllers) c->initialize(state_, run_);
   for (auto& p : models_.probes) p.model->initialize(state_, run_);
   for (auto& w : models_.writers) w.model->initialize(state_, run_);
@@ -142,7 +151,12 @@ void CoupledLoop::initialize() {
     // Forces of the initial configuration, for the first half kick (a checkpoint has them).
     state_.particles.clear_forces();
     contact_forces();
-    if (models_.fluid->has_fluid()) models_.coupling->add_fluid_forces(state_, *models_.fluid, *models_.drag);
+    if (state_.fluid.active) {
+      follow_plates(state_.fluid, state_.plates);
+      models_.coupling->particles_to_grid(state_);
+      models_.coupling->compute_fluid_forces(state_, *models_.drag);
+      dem::add_fluid_forces(state_.particles);
+    }
     next_probe_.assign(models_.probes.size(), 0.0);
     next_writer_.assign(models_.writers.size(), 0.0);
     next_checkpoint_ = settings_.checkpoint_every.value_or(0.0);
@@ -151,29 +165,79 @@ void CoupledLoop::initialize() {
 }
 
 void CoupledLoop::run(const ProgressCallback& progress) {
-  for (std::uint64_t n = state_.step.fluid_step; n < steps_.fluid_steps && !stopped_; ++n) {
-    fluid_step();
+  while (!stopped_) {
+    const double left = (settings_.duration - state_.step.time) / steps_.dem;  // substeps to the end
+    if (left <= time_epsilon) break;
+    // The last fluid step ends at the duration (or the first substep after it): no more
+    // substeps than are left.
+    fluid_step(static_cast<std::size_t>(std::ceil(left - time_epsilon)));
     if (progress) progress(state_.step, settings_.duration);
   }
 }
 
 void CoupledLoop::advance(std::uint64_t fluid_steps) {
   steps_.fluid_steps = std::max(steps_.fluid_steps, state_.step.fluid_step + fluid_steps);
-  for (std::uint64_t n = 0; n < fluid_steps; ++n) fluid_step();
+  for (std::uint64_t n = 0; n < fluid_steps; ++n) fluid_step(std::numeric_limits<std::size_t>::max());
 }
 
-void CoupledLoop::fluid_step() {
-  if (models_.fluid->has_fluid()) {
+void CoupledLoop::fluid_step(std::size_t most_substeps) {
+  const std::size_t substeps = std::min(steps_.substeps, most_substeps);
+  const double dt = static_cast<double>(substeps) * steps_.dem;
+  state_.step.fluid_dt = dt;
+  if (state_.fluid.active) {
     {
       ScopedPhase timed(timer_, Phase::particles_to_grid);
-      models_.coupling->particles_to_grid(state_, *models_.fluid);
+      follow_plates(state_.fluid, state_.plates);
+      models_.coupling->particles_to_grid(state_);
     }
-    ScopedPhase timed(timer_, Phase::fluid_advance);
-    models_.fluid->advance(state_, steps_.fluid);
+    {
+      ScopedPhase timed(timer_, Phase::fluid_advance);
+      models_.fluid->advance(state_, dt);
+    }
+    if (!settings_.fluid_forces_every_substep) {
+      ScopedPhase timed(timer_, Phase::fluid_forces);
+      models_.coupling->compute_fluid_forces(state_, *models_.drag);
+    }
   }
-  for (std::size_t k = 0; k < steps_.substeps; ++k) dem_substep();
+  for (std::size_t k = 0; k < substeps; ++k) dem_substep();
   ++state_.step.fluid_step;
+  if (state_.fluid.active) {
+    fluid_audit_due();
+    adapt_fluid_step();
+  }
   checkpoint_due();  // at fluid-step boundaries only, where a restart can resume
+}
+
+void CoupledLoop::adapt_fluid_step() {
+  if (!settings_.fluid_adaptive) return;
+  const double proposal = models_.fluid->next_time_step();
+  if (!std::isfinite(proposal)) return;
+  const double lowest = std::max(settings_.fluid_min_time_step, steps_.dem);
+  const double fluid = std::clamp(proposal, lowest, std::max(lowest, settings_.fluid_max_time_step));
+  steps_.substeps = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(fluid / steps_.dem)));
+  steps_.fluid = static_cast<double>(steps_.substeps) * steps_.dem;
+}
+
+void CoupledLoop::open_fluid_audit() {
+  const auto file = run_.output_dir / "fluid_audit.csv";
+  const bool exists = restored_ && std::filesystem::exists(file);
+  audit_.open(file, exists ? std::ios::app : std::ios::trunc);
+  if (!exists)
+    audit_ << "time_s,fluid_dt_s,particle_force_x_N,particle_force_y_N,particle_force_z_N,expected_particle_force_z_N,"
+              "plate_force_z_N,base_force_N,buoyancy_z_N,deposited_volume_m3,particle_volume_m3,base_pressure_Pa,"
+              "top_pressure_Pa,base_inflow_m3_s,base_volume_m3\n";
+}
+
+void CoupledLoop::fluid_audit_due() {
+  if (state_.step.time + time_epsilon * steps_.dem < next_audit_) return;
+  const FluidAudit a = audit_fluid(state_);
+  audit_ << fmt::format("{:.9g},{:.6g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n",
+                        state_.step.time, state_.step.fluid_dt, a.particle_force[0], a.particle_force[1],
+                        a.particle_force[2], a.expected_particle_force, a.plate_force, a.base_force, a.buoyancy,
+                        a.deposited_volume, a.particle_volume, state_.fluid.base_pressure, state_.fluid.top_pressure,
+                        state_.fluid.base_inflow, state_.fluid.base_volume);
+  audit_.flush();
+  while (next_audit_ <= state_.step.time + time_epsilon * steps_.dem) next_audit_ += settings_.fluid_audit_every;
 }
 
 void CoupledLoop::dem_substep() {
@@ -197,9 +261,11 @@ void CoupledLoop::dem_substep() {
     p.clear_forces();
   }
   contact_forces();
-  if (models_.fluid->has_fluid()) {
+  if (state_.fluid.active) {
     ScopedPhase timed(timer_, Phase::fluid_forces);
-    models_.coupling->add_fluid_forces(state_, *models_.fluid, *models_.drag);
+    follow_plates(state_.fluid, state_.plates);
+    if (settings_.fluid_forces_every_substep) models_.coupling->compute_fluid_forces(state_, *models_.drag);
+    dem::add_fluid_forces(state_.particles);
   }
   {
     ScopedPhase timed(timer_, Phase::integration);
@@ -238,7 +304,7 @@ void save_plates(io::BinaryWriter& out, const std::vector<RigidPlate>& plates) {
   for (const auto& p : plates) {
     out.string(p.name);
     out.value(p.mass), out.value(p.area), out.value(p.gravity), out.value(p.axis), out.value(p.velocity);
-    out.value(p.displacement), out.value(p.external_force), out.value(p.contact_force);
+    out.value(p.displacement), out.value(p.external_force), out.value(p.contact_force), out.value(p.fluid_force);
   }
 }
 
@@ -247,7 +313,7 @@ void restore_plates(io::BinaryReader& in, std::vector<RigidPlate>& plates) {
   for (auto& p : plates) {
     in.string(p.name);
     in.value(p.mass), in.value(p.area), in.value(p.gravity), in.value(p.axis), in.value(p.velocity);
-    in.value(p.displacement), in.value(p.external_force), in.value(p.contact_force);
+    in.value(p.displacement), in.value(p.external_force), in.value(p.contact_force), in.value(p.fluid_force);
   }
 }
 }  // namespace
@@ -267,6 +333,9 @@ void CoupledLoop::save_checkpoint(std::ostream& stream) const {
   out.value(next_checkpoint_);
   out.value<std::uint8_t>(neighbours_ ? 1 : 0);
   if (neighbours_) neighbours_->save(out);
+  state_.fluid.save(out);
+  models_.fluid->save(out);
+  out.value(next_audit_);
 }
 
 void CoupledLoop::restore_checkpoint(std::istream& stream) {
@@ -298,6 +367,12 @@ void CoupledLoop::restore_checkpoint(std::istream& stream) {
   if (had_neighbours != (neighbours_ != nullptr))
     throw io::CheckpointError("the checkpoint's contact model needs other neighbour lists than this case's");
   if (neighbours_) neighbours_->restore(in);
+  const bool fluid_case = state_.fluid.active;
+  state_.fluid.restore(in);
+  if (state_.fluid.active != fluid_case)
+    throw io::CheckpointError("the checkpoint was written with another fluid setting (with or without a fluid solver)");
+  models_.fluid->restore(in);
+  in.value(next_audit_);
   // The run may be longer than the one that wrote the checkpoint; the steps themselves are equal.
   saved.fluid_steps = steps_.fluid_steps;
   steps_ = saved;

@@ -51,7 +51,26 @@ Domain read_domain(const nlohmann::json& resolved, const MaterialTable& material
                             {"set /domain/lower and /domain/upper (the default area is the box's x-y footprint) or /area"}});
     d.plates.push_back(spec);
   }
+  if (resolved.contains("grid")) d.grid = read_grid(resolved["grid"]);
   return d;
+}
+
+GridSpec read_grid(const nlohmann::json& grid) {
+  GridSpec spec;
+  spec.cell_size = grid.at("cell_size").get<double>();
+  auto bound = [&](const char* name) {
+    const auto& j = grid.at(name);
+    if (j.contains("plate") == j.contains("z"))
+      throw ParameterError({fmt::format("/grid/{}", name), "give either \"plate\" or \"z\"",
+                            {"{\"plate\": NAME} follows a plate's inner surface; {\"z\": HEIGHT} is a fixed height, m"}});
+    GridBound b;
+    if (j.contains("plate")) b.plate = j["plate"].get<std::string>();
+    if (j.contains("z")) b.z = j["z"].get<double>();
+    return b;
+  };
+  spec.bottom = bound("bottom");
+  spec.top = bound("top");
+  return spec;
 }
 
 }  // namespace quicksand

@@ -13,8 +13,13 @@ RunSettings RunSettings::from_json(const nlohmann::json& run) {
   if (dem.contains("skin")) s.skin = dem["skin"].get<double>();
   s.skin_fraction = dem.at("skin_fraction").get<double>();
   s.reorder_every = dem.at("reorder_every").get<std::size_t>();
-  if (run.contains("fluid") && run["fluid"].contains("time_step"))
-    s.fluid_time_step = run["fluid"]["time_step"].get<double>();
+  const auto& fluid = run.at("fluid");
+  if (fluid.contains("time_step")) s.fluid_time_step = fluid["time_step"].get<double>();
+  s.fluid_adaptive = fluid.at("adaptive").get<bool>();
+  s.fluid_min_time_step = fluid.at("min_time_step").get<double>();
+  s.fluid_max_time_step = fluid.at("max_time_step").get<double>();
+  s.fluid_forces_every_substep = fluid.at("force_update").get<std::string>() == "every_substep";
+  s.fluid_audit_every = fluid.at("audit_every").get<double>();
   s.gravity = run.at("gravity").get<std::array<double, 3>>();
   const auto& output = run.at("output");
   s.output_every = output.at("every").get<double>();

@@ -1,4 +1,5 @@
-// Plugin "io_text": text outputs (LAMMPS data files, CSV time series).
+// Plugin "io_text": text outputs (LAMMPS data files, CSV time series, fluid profiles).
+#include "fluid_profiles_writer.hpp"
 #include "lammps_data_writer.hpp"
 #include "quicksand/plugin_descriptor.hpp"
 #include "quicksand/plugin_schemas.hpp"
@@ -13,6 +14,8 @@ void register_into(Registrar& r) {
                                    plugin_schemas::schema("writer/lammps_data"), {}});
   r.add<Writer, TimeSeriesWriter>({"time_series", "whole-system scalars over time (CSV)",
                                    plugin_schemas::schema("writer/time_series"), {}});
+  r.add<Writer, FluidProfilesWriter>({"fluid_profiles", "per-height profiles of the fluid grid (CSV)",
+                                      plugin_schemas::schema("writer/fluid_profiles"), {}});
 }
 
 const PluginDescriptor descriptor = make_plugin_descriptor("io_text", QUICKSAND_PLUGIN_VERSION, &register_into);

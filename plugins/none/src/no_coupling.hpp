@@ -4,12 +4,12 @@
 
 namespace quicksand::none {
 
-/// No particle-grid coupling: nothing is deposited and no fluid force is applied.
+/// No particle-grid exchange.
 class NoCoupling final : public ParticleGridCoupling {
  public:
   explicit NoCoupling(Parameters&) {}
-  void particles_to_grid(const SimulationState&, FluidSolver&) override {}
-  void add_fluid_forces(SimulationState&, const FluidSolver&, const DragLaw&) override {}
+  void particles_to_grid(SimulationState&) override {}
+  void compute_fluid_forces(SimulationState&, const DragLaw&) override {}
 };
 
 }  // namespace quicksand::none

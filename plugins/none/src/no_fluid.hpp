@@ -9,8 +9,8 @@ class NoFluid final : public FluidSolver {
  public:
   explicit NoFluid(Parameters&) {}
   bool has_fluid() const override { return false; }
-  void initialize(const SimulationState&, const RunContext&) override {}
-  void advance(const SimulationState&, double) override {}
+  void initialize(SimulationState&, const RunContext&, const DragLaw&) override {}
+  void advance(SimulationState&, double) override {}
 };
 
 }  // namespace quicksand::none

@@ -9,7 +9,8 @@ namespace quicksand::sources {
 Lattice::Lattice(Parameters& params)
     : material_(params.string("material")),
       diameter_(params.number("diameter")),
-      spacing_(params.has("spacing") ? params.number("spacing") : diameter_) {
+      spacing_(params.has("spacing") ? params.number("spacing") : diameter_),
+      frozen_(params.boolean("frozen")) {
   const auto counts = params.raw("counts").get<std::array<long long, 3>>();
   counts_ = counts;
   const auto lower = params.numbers("lower", 3);
@@ -39,6 +40,7 @@ void Lattice::insert(SimulationState& state) {
         for (int k = 0; k < 3; ++k)
           seed.position[k] = lower_[k] + (static_cast<double>(index[k]) + 0.5) * spacing_;
         p.add(seed, density);
+        if (frozen_) p.motion[p.size() - 1] = ParticleMotion::frozen;
       }
 }
 

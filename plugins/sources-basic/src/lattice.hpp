@@ -21,6 +21,7 @@ class Lattice final : public ParticleSource {
   double spacing_;                   // m
   std::array<double, 3> lower_;      // m
   std::array<double, 3> velocity_;   // m/s
+  bool frozen_;                      // held fixed
 };
 
 }  // namespace quicksand::sources

@@ -23,6 +23,9 @@ void drift(ParticleArrays& p, double dt);
 /// Moves each wall by its velocity times dt.
 void move_walls(std::vector<Wall>& walls, double dt);
 
+/// Adds each local particle's stored fluid force (fluid_f*, N) to its force.
+void add_fluid_forces(ParticleArrays& p);
+
 /// Index of the first particle with a non-finite position or velocity, or p.size() when none.
 std::size_t first_non_finite(const ParticleArrays& p);
 

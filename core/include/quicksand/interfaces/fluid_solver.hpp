@@ -2,25 +2,36 @@
 #include <limits>
 
 #include "quicksand/family.hpp"
+#include "quicksand/interfaces/drag_law.hpp"
 #include "quicksand/interfaces/pluggable.hpp"
 #include "quicksand/interfaces/run_context.hpp"
+#include "quicksand/io/binary_stream.hpp"
 #include "quicksand/state/simulation_state.hpp"
 
 namespace quicksand {
 
-/// A pore-fluid solver with a preCICE-like lifecycle. Particle <-> grid transfer is not its job:
-/// that belongs to the ParticleGridCoupling.
+/// A pore-fluid solver with a preCICE-like lifecycle, acting on the grid in
+/// SimulationState::fluid (made by the loop from /grid). Particle <-> grid transfer is not its
+/// job: that belongs to the ParticleGridCoupling, which has deposited the solid fields before
+/// each advance().
 class FluidSolver : public Pluggable {
  public:
   static constexpr Family family = Family::fluid_solver;
   /// True when the solver has a fluid (the `none` solver has not).
   virtual bool has_fluid() const = 0;
-  /// Allocates the grid and sets the initial fields, after the particles are inserted.
-  virtual void initialize(const SimulationState& state, const RunContext& run) = 0;
-  /// Advances the fluid fields by `dt` seconds.
-  virtual void advance(const SimulationState& state, double dt) = 0;
-  /// Largest stable or accurate fluid step, s (infinity when unlimited).
-  virtual double max_time_step() const { return std::numeric_limits<double>::infinity(); }
+  /// Sets the fluid's properties, boundary conditions and initial fields on state.fluid
+  /// (allocated already), after the particles are inserted. `drag` is the case's drag law
+  /// (it outlives the solver), for a solver that takes its permeability from it.
+  virtual void initialize(SimulationState& state, const RunContext& run, const DragLaw& drag) = 0;
+  /// Advances the fluid fields of state.fluid from state.step.time by `dt` seconds.
+  virtual void advance(SimulationState& state, double dt) = 0;
+  /// The fluid step the solver proposes next (its accuracy control), s; infinity when it has
+  /// no preference. The loop keeps it within /run/fluid's limits.
+  virtual double next_time_step() const { return std::numeric_limits<double>::infinity(); }
+  /// Writes the solver's own state (beyond the grid fields) for a checkpoint.
+  virtual void save(io::BinaryWriter&) const {}
+  /// Reads what save() wrote.
+  virtual void restore(io::BinaryReader&) {}
   /// Releases resources at the end of a run.
   virtual void finalize() {}
 };

@@ -1,22 +1,23 @@
 #pragma once
 #include "quicksand/family.hpp"
 #include "quicksand/interfaces/drag_law.hpp"
-#include "quicksand/interfaces/fluid_solver.hpp"
 #include "quicksand/interfaces/pluggable.hpp"
 #include "quicksand/state/simulation_state.hpp"
 
 namespace quicksand {
 
-/// Transfers between particles and the fluid grid: solid volume and momentum sources to the grid
-/// once per fluid step, fluid forces to the particles every DEM substep.
+/// Transfers between particles and the fluid grid state.fluid. Only free particles whose centre
+/// lies in the fluid domain take part (plates lie outside it, conventions.md).
 class ParticleGridCoupling : public Pluggable {
  public:
   static constexpr Family family = Family::particle_grid_coupling;
-  /// Deposits solid volume fraction and interphase momentum of `state` onto `fluid`'s grid.
-  virtual void particles_to_grid(const SimulationState& state, FluidSolver& fluid) = 0;
-  /// Adds the fluid force (drag from `drag`, pressure gradient, buoyancy) to each particle, N.
-  virtual void add_fluid_forces(SimulationState& state, const FluidSolver& fluid,
-                                const DragLaw& drag) = 0;
+  /// Deposits the particles' solid volume (m^3), volume-weighted velocity (m/s) and diameter
+  /// (m) onto the cells; the deposited volume equals the particles' volume.
+  virtual void particles_to_grid(SimulationState& state) = 0;
+  /// Sets every particle's fluid force (ParticleArrays::fluid_f*, N) from the grid's fields
+  /// and `drag`, buoyancy included, and the fluid force on the plates (an undrained top plate
+  /// feels p_top A upward).
+  virtual void compute_fluid_forces(SimulationState& state, const DragLaw& drag) = 0;
 };
 
 }  // namespace quicksand

@@ -5,7 +5,7 @@
 namespace quicksand {
 
 /// The checkpoint file format: "QSCHKPT" then this version. A reader refuses any other version.
-inline constexpr std::uint32_t checkpoint_format_version = 1;
+inline constexpr std::uint32_t checkpoint_format_version = 2;
 
 /// A 64-bit FNV-1a hash of `text`: stable across builds, for the case fingerprint of a checkpoint.
 std::uint64_t fingerprint(const std::string& text);

@@ -1,4 +1,5 @@
 #pragma once
+#include <fstream>
 #include <functional>
 #include <istream>
 #include <ostream>
@@ -60,7 +61,11 @@ class CoupledLoop {
   const PhaseTimer& timer() const { return timer_; }
 
  private:
-  void fluid_step();
+  /// One fluid step of the current number of substeps, or `most_substeps` if fewer.
+  void fluid_step(std::size_t most_substeps);
+  void adapt_fluid_step();
+  void open_fluid_audit();
+  void fluid_audit_due();
   void dem_substep();
   void sample_due();
   void check_finite() const;
@@ -82,6 +87,8 @@ class CoupledLoop {
   std::vector<double> next_probe_;
   std::vector<double> next_writer_;
   double next_checkpoint_ = 0;
+  double next_audit_ = 0;
+  std::ofstream audit_;  // fluid_audit.csv
   bool restored_ = false;
   bool stopped_ = false;
   std::uint64_t materials_version_ = 0;  // of the table the contact model was initialized with

@@ -17,6 +17,11 @@ struct RunSettings {
   double skin_fraction = 0.2;             ///< skin as a fraction of the mean diameter
   std::size_t reorder_every = 20;         ///< neighbour builds between reorderings (0: never)
   std::optional<double> fluid_time_step;  ///< fluid step, s; absent: one DEM step per fluid step
+  bool fluid_adaptive = true;             ///< the solver may vary the fluid step within the limits
+  double fluid_min_time_step = 1e-7;      ///< s
+  double fluid_max_time_step = 1e-2;      ///< s
+  bool fluid_forces_every_substep = false;  ///< recompute fluid forces every substep (else per fluid step)
+  double fluid_audit_every = 1e-3;        ///< interval of fluid_audit.csv rows, s
   std::array<double, 3> gravity = {0.0, 0.0, -9.81};  ///< m/s^2
   double output_every = 0;                ///< default sampling interval of probes and writers, s
   std::string progress = "auto";          ///< auto | bar | log | none

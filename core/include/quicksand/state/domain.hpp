@@ -1,8 +1,10 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
+#include "quicksand/fluid/fluid_grid.hpp"
 #include "quicksand/state/rigid_plate.hpp"
 
 namespace quicksand {
@@ -37,6 +39,7 @@ struct Domain {
   Box box;
   std::vector<Wall> walls;
   std::vector<PlateSpec> plates;
+  std::optional<GridSpec> grid;  ///< the fluid grid, when the case sets /grid
 };
 
 }  // namespace quicksand

@@ -34,6 +34,9 @@ struct ParticleArrays {
   std::vector<double> wx, wy, wz;  ///< angular velocity, rad/s
   std::vector<double> fx, fy, fz;  ///< force, N
   std::vector<double> tx, ty, tz;  ///< torque about the centre, N m
+  /// Fluid force (pressure gradient, drag, buoyancy) of the last coupling update, N; the loop
+  /// adds it to f every substep.
+  std::vector<double> fluid_fx, fluid_fy, fluid_fz;
   std::vector<double> rx, ry, rz;  ///< accumulated rotation vector, integral of w dt, rad
   std::vector<double> turned;      ///< accumulated rotation magnitude, integral of |w| dt, rad
   std::vector<double> radius;      ///< m

@@ -23,6 +23,7 @@ struct RigidPlate {
   std::array<double, 3> displacement = {0, 0, 0};   ///< m, since the start
   std::array<double, 3> external_force = {0, 0, 0}; ///< N, set by the case or a controller
   std::array<double, 3> contact_force = {0, 0, 0};  ///< N, sum over the members of the last substep
+  std::array<double, 3> fluid_force = {0, 0, 0};    ///< N, pore pressure on an undrained plate (set by the coupling)
 };
 
 }  // namespace quicksand

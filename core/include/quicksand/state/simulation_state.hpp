@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "quicksand/dem/neighbour_list.hpp"
+#include "quicksand/fluid/fluid_grid.hpp"
 #include "quicksand/state/domain.hpp"
 #include "quicksand/state/material_table.hpp"
 #include "quicksand/state/particle_arrays.hpp"
@@ -28,6 +29,7 @@ struct SimulationState {
   std::vector<RigidPlate> plates;  ///< indexed by ParticleArrays::body
   std::array<double, 3> gravity = {0.0, 0.0, -9.81};  ///< m/s^2, z up
   StepInfo step;
+  FluidGrid fluid;  ///< the pore-fluid grid and its fields (inactive in a dry run)
   /// The candidate contacts of the current neighbour list, with the forces of the last force
   /// evaluation (null when the contact model needs no pairs). Set by the loop; read by probes.
   const dem::PairList* pairs = nullptr;

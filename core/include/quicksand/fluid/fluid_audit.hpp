@@ -1,0 +1,29 @@
+#pragma once
+#include <cstddef>
+
+#include "quicksand/state/simulation_state.hpp"
+
+namespace quicksand {
+
+/// Whether particle i takes part in the fluid coupling: a particle that is not a plate member
+/// (plates are outside the fluid domain, conventions.md) whose centre lies in the fluid domain.
+/// Frozen particles take part (a rigid packing); the integrator ignores their forces.
+inline bool in_fluid_domain(const FluidGrid& g, const ParticleArrays& p, std::size_t i) {
+  return p.body[i] < 0 && p.z[i] >= g.z_bottom && p.z[i] <= g.z_top;
+}
+
+/// The momentum and volume balance a coupled Darcy run must satisfy (conventions.md), SI.
+struct FluidAudit {
+  double particle_force[3] = {0, 0, 0};  ///< fluid force on the particles in the domain without buoyancy, N
+  double expected_particle_force = 0;    ///< (p_base - p_top) A, N (upward)
+  double plate_force = 0;                ///< z fluid force on the plates, N (p_top A when undrained)
+  double base_force = 0;                 ///< p_base A, N: what the whole solid receives
+  double buoyancy = 0;                   ///< z buoyancy on those particles, rho_f g V, N
+  double deposited_volume = 0;           ///< solid volume on the grid, m^3
+  double particle_volume = 0;            ///< volume of the particles in the fluid domain, m^3
+};
+
+/// The audit of `state` now (its fluid forces as last computed).
+FluidAudit audit_fluid(const SimulationState& state);
+
+}  // namespace quicksand

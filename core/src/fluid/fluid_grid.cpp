@@ -1,0 +1,68 @@
+#include "quicksand/fluid/fluid_grid.hpp"
+
+namespace quicksand {
+
+void FluidGrid::allocate() {
+  const std::size_t n = count();
+  for (auto* field : {&solid_volume, &solid_vx, &solid_vy, &solid_vz, &diameter, &pressure, &permeability, &fluid_vx,
+                      &fluid_vy, &fluid_vz})
+    field->assign(n, 0.0);
+}
+
+void FluidGrid::save(io::BinaryWriter& out) const {
+  out.value(active), out.value(cells), out.value(x0), out.value(y0), out.value(lx), out.value(ly);
+  out.value(z_bottom), out.value(z_top), out.value(v_bottom), out.value(v_top);
+  out.value(bottom_plate), out.value(top_plate), out.value(bottom_offset), out.value(top_offset);
+  out.value(fluid), out.value(top), out.value(base_pressure), out.value(top_pressure), out.value(base_inflow), out.value(base_volume),
+      out.value(carries_velocity);
+  for (const auto* field : {&solid_volume, &solid_vx, &solid_vy, &solid_vz, &diameter, &pressure, &permeability,
+                            &fluid_vx, &fluid_vy, &fluid_vz})
+    out.vector(*field);
+}
+
+void FluidGrid::restore(io::BinaryReader& in) {
+  in.value(active), in.value(cells), in.value(x0), in.value(y0), in.value(lx), in.value(ly);
+  in.value(z_bottom), in.value(z_top), in.value(v_bottom), in.value(v_top);
+  in.value(bottom_plate), in.value(top_plate), in.value(bottom_offset), in.value(top_offset);
+  in.value(fluid), in.value(top), in.value(base_pressure), in.value(top_pressure), in.value(base_inflow), in.value(base_volume),
+      in.value(carries_velocity);
+  for (auto* field : {&solid_volume, &solid_vx, &solid_vy, &solid_vz, &diameter, &pressure, &permeability, &fluid_vx,
+                      &fluid_vy, &fluid_vz})
+    in.vector(*field);
+}
+
+namespace {
+// Flux-continuous pressure on the face between cells a and b (equal half-distances): the
+// permeability-weighted mean, the plain mean where neither has a permeability yet.
+double interior_face(const FluidGrid& g, std::size_t a, std::size_t b) {
+  const double ka = g.permeability[a], kb = g.permeability[b];
+  if (ka + kb <= 0) return 0.5 * (g.pressure[a] + g.pressure[b]);
+  return (ka * g.pressure[a] + kb * g.pressure[b]) / (ka + kb);
+}
+
+std::size_t wrap_next(std::size_t i, std::size_t n) { return i + 1 == n ? 0 : i + 1; }
+std::size_t wrap_prev(std::size_t i, std::size_t n) { return i == 0 ? n - 1 : i - 1; }
+}  // namespace
+
+std::array<double, 6> face_pressures(const FluidGrid& g, std::size_t ix, std::size_t iy, std::size_t iz) {
+  const auto [nx, ny, nz] = g.cells;
+  const std::size_t c = g.index(ix, iy, iz);
+  std::array<double, 6> f{};
+  f[0] = interior_face(g, c, g.index(wrap_prev(ix, nx), iy, iz));
+  f[1] = interior_face(g, c, g.index(wrap_next(ix, nx), iy, iz));
+  f[2] = interior_face(g, c, g.index(ix, wrap_prev(iy, ny), iz));
+  f[3] = interior_face(g, c, g.index(ix, wrap_next(iy, ny), iz));
+  f[4] = iz == 0 ? g.base_pressure : interior_face(g, c, g.index(ix, iy, iz - 1));
+  if (iz + 1 < nz)
+    f[5] = interior_face(g, c, g.index(ix, iy, iz + 1));
+  else
+    f[5] = g.top == TopCondition::drained ? 0.0 : g.pressure[c];
+  return f;
+}
+
+std::array<double, 3> pressure_gradient(const FluidGrid& g, std::size_t ix, std::size_t iy, std::size_t iz) {
+  const auto f = face_pressures(g, ix, iy, iz);
+  return {(f[1] - f[0]) / g.dx(), (f[3] - f[2]) / g.dy(), (f[5] - f[4]) / g.dz()};
+}
+
+}  // namespace quicksand

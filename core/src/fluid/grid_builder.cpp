@@ -1,0 +1,83 @@
+#include "quicksand/fluid/grid_builder.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "quicksand/errors.hpp"
+
+namespace quicksand {
+
+namespace {
+std::int32_t plate_index(const std::vector<RigidPlate>& plates, const std::string& name, const std::string& pointer) {
+  for (std::size_t k = 0; k < plates.size(); ++k)
+    if (plates[k].name == name) return static_cast<std::int32_t>(k);
+  std::vector<std::string> names;
+  for (const auto& p : plates) names.push_back(p.name);
+  throw ParameterError({pointer, fmt::format("there is no plate named '{}'", name),
+                        {names.empty() ? std::string("the case has no plates: give a height with \"z\" instead")
+                                       : fmt::format("one of: {}", fmt::join(names, ", "))}});
+}
+
+// The inner surface of plate `k`: the highest top of its members (upward) or the lowest bottom.
+double inner_surface(const ParticleArrays& p, std::int32_t k, bool upward) {
+  double z = upward ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.body[i] != k) continue;
+    z = upward ? std::max(z, p.z[i] + p.radius[i]) : std::min(z, p.z[i] - p.radius[i]);
+  }
+  return z;
+}
+
+std::size_t cells_along(double length, double cell) {
+  return std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(length / cell)));
+}
+}  // namespace
+
+FluidGrid make_fluid_grid(const GridSpec& spec, const SimulationState& state) {
+  const Box& box = state.domain.box;
+  if (!box.periodic[0] || !box.periodic[1])
+    throw ParameterError({"/domain/periodic", "the fluid grid needs a box periodic in x and y",
+                          {"set /domain/periodic to [true, true, false]"}});
+  FluidGrid g;
+  g.active = true;
+  g.x0 = box.lower[0], g.y0 = box.lower[1];
+  g.lx = box.length(0), g.ly = box.length(1);
+  auto place = [&](const GridBound& b, const std::string& pointer, bool bottom) {
+    if (b.plate.empty()) return std::pair<std::int32_t, double>{-1, b.z};
+    const std::int32_t k = plate_index(state.plates, b.plate, pointer + "/plate");
+    return std::pair<std::int32_t, double>{k, inner_surface(state.particles, k, bottom)};
+  };
+  const auto [bottom_plate, z_bottom] = place(spec.bottom, "/grid/bottom", true);
+  const auto [top_plate, z_top] = place(spec.top, "/grid/top", false);
+  if (!(z_top > z_bottom))
+    throw ParameterError({"/grid", fmt::format("the fluid domain has no height: bottom at {} m, top at {} m", z_bottom, z_top),
+                          {"the top bound must lie above the bottom bound"}});
+  g.bottom_plate = bottom_plate, g.top_plate = top_plate;
+  g.z_bottom = z_bottom, g.z_top = z_top;
+  auto displacement = [&](std::int32_t k) { return k < 0 ? 0.0 : state.plates[static_cast<std::size_t>(k)].displacement[2]; };
+  g.bottom_offset = z_bottom - displacement(bottom_plate);
+  g.top_offset = z_top - displacement(top_plate);
+  g.cells = {cells_along(g.lx, spec.cell_size), cells_along(g.ly, spec.cell_size), cells_along(z_top - z_bottom, spec.cell_size)};
+  g.allocate();
+  follow_plates(g, state.plates);
+  return g;
+}
+
+void follow_plates(FluidGrid& g, const std::vector<RigidPlate>& plates) {
+  if (g.bottom_plate >= 0) {
+    const auto& p = plates[static_cast<std::size_t>(g.bottom_plate)];
+    g.z_bottom = g.bottom_offset + p.displacement[2];
+    g.v_bottom = p.velocity[2];
+  }
+  if (g.top_plate >= 0) {
+    const auto& p = plates[static_cast<std::size_t>(g.top_plate)];
+    g.z_top = g.top_offset + p.displacement[2];
+    g.v_top = p.velocity[2];
+  }
+}
+
+}  // namespace quicksand

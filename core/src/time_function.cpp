@@ -1,0 +1,43 @@
+#include "quicksand/time_function.hpp"
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+namespace quicksand {
+
+TimeFunction TimeFunction::constant(double value) { return table({{0.0, value}}); }
+
+TimeFunction TimeFunction::ramp(double initial, double rate, double start) {
+  TimeFunction f;
+  f.points_ = {{start, initial}};
+  f.rate_after_ = rate;
+  return f;
+}
+
+TimeFunction TimeFunction::table(std::vector<std::pair<double, double>> points) {
+  TimeFunction f;
+  f.points_ = std::move(points);
+  return f;
+}
+
+TimeFunction TimeFunction::from_json(const nlohmann::json& j) {
+  const std::string type = j.at("type").get<std::string>();
+  if (type == "constant") return constant(j.at("value").get<double>());
+  if (type == "ramp") return ramp(j.value("initial", 0.0), j.at("rate").get<double>(), j.value("start", 0.0));
+  std::vector<std::pair<double, double>> points;
+  for (const auto& p : j.at("points")) points.emplace_back(p.at(0).get<double>(), p.at(1).get<double>());
+  return table(std::move(points));
+}
+
+double TimeFunction::operator()(double time) const {
+  if (points_.empty()) return 0.0;
+  if (time <= points_.front().first) return points_.front().second;
+  if (time >= points_.back().first) return points_.back().second + rate_after_ * (time - points_.back().first);
+  const auto next = std::upper_bound(points_.begin(), points_.end(), time,
+                                     [](double t, const std::pair<double, double>& p) { return t < p.first; });
+  const auto prev = next - 1;
+  const double s = (time - prev->first) / (next->first - prev->first);
+  return prev->second + s * (next->second - prev->second);
+}
+
+}  // namespace quicksand

@@ -1,0 +1,105 @@
+#include "volume_coupling.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "quicksand/fluid/fluid_audit.hpp"
+
+namespace quicksand::coupling {
+
+namespace {
+double sphere_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }
+}  // namespace
+
+std::array<Axis, 3> grid_axes(const FluidGrid& g) {
+  return {Axis{g.x0, g.dx(), g.cells[0], true}, Axis{g.y0, g.dy(), g.cells[1], true},
+          Axis{g.z_bottom, g.dz(), g.cells[2], false}};
+}
+
+void VolumeCoupling::for_each_cell(const std::array<Axis, 3>& axes, const ParticleArrays& p, std::size_t i,
+                                   const FluidGrid& g, auto&& visit) const {
+  const AxisWeights wx = weights_along(axes[0], 0, p.x[i], p.radius[i]);
+  const AxisWeights wy = weights_along(axes[1], 1, p.y[i], p.radius[i]);
+  const AxisWeights wz = weights_along(axes[2], 2, p.z[i], p.radius[i]);
+  for (std::size_t c = 0; c < wz.count; ++c)
+    for (std::size_t b = 0; b < wy.count; ++b)
+      for (std::size_t a = 0; a < wx.count; ++a)
+        visit(g.index(wx.cell[a], wy.cell[b], wz.cell[c]), wx.weight[a] * wy.weight[b] * wz.weight[c]);
+}
+
+void VolumeCoupling::particles_to_grid(SimulationState& state) {
+  FluidGrid& g = state.fluid;
+  const ParticleArrays& p = state.particles;
+  for (auto* f : {&g.solid_volume, &g.solid_vx, &g.solid_vy, &g.solid_vz, &g.diameter}) std::fill(f->begin(), f->end(), 0.0);
+  const auto axes = grid_axes(g);
+  double diameter_sum = 0, volume_sum = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!in_fluid_domain(g, p, i)) continue;
+    const double v = sphere_volume(p.radius[i]);
+    diameter_sum += v * 2 * p.radius[i], volume_sum += v;
+    for_each_cell(axes, p, i, g, [&](std::size_t c, double w) {
+      g.solid_volume[c] += w * v;
+      g.solid_vx[c] += w * v * p.vx[i];
+      g.solid_vy[c] += w * v * p.vy[i];
+      g.solid_vz[c] += w * v * p.vz[i];
+      g.diameter[c] += w * v * 2 * p.radius[i];
+    });
+  }
+  const double mean_diameter = volume_sum > 0 ? diameter_sum / volume_sum : 0.0;
+  for (std::size_t c = 0; c < g.count(); ++c) {
+    const double v = g.solid_volume[c];
+    if (v > 0) {
+      g.solid_vx[c] /= v, g.solid_vy[c] /= v, g.solid_vz[c] /= v, g.diameter[c] /= v;
+    } else {
+      g.diameter[c] = mean_diameter;
+    }
+  }
+}
+
+void VolumeCoupling::compute_fluid_forces(SimulationState& state, const DragLaw& drag) {
+  FluidGrid& g = state.fluid;
+  ParticleArrays& p = state.particles;
+  const std::size_t n = g.count();
+  for (auto& f : force_density_) f.assign(n, 0.0);
+  const double cell_volume = g.cell_volume();
+  // Per cell: grad p, divided by the solid fraction with a Darcy solver.
+  for (std::size_t iz = 0; iz < g.cells[2]; ++iz)
+    for (std::size_t iy = 0; iy < g.cells[1]; ++iy)
+      for (std::size_t ix = 0; ix < g.cells[0]; ++ix) {
+        const std::size_t c = g.index(ix, iy, iz);
+        const auto grad = pressure_gradient(g, ix, iy, iz);
+        const double solid = g.solid_volume[c] / cell_volume;
+        const double scale = g.carries_velocity ? 1.0 : (solid > 0 ? 1.0 / solid : 0.0);
+        for (int k = 0; k < 3; ++k) force_density_[k][c] = grad[k] * scale;
+      }
+  const auto axes = grid_axes(g);
+  const double rho = g.fluid.density;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.fluid_fx[i] = p.fluid_fy[i] = p.fluid_fz[i] = 0.0;
+    if (!in_fluid_domain(g, p, i)) continue;
+    const double v = sphere_volume(p.radius[i]);
+    double f[3] = {-rho * v * state.gravity[0], -rho * v * state.gravity[1], -rho * v * state.gravity[2]};  // buoyancy
+    double u[3] = {0, 0, 0}, porosity = 0;
+    for_each_cell(axes, p, i, g, [&](std::size_t c, double w) {
+      for (int k = 0; k < 3; ++k) f[k] -= w * v * force_density_[k][c];
+      if (g.carries_velocity) {
+        u[0] += w * g.fluid_vx[c], u[1] += w * g.fluid_vy[c], u[2] += w * g.fluid_vz[c];
+        porosity += w * g.porosity(c);
+      }
+    });
+    if (g.carries_velocity) {  // drag f_i (u_f - v_i)
+      const double slip[3] = {u[0] - p.vx[i], u[1] - p.vy[i], u[2] - p.vz[i]};
+      const double speed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
+      const double coefficient =
+          drag.coefficient({std::clamp(porosity, 1e-3, 1.0), 2 * p.radius[i], speed, rho, g.fluid.viscosity});
+      for (int k = 0; k < 3; ++k) f[k] += coefficient * slip[k];
+    }
+    p.fluid_fx[i] = f[0], p.fluid_fy[i] = f[1], p.fluid_fz[i] = f[2];
+  }
+  for (auto& plate : state.plates) plate.fluid_force = {0, 0, 0};
+  if (g.top == TopCondition::undrained && g.top_plate >= 0)
+    state.plates[static_cast<std::size_t>(g.top_plate)].fluid_force[2] = g.top_pressure * g.area();
+}
+
+}  // namespace quicksand::coupling

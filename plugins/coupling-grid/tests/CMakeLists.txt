@@ -1,0 +1,5 @@
+add_executable(coupling_grid_tests deposit_kernels_test.cpp)
+target_include_directories(coupling_grid_tests PRIVATE ../src)
+target_link_libraries(coupling_grid_tests PRIVATE GTest::gtest_main)
+quicksand_set_warnings(coupling_grid_tests)
+gtest_discover_tests(coupling_grid_tests DISCOVERY_MODE PRE_TEST)

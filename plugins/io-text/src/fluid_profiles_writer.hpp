@@ -1,0 +1,25 @@
+#pragma once
+#include <fstream>
+#include <string>
+
+#include "quicksand/interfaces/writer.hpp"
+#include "quicksand/parameters.hpp"
+
+namespace quicksand::io {
+
+/// Per-height profiles of the fluid grid as CSV, one row per cell layer and sample: layer means
+/// of the excess pressure, porosity, permeability and solid and fluid vertical velocity
+/// (schemas/writer/fluid_profiles.schema.json). Kozeny-Carman profiles of the paper's kind.
+class FluidProfilesWriter final : public Writer {
+ public:
+  explicit FluidProfilesWriter(Parameters& params);
+  void initialize(const SimulationState& state, const RunContext& run) override;
+  void write(const SimulationState& state) override;
+  void finalize(const SimulationState&) override { out_.close(); }
+
+ private:
+  std::string file_;
+  std::ofstream out_;
+};
+
+}  // namespace quicksand::io
