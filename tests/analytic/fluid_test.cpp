@@ -218,6 +218,17 @@ TEST(RaisedPlate, ARestartedFluidRunEndsBitwiseEqual) {
   EXPECT_TRUE(read_file(dir.path() / "resumed" / "checkpoints" / files.back().filename()) == read_file(files.back()));
 }
 
+TEST(Permeability, FromTheDragLawIsItsSlowFlowLimit) {
+  // Gidaspow's dense branch implies Kozeny-Carman with C = 150 (physics.md §5).
+  json c = layer_case(1e-5, {{"permeability", "drag_law"}}, 1e-5);
+  c["drag"] = {{"type", "gidaspow"}};
+  TempDir dir("fluid");
+  const auto out = run_case(dir, "k", c);
+  const Csv csv(out / "fluid_profiles.csv");
+  const double expected = d * d * std::pow(porosity, 3) / (150 * std::pow(1 - porosity, 2));
+  for (const double k : csv.column("permeability_m2")) EXPECT_NEAR(k, expected, 1e-8 * expected);  // 9 digits in the CSV
+}
+
 TEST(BasalRamp, DrainedTopFollowsTheDiffusionSolution) { check_ramp(true); }
 TEST(BasalRamp, UndrainedTopFollowsTheDiffusionSolutionAndLags) { check_ramp(false); }
 

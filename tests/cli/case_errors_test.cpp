@@ -172,5 +172,25 @@ TEST(CaseErrors, InvalidJsonNamesLineAndColumn) {
   EXPECT_FALSE(fs::exists(dir.path() / "case_output"));
 }
 
+TEST(CaseErrors, AFluidSolverWithoutAGrid) {
+  json c = small_case();
+  c["fluid"] = {{"type", "darcy_compressible"}};
+  expect_refused(run_case(c),
+                 "config error: case.json at /grid\n"
+                 "  the fluid solver needs a grid, and the case sets none\n"
+                 "  add /grid with cell_size, bottom and top (see docs/cases.md)\n");
+}
+
+TEST(CaseErrors, AGridBoundOnAPlateThatDoesNotExist) {
+  json c = small_case();
+  c["domain"] = {{"lower", {0, 0, 0}}, {"upper", {0.002, 0.002, 0.002}}, {"periodic", {true, true, false}}};
+  c["fluid"] = {{"type", "darcy_compressible"}};
+  c["grid"] = {{"cell_size", 0.001}, {"bottom", {{"plate", "floor"}}}, {"top", {{"z", 0.002}}}};
+  expect_refused(run_case(c),
+                 "config error: case.json at /grid/bottom/plate\n"
+                 "  there is no plate named 'floor'\n"
+                 "  the case has no plates: give a height with \"z\" instead\n");
+}
+
 }  // namespace
 }  // namespace quicksand::test

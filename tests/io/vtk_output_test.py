@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Reads quicksand's VTK output with VTK's own XML reader (python3-vtk9) and checks it against the
 particle_trace CSV of the same run: same particles, positions, velocities and radii; contact lines
-whose ends are touching particles; collections that list every snapshot.
+whose ends are touching particles; collections that list every snapshot; and the fluid grid
+(StructuredGrid) against the fluid_profiles CSV of a fluid run.
 Usage: vtk_output_test.py QUICKSAND_CLI WORK_DIR"""
 import csv
 import json
@@ -98,7 +99,47 @@ for line in range(contacts.GetNumberOfLines()):
     length = math.dist(a, b)
     check(length < 0.001, f"contact {line} joins centres {length} m apart: not touching")
 
+# The fluid grid: a frozen lattice of 1 mm spheres, 4 x 4 x 10 cells of 1 mm, the base pressure
+# ramped. The StructuredGrid's cells and pressures are those of the fluid_profiles CSV.
+fluid_case = {
+    "run": {"duration": 3e-5, "dem": {"time_step": 1e-5}, "fluid": {"time_step": 1e-5, "adaptive": False},
+            "gravity": [0, 0, 0], "output": {"every": 1e-5, "progress": "none"}},
+    "domain": {"lower": [0, 0, 0], "upper": [0.004, 0.004, 0.01], "periodic": [True, True, False]},
+    "materials": {"glass": {"density": 2500, "youngs_modulus": 1e8, "poisson_ratio": 0.23}},
+    "sources": [{"type": "lattice", "material": "glass", "diameter": 0.001, "counts": [4, 4, 10], "frozen": True}],
+    "grid": {"cell_size": 0.001, "bottom": {"z": 0}, "top": {"z": 0.01}},
+    "fluid": {"type": "darcy_compressible", "compressibility": 1e-5, "base_pressure": {"type": "ramp", "rate": 1e7}},
+    "coupling": {"type": "centroid"},
+    "writers": [{"type": "vtk", "contacts": False}, {"type": "fluid_profiles"}],
+}
+with open(os.path.join(work, "fluid.json"), "w") as f:
+    json.dump(fluid_case, f)
+subprocess.run([cli, "run", "fluid.json"], cwd=work, check=True)
+fluid_out = os.path.join(work, "fluid_output")
+entries = ET.parse(os.path.join(fluid_out, "fluid.pvd")).getroot().find("Collection").findall("DataSet")
+check(len(entries) == 4, f"fluid.pvd lists {len(entries)} snapshots, expected 4")
+reader = vtk.vtkXMLStructuredGridReader()
+reader.SetFileName(os.path.join(fluid_out, "vtk", "fluid_000003.vts"))
+reader.Update()
+check(reader.GetErrorCode() == 0, "VTK could not read the fluid grid")
+grid = reader.GetOutput()
+check(list(grid.GetDimensions()) == [5, 5, 11], f"fluid grid dimensions {grid.GetDimensions()}, expected 5 5 11 points")
+bounds = grid.GetBounds()
+check(abs(bounds[4]) < 1e-15 and abs(bounds[5] - 0.01) < 1e-15, f"fluid grid z bounds {bounds[4:]}")
+pressure = values(grid.GetCellData().GetArray("pressure"))
+porosity = values(grid.GetCellData().GetArray("porosity"))
+check(all(abs(n - (1 - math.pi / 6)) < 1e-12 for n in porosity), "one sphere per cell: porosity 1 - pi/6")
+profile = [r for r in csv.DictReader(open(os.path.join(fluid_out, "fluid_profiles.csv"))) if abs(float(r["time_s"]) - 3e-5) < 1e-12]
+check(len(profile) == 10, f"{len(profile)} profile layers at the last sample, expected 10")
+for r in profile:
+    layer = int(r["layer"])
+    cells = pressure[16 * layer:16 * (layer + 1)]
+    check(abs(sum(cells) / 16 - float(r["pressure_Pa"])) <= 1e-8 * (1 + abs(float(r["pressure_Pa"]))),  # 9 digits in the CSV
+          f"layer {layer}: VTK pressure differs from the profile")
+check(max(pressure) > 0, "the ramped base pressure has entered the grid")
+
 if failures:
     print("FAIL:\n  " + "\n  ".join(failures[:20]))
     sys.exit(1)
-print(f"PASS: VTK read {particles.GetNumberOfPoints()} particles and {contacts.GetNumberOfLines()} contacts, equal to the trace")
+print(f"PASS: VTK read {particles.GetNumberOfPoints()} particles and {contacts.GetNumberOfLines()} contacts, equal to the trace, "
+      f"and a {grid.GetNumberOfCells()}-cell fluid grid equal to the profiles")

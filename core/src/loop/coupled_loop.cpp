@@ -140,6 +140,10 @@ void CoupledLoop::form_plates() {
 void CoupledLoop::initialize() {
   ScopedPhase timed(timer_, Phase::setup);
   run_.restarted = restored_;
+  if (state_.fluid.active && !restored_) {  // the solver's initial fields may depend on the solid
+    follow_plates(state_.fluid, state_.plates);
+    models_.coupling->particles_to_grid(state_);
+  }
   models_.fluid->initialize(state_, run_, *models_.drag);
   if (state_.fluid.active) open_fluid_audit();
   for (auto& c : models_.controllers) c->initialize(state_, run_);
@@ -152,8 +156,6 @@ void CoupledLoop::initialize() {
     state_.particles.clear_forces();
     contact_forces();
     if (state_.fluid.active) {
-      follow_plates(state_.fluid, state_.plates);
-      models_.coupling->particles_to_grid(state_);
       models_.coupling->compute_fluid_forces(state_, *models_.drag);
       dem::add_fluid_forces(state_.particles);
     }

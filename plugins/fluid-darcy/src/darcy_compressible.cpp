@@ -38,7 +38,7 @@ void DarcyCompressible::initialize(SimulationState& state, const RunContext& run
   g.base_pressure = base_pressure_(state.step.time);
   std::fill(g.pressure.begin(), g.pressure.end(), initial_pressure_);
   g.top_pressure = top_ == TopCondition::undrained ? initial_pressure_ : 0.0;
-  update_permeability(g);
+  update_permeability(g);  // of the initial deposit
 }
 
 double DarcyCompressible::next_time_step() const {
@@ -48,6 +48,10 @@ double DarcyCompressible::next_time_step() const {
 void DarcyCompressible::update_permeability(FluidGrid& g) const {
   for (std::size_t c = 0; c < g.count(); ++c) {
     const double n = std::clamp(g.porosity(c), min_porosity_, max_porosity_);
+    if (!(g.diameter[c] > 0)) {  // no particle anywhere: no permeability to speak of
+      g.permeability[c] = 0;
+      continue;
+    }
     g.permeability[c] = from_drag_law_ ? drag_->slow_flow_permeability(n, g.diameter[c], fluid_.density, fluid_.viscosity)
                                        : kozeny_carman(g.diameter[c], n, kozeny_constant_);
   }

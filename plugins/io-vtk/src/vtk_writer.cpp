@@ -11,7 +11,8 @@ namespace quicksand::io {
 
 namespace fs = std::filesystem;
 
-VtkWriter::VtkWriter(Parameters& params) : contacts_(params.boolean("contacts")), folder_(params.string("folder")) {}
+VtkWriter::VtkWriter(Parameters& params)
+    : contacts_(params.boolean("contacts")), fluid_(params.boolean("fluid")), folder_(params.string("folder")) {}
 
 void VtkWriter::initialize(const SimulationState&, const RunContext& run) {
   root_ = run.output_dir;
@@ -28,6 +29,11 @@ void VtkWriter::write(const SimulationState& state) {
     const std::string contacts = fmt::format("{}/contacts_{:06d}.vtp", folder_, k);
     write_contacts(state, root_ / contacts);
     contact_files_.push_back(contacts);
+  }
+  if (fluid_ && state.fluid.active) {
+    const std::string fluid = fmt::format("{}/fluid_{:06d}.vts", folder_, k);
+    write_fluid(state, root_ / fluid);
+    fluid_files_.push_back(fluid);
   }
   // Rewritten every time, so that the collections are complete even after a failed run.
   write_collections();
@@ -85,12 +91,43 @@ void VtkWriter::write_contacts(const SimulationState& state, const fs::path& fil
                  {float64_array("normal_force", normal), float64_array("tangential_force", tangential)});
 }
 
+void VtkWriter::write_fluid(const SimulationState& state, const fs::path& file) const {
+  const FluidGrid& g = state.fluid;
+  const auto [nx, ny, nz] = g.cells;
+  std::vector<double> points;
+  points.reserve(3 * (nx + 1) * (ny + 1) * (nz + 1));
+  for (std::size_t iz = 0; iz <= nz; ++iz)
+    for (std::size_t iy = 0; iy <= ny; ++iy)
+      for (std::size_t ix = 0; ix <= nx; ++ix) {
+        points.push_back(g.x0 + static_cast<double>(ix) * g.dx());
+        points.push_back(g.y0 + static_cast<double>(iy) * g.dy());
+        points.push_back(g.z_bottom + static_cast<double>(iz) * g.dz());
+      }
+  const std::size_t n = g.count();
+  std::vector<double> porosity(n), solid(3 * n), fluid(3 * n);
+  for (std::size_t c = 0; c < n; ++c) {
+    porosity[c] = g.porosity(c);
+    solid[3 * c] = g.solid_vx[c], solid[3 * c + 1] = g.solid_vy[c], solid[3 * c + 2] = g.solid_vz[c];
+    fluid[3 * c] = g.fluid_vx[c], fluid[3 * c + 1] = g.fluid_vy[c], fluid[3 * c + 2] = g.fluid_vz[c];
+  }
+  std::ofstream out(file, std::ios::binary);
+  const std::size_t cells[3] = {nx, ny, nz};
+  write_structured_grid(out, cells, points,
+                        {float64_array("pressure", g.pressure), float64_array("porosity", porosity),
+                         float64_array("permeability", g.permeability), float64_array("diameter", g.diameter),
+                         float64_array("solid_velocity", solid, 3), float64_array("fluid_velocity", fluid, 3)});
+}
+
 void VtkWriter::write_collections() const {
   std::ofstream particles(root_ / "particles.pvd");
   write_collection(particles, times_, particle_files_);
   if (contacts_) {
     std::ofstream contacts(root_ / "contacts.pvd");
     write_collection(contacts, times_, contact_files_);
+  }
+  if (!fluid_files_.empty()) {
+    std::ofstream fluid(root_ / "fluid.pvd");
+    write_collection(fluid, times_, fluid_files_);
   }
 }
 

@@ -8,8 +8,8 @@
 
 namespace quicksand::io {
 
-/// Particles (and contacts, as lines: force chains) as VTK XML PolyData with ParaView
-/// collections (schemas/writer/vtk.schema.json).
+/// Particles (and contacts, as lines: force chains) as VTK XML PolyData, and the fluid grid as
+/// a StructuredGrid, with ParaView collections (schemas/writer/vtk.schema.json).
 class VtkWriter final : public Writer {
  public:
   explicit VtkWriter(Parameters& params);
@@ -20,13 +20,15 @@ class VtkWriter final : public Writer {
  private:
   void write_particles(const SimulationState& state, const std::filesystem::path& file) const;
   void write_contacts(const SimulationState& state, const std::filesystem::path& file) const;
+  void write_fluid(const SimulationState& state, const std::filesystem::path& file) const;
   void write_collections() const;
 
   bool contacts_;
+  bool fluid_;
   std::string folder_;
   std::filesystem::path root_;
   std::vector<double> times_;
-  std::vector<std::string> particle_files_, contact_files_;
+  std::vector<std::string> particle_files_, contact_files_, fluid_files_;
 };
 
 }  // namespace quicksand::io

@@ -57,6 +57,19 @@ void write_polydata(std::ostream& out, const std::vector<double>& points, const 
   out << "</" << section << ">\n</Piece>\n</PolyData>\n</VTKFile>\n";
 }
 
+void write_structured_grid(std::ostream& out, const std::size_t cells[3], const std::vector<double>& points,
+                           const std::vector<DataArray>& cell_data) {
+  const std::string extent = fmt::format("0 {} 0 {} 0 {}", cells[0], cells[1], cells[2]);
+  out << "<?xml version=\"1.0\"?>\n"
+         "<VTKFile type=\"StructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+      << fmt::format("<StructuredGrid WholeExtent=\"{}\">\n<Piece Extent=\"{}\">\n", extent, extent);
+  out << "<Points>\n";
+  write_data_array(out, float64_array("Points", points, 3));
+  out << "</Points>\n<CellData>\n";
+  for (const auto& a : cell_data) write_data_array(out, a);
+  out << "</CellData>\n</Piece>\n</StructuredGrid>\n</VTKFile>\n";
+}
+
 void write_collection(std::ostream& out, const std::vector<double>& times, const std::vector<std::string>& files) {
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
   for (std::size_t k = 0; k < files.size(); ++k)

@@ -35,6 +35,11 @@ struct Cells {
 void write_polydata(std::ostream& out, const std::vector<double>& points, const Cells& cells,
                     const std::vector<DataArray>& point_data, const std::vector<DataArray>& cell_data);
 
+/// Writes a VTK XML StructuredGrid file (.vts) of cells[0] x cells[1] x cells[2] cells:
+/// `points` are the (cells + 1) corner points, x fastest, then y, then z (x y z interleaved, m).
+void write_structured_grid(std::ostream& out, const std::size_t cells[3], const std::vector<double>& points,
+                           const std::vector<DataArray>& cell_data);
+
 /// A ParaView collection (.pvd) of `files` (relative paths) at `times` (s).
 void write_collection(std::ostream& out, const std::vector<double>& times, const std::vector<std::string>& files);
 

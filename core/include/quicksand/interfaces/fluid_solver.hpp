@@ -20,7 +20,8 @@ class FluidSolver : public Pluggable {
   /// True when the solver has a fluid (the `none` solver has not).
   virtual bool has_fluid() const = 0;
   /// Sets the fluid's properties, boundary conditions and initial fields on state.fluid
-  /// (allocated already), after the particles are inserted. `drag` is the case's drag law
+  /// (allocated, with the initial solid deposited), after the particles are inserted. On a
+  /// restart (run.restarted) the fields come from the checkpoint and must be kept. `drag` is the case's drag law
   /// (it outlives the solver), for a solver that takes its permeability from it.
   virtual void initialize(SimulationState& state, const RunContext& run, const DragLaw& drag) = 0;
   /// Advances the fluid fields of state.fluid from state.step.time by `dt` seconds.
