@@ -229,6 +229,48 @@ TEST(Permeability, FromTheDragLawIsItsSlowFlowLimit) {
   for (const double k : csv.column("permeability_m2")) EXPECT_NEAR(k, expected, 1e-8 * expected);  // 9 digits in the CSV
 }
 
+// Two-way coupling with moving particles: 10 layers of 4 x 4 free 1 mm glass spheres (a simple
+// cubic stack) on a plate, in water, the base pressure ramped at 1 kPa/s under a drained top.
+// The particles receive (p_base - 0) A from the fluid (conventions.md), so the plate carries
+// W' - p_base A, W' the buoyant weight, and the stack lifts off at p_base = W' / A = 77.05 Pa.
+TEST(Fluidization, TheStackLiftsWhenTheBasePressureCarriesItsBuoyantWeight) {
+  const double rate = 1000, area = width * width;
+  const double buoyant_weight = 160 * pi / 6 * d * d * d * (2500 - 1000) * 9.81;
+  json c = layer_case(0.09, {{"base_pressure", {{"type", "ramp"}, {"rate", rate}}}}, 0.0005);
+  c["run"]["dem"] = json::object();  // the default step, 0.2 Rayleigh times
+  c["run"]["fluid"] = {{"time_step", 1e-4}};
+  c["run"]["gravity"] = {0, 0, -9.81};
+  c["fluid"].erase("compressibility");  // water
+  c["domain"]["upper"] = {width, width, 0.03};
+  c["materials"]["glass"]["restitution"] = 0.5;
+  c["sources"][0]["counts"] = {4, 4, 11};
+  c["sources"][0].erase("frozen");
+  c["plates"] = {{{"name", "bottom"}, {"region", {{"lower", {-1, -1, 0}}, {"upper", {1, 1, 1e-3}}}}}};
+  c["contact"] = {{"type", "hertz_mindlin"}};
+  c["grid"] = {{"cell_size", d}, {"bottom", {{"plate", "bottom"}}}, {"top", {{"z", 0.011}}}};
+  c["writers"] = {{{"type", "time_series"}, {"every", 0.0005}}};
+  TempDir dir("fluid");
+  const auto out = run_case(dir, "lift", c);
+  const Csv series(out / "time_series.csv");
+  const auto t = series.column("time_s"), force = series.column("bottom_fz_N");
+  double lift = 0;
+  for (std::size_t r = 0; r < series.rows(); ++r) {
+    if (t[r] < 0.03) continue;  // the stack's first elastic oscillations under gravity
+    if (lift == 0 && force[r] == 0) lift = t[r];
+    // The contacts carry what the fluid does not, within the stack's remaining oscillation
+    // (measured up to 0.073 W').
+    if (lift == 0) {
+      EXPECT_NEAR(-force[r], buoyant_weight - rate * t[r] * area, 0.12 * buoyant_weight) << "t = " << t[r];
+    }
+  }
+  ASSERT_GT(lift, 0) << "the stack never lifted";
+  // Measured: off at 76.5 Pa (0.7 % early: the oscillation); 3 % allowed.
+  EXPECT_NEAR(rate * lift, buoyant_weight / area, 0.03 * buoyant_weight / area);
+  const Csv audit(out / "fluid_audit.csv");
+  const auto pf = audit.column("particle_force_z_N"), base = audit.column("base_force_N");
+  for (std::size_t r = 0; r < audit.rows(); ++r) EXPECT_NEAR(pf[r], base[r], 1e-9 * buoyant_weight + 1e-9 * std::abs(base[r]));
+}
+
 TEST(BasalRamp, DrainedTopFollowsTheDiffusionSolution) { check_ramp(true); }
 TEST(BasalRamp, UndrainedTopFollowsTheDiffusionSolutionAndLags) { check_ramp(false); }
 
