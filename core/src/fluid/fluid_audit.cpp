@@ -23,6 +23,10 @@ FluidAudit audit_fluid(const SimulationState& state) {
   a.expected_particle_force = (g.base_pressure - g.top_pressure) * g.area();
   a.base_force = g.base_pressure * g.area();
   for (const double v : g.solid_volume) a.deposited_volume += v;
+  if (g.carries_velocity) {
+    a.drag_on_particles = g.drag_on_particles[2];
+    for (std::size_t c = 0; c < g.count(); ++c) a.drag_lost_by_fluid += g.drag_sum[c] * g.fluid_vz[c] - g.drag_vz[c];
+  }
   return a;
 }
 

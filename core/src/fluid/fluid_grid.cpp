@@ -2,11 +2,14 @@
 
 namespace quicksand {
 
+std::vector<std::vector<double>*> FluidGrid::all_fields() {
+  return {&solid_volume, &solid_vx, &solid_vy, &solid_vz, &diameter, &drag_sum, &drag_vx,  &drag_vy,
+          &drag_vz,      &pressure, &permeability, &fluid_vx, &fluid_vy, &fluid_vz};
+}
+
 void FluidGrid::allocate() {
   const std::size_t n = count();
-  for (auto* field : {&solid_volume, &solid_vx, &solid_vy, &solid_vz, &diameter, &pressure, &permeability, &fluid_vx,
-                      &fluid_vy, &fluid_vz})
-    field->assign(n, 0.0);
+  for (auto* field : all_fields()) field->assign(n, 0.0);
 }
 
 void FluidGrid::save(io::BinaryWriter& out) const {
@@ -15,9 +18,8 @@ void FluidGrid::save(io::BinaryWriter& out) const {
   out.value(bottom_plate), out.value(top_plate), out.value(bottom_offset), out.value(top_offset);
   out.value(fluid), out.value(top), out.value(base_pressure), out.value(top_pressure), out.value(base_inflow), out.value(base_volume),
       out.value(carries_velocity);
-  for (const auto* field : {&solid_volume, &solid_vx, &solid_vy, &solid_vz, &diameter, &pressure, &permeability,
-                            &fluid_vx, &fluid_vy, &fluid_vz})
-    out.vector(*field);
+  out.value(drag_on_particles);
+  for (const auto* field : const_cast<FluidGrid*>(this)->all_fields()) out.vector(*field);
 }
 
 void FluidGrid::restore(io::BinaryReader& in) {
@@ -26,9 +28,8 @@ void FluidGrid::restore(io::BinaryReader& in) {
   in.value(bottom_plate), in.value(top_plate), in.value(bottom_offset), in.value(top_offset);
   in.value(fluid), in.value(top), in.value(base_pressure), in.value(top_pressure), in.value(base_inflow), in.value(base_volume),
       in.value(carries_velocity);
-  for (auto* field : {&solid_volume, &solid_vx, &solid_vy, &solid_vz, &diameter, &pressure, &permeability, &fluid_vx,
-                      &fluid_vy, &fluid_vz})
-    in.vector(*field);
+  in.value(drag_on_particles);
+  for (auto* field : all_fields()) in.vector(*field);
 }
 
 namespace {

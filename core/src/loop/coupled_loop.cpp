@@ -142,7 +142,7 @@ void CoupledLoop::initialize() {
   run_.restarted = restored_;
   if (state_.fluid.active && !restored_) {  // the solver's initial fields may depend on the solid
     follow_plates(state_.fluid, state_.plates);
-    models_.coupling->particles_to_grid(state_);
+    models_.coupling->particles_to_grid(state_, *models_.drag);
   }
   models_.fluid->initialize(state_, run_, *models_.drag);
   if (state_.fluid.active) open_fluid_audit();
@@ -156,7 +156,7 @@ void CoupledLoop::initialize() {
     state_.particles.clear_forces();
     contact_forces();
     if (state_.fluid.active) {
-      models_.coupling->compute_fluid_forces(state_, *models_.drag);
+      models_.coupling->compute_fluid_forces(state_);
       dem::add_fluid_forces(state_.particles);
     }
     next_probe_.assign(models_.probes.size(), 0.0);
@@ -190,7 +190,7 @@ void CoupledLoop::fluid_step(std::size_t most_substeps) {
     {
       ScopedPhase timed(timer_, Phase::particles_to_grid);
       follow_plates(state_.fluid, state_.plates);
-      models_.coupling->particles_to_grid(state_);
+      models_.coupling->particles_to_grid(state_, *models_.drag);
     }
     {
       ScopedPhase timed(timer_, Phase::fluid_advance);
@@ -198,7 +198,7 @@ void CoupledLoop::fluid_step(std::size_t most_substeps) {
     }
     if (!settings_.fluid_forces_every_substep) {
       ScopedPhase timed(timer_, Phase::fluid_forces);
-      models_.coupling->compute_fluid_forces(state_, *models_.drag);
+      models_.coupling->compute_fluid_forces(state_);
     }
   }
   for (std::size_t k = 0; k < substeps; ++k) dem_substep();
@@ -227,17 +227,18 @@ void CoupledLoop::open_fluid_audit() {
   if (!exists)
     audit_ << "time_s,fluid_dt_s,particle_force_x_N,particle_force_y_N,particle_force_z_N,expected_particle_force_z_N,"
               "plate_force_z_N,base_force_N,buoyancy_z_N,deposited_volume_m3,particle_volume_m3,base_pressure_Pa,"
-              "top_pressure_Pa,base_inflow_m3_s,base_volume_m3\n";
+              "top_pressure_Pa,base_inflow_m3_s,base_volume_m3,drag_on_particles_z_N,drag_lost_by_fluid_z_N\n";
 }
 
 void CoupledLoop::fluid_audit_due() {
   if (state_.step.time + time_epsilon * steps_.dem < next_audit_) return;
   const FluidAudit a = audit_fluid(state_);
-  audit_ << fmt::format("{:.9g},{:.6g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n",
+  audit_ << fmt::format("{:.9g},{:.6g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n",
                         state_.step.time, state_.step.fluid_dt, a.particle_force[0], a.particle_force[1],
                         a.particle_force[2], a.expected_particle_force, a.plate_force, a.base_force, a.buoyancy,
                         a.deposited_volume, a.particle_volume, state_.fluid.base_pressure, state_.fluid.top_pressure,
-                        state_.fluid.base_inflow, state_.fluid.base_volume);
+                        state_.fluid.base_inflow, state_.fluid.base_volume, a.drag_on_particles,
+                        a.drag_lost_by_fluid);
   audit_.flush();
   while (next_audit_ <= state_.step.time + time_epsilon * steps_.dem) next_audit_ += settings_.fluid_audit_every;
 }
@@ -266,7 +267,7 @@ void CoupledLoop::dem_substep() {
   if (state_.fluid.active) {
     ScopedPhase timed(timer_, Phase::fluid_forces);
     follow_plates(state_.fluid, state_.plates);
-    if (settings_.fluid_forces_every_substep) models_.coupling->compute_fluid_forces(state_, *models_.drag);
+    if (settings_.fluid_forces_every_substep) models_.coupling->compute_fluid_forces(state_);
     dem::add_fluid_forces(state_.particles);
   }
   {

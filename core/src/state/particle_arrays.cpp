@@ -10,7 +10,7 @@ template <class P, class F>
 void for_each_array(P& p, F&& f) {
   for (auto* v : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz, &p.fx, &p.fy, &p.fz, &p.tx,
                   &p.ty, &p.tz, &p.rx, &p.ry, &p.rz, &p.turned, &p.radius, &p.mass, &p.inertia, &p.fluid_fx, &p.fluid_fy,
-                  &p.fluid_fz})
+                  &p.fluid_fz, &p.drag_coefficient})
     f(*v);
   f(p.tag);
   f(p.material);

@@ -28,7 +28,7 @@ void VolumeCoupling::for_each_cell(const std::array<Axis, 3>& axes, const Partic
         visit(g.index(wx.cell[a], wy.cell[b], wz.cell[c]), wx.weight[a] * wy.weight[b] * wz.weight[c]);
 }
 
-void VolumeCoupling::particles_to_grid(SimulationState& state) {
+void VolumeCoupling::particles_to_grid(SimulationState& state, const DragLaw& drag) {
   FluidGrid& g = state.fluid;
   const ParticleArrays& p = state.particles;
   for (auto* f : {&g.solid_volume, &g.solid_vx, &g.solid_vy, &g.solid_vz, &g.diameter}) std::fill(f->begin(), f->end(), 0.0);
@@ -55,15 +55,44 @@ void VolumeCoupling::particles_to_grid(SimulationState& state) {
       g.diameter[c] = mean_diameter;
     }
   }
+  if (g.carries_velocity) deposit_drag(state, drag);
 }
 
-void VolumeCoupling::compute_fluid_forces(SimulationState& state, const DragLaw& drag) {
+// Each particle's drag coefficient at its interpolated porosity and slip (the fluid velocity
+// of the last step), and its sums over the cells with the deposit's weights.
+void VolumeCoupling::deposit_drag(SimulationState& state, const DragLaw& drag) const {
+  FluidGrid& g = state.fluid;
+  ParticleArrays& p = state.particles;
+  for (auto* f : {&g.drag_sum, &g.drag_vx, &g.drag_vy, &g.drag_vz}) std::fill(f->begin(), f->end(), 0.0);
+  const auto axes = grid_axes(g);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.drag_coefficient[i] = 0;
+    if (!in_fluid_domain(g, p, i)) continue;
+    double u[3] = {0, 0, 0}, porosity = 0;
+    for_each_cell(axes, p, i, g, [&](std::size_t c, double w) {
+      u[0] += w * g.fluid_vx[c], u[1] += w * g.fluid_vy[c], u[2] += w * g.fluid_vz[c];
+      porosity += w * g.porosity(c);
+    });
+    const double slip[3] = {u[0] - p.vx[i], u[1] - p.vy[i], u[2] - p.vz[i]};
+    const double speed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
+    const double f =
+        drag.coefficient({std::clamp(porosity, 1e-3, 1.0), 2 * p.radius[i], speed, g.fluid.density, g.fluid.viscosity});
+    p.drag_coefficient[i] = f;
+    for_each_cell(axes, p, i, g, [&](std::size_t c, double w) {
+      g.drag_sum[c] += w * f;
+      g.drag_vx[c] += w * f * p.vx[i], g.drag_vy[c] += w * f * p.vy[i], g.drag_vz[c] += w * f * p.vz[i];
+    });
+  }
+}
+
+void VolumeCoupling::compute_fluid_forces(SimulationState& state) {
   FluidGrid& g = state.fluid;
   ParticleArrays& p = state.particles;
   const std::size_t n = g.count();
   for (auto& f : force_density_) f.assign(n, 0.0);
   const double cell_volume = g.cell_volume();
-  // Per cell: grad p, divided by the solid fraction with a Darcy solver.
+  // Per cell: grad p, divided by the solid fraction with a Darcy solver (pressure gradient and
+  // drag together, conventions.md).
   for (std::size_t iz = 0; iz < g.cells[2]; ++iz)
     for (std::size_t iy = 0; iy < g.cells[1]; ++iy)
       for (std::size_t ix = 0; ix < g.cells[0]; ++ix) {
@@ -75,25 +104,21 @@ void VolumeCoupling::compute_fluid_forces(SimulationState& state, const DragLaw&
       }
   const auto axes = grid_axes(g);
   const double rho = g.fluid.density;
+  for (double& f : g.drag_on_particles) f = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     p.fluid_fx[i] = p.fluid_fy[i] = p.fluid_fz[i] = 0.0;
     if (!in_fluid_domain(g, p, i)) continue;
     const double v = sphere_volume(p.radius[i]);
     double f[3] = {-rho * v * state.gravity[0], -rho * v * state.gravity[1], -rho * v * state.gravity[2]};  // buoyancy
-    double u[3] = {0, 0, 0}, porosity = 0;
+    double u[3] = {0, 0, 0};
     for_each_cell(axes, p, i, g, [&](std::size_t c, double w) {
       for (int k = 0; k < 3; ++k) f[k] -= w * v * force_density_[k][c];
-      if (g.carries_velocity) {
-        u[0] += w * g.fluid_vx[c], u[1] += w * g.fluid_vy[c], u[2] += w * g.fluid_vz[c];
-        porosity += w * g.porosity(c);
-      }
+      u[0] += w * g.fluid_vx[c], u[1] += w * g.fluid_vy[c], u[2] += w * g.fluid_vz[c];
     });
-    if (g.carries_velocity) {  // drag f_i (u_f - v_i)
-      const double slip[3] = {u[0] - p.vx[i], u[1] - p.vy[i], u[2] - p.vz[i]};
-      const double speed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
-      const double coefficient =
-          drag.coefficient({std::clamp(porosity, 1e-3, 1.0), 2 * p.radius[i], speed, rho, g.fluid.viscosity});
-      for (int k = 0; k < 3; ++k) f[k] += coefficient * slip[k];
+    if (g.carries_velocity) {  // drag f_i (u_f - v_i), f_i of the deposit
+      const double drag[3] = {p.drag_coefficient[i] * (u[0] - p.vx[i]), p.drag_coefficient[i] * (u[1] - p.vy[i]),
+                              p.drag_coefficient[i] * (u[2] - p.vz[i])};
+      for (int k = 0; k < 3; ++k) f[k] += drag[k], g.drag_on_particles[k] += drag[k];
     }
     p.fluid_fx[i] = f[0], p.fluid_fy[i] = f[1], p.fluid_fz[i] = f[2];
   }

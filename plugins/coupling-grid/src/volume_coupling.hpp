@@ -18,14 +18,15 @@ std::array<Axis, 3> grid_axes(const FluidGrid& g);
 /// -rho_f V_i g. An undrained top plate feels p_top A upward.
 class VolumeCoupling : public ParticleGridCoupling {
  public:
-  void particles_to_grid(SimulationState& state) override;
-  void compute_fluid_forces(SimulationState& state, const DragLaw& drag) override;
+  void particles_to_grid(SimulationState& state, const DragLaw& drag) override;
+  void compute_fluid_forces(SimulationState& state) override;
 
  protected:
   /// Weights of a particle of radius r at coordinate x along `axis` (0, 1, 2).
   virtual AxisWeights weights_along(const Axis& axis, int k, double x, double r) const = 0;
 
  private:
+  void deposit_drag(SimulationState& state, const DragLaw& drag) const;
   void for_each_cell(const std::array<Axis, 3>& axes, const ParticleArrays& p, std::size_t i, const FluidGrid& g,
                      auto&& visit) const;
   std::vector<double> force_density_[3];  // scratch: grad p / (1 - phi) per cell, Pa/m

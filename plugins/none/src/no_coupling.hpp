@@ -8,8 +8,8 @@ namespace quicksand::none {
 class NoCoupling final : public ParticleGridCoupling {
  public:
   explicit NoCoupling(Parameters&) {}
-  void particles_to_grid(SimulationState&) override {}
-  void compute_fluid_forces(SimulationState&, const DragLaw&) override {}
+  void particles_to_grid(SimulationState&, const DragLaw&) override {}
+  void compute_fluid_forces(SimulationState&) override {}
 };
 
 }  // namespace quicksand::none

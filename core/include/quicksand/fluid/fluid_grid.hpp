@@ -61,6 +61,9 @@ struct FluidGrid {
   std::vector<double> solid_volume;          ///< m^3 of particle volume in the cell
   std::vector<double> solid_vx, solid_vy, solid_vz;  ///< volume-weighted solid velocity, m/s
   std::vector<double> diameter;              ///< volume-weighted particle diameter, m (mean of all where empty)
+  std::vector<double> drag_sum;              ///< sum of w f_i over the cell's particles, kg/s (with a fluid velocity)
+  std::vector<double> drag_vx, drag_vy, drag_vz;  ///< sum of w f_i v_i, N
+  double drag_on_particles[3] = {0, 0, 0};   ///< total drag the coupling gave the particles, N
   // Fluid fields.
   std::vector<double> pressure;              ///< excess pore pressure at the cell centre, Pa
   std::vector<double> permeability;          ///< m^2
@@ -78,6 +81,8 @@ struct FluidGrid {
   double porosity(std::size_t c) const { return 1.0 - solid_volume[c] / cell_volume(); }
   /// Sizes every field for the current cell counts (zero-filled).
   void allocate();
+  /// Every cell field, for allocation and checkpoints.
+  std::vector<std::vector<double>*> all_fields();
   /// Writes the grid and its fields (a checkpoint).
   void save(io::BinaryWriter& out) const;
   void restore(io::BinaryReader& in);

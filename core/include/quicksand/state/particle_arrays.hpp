@@ -37,6 +37,8 @@ struct ParticleArrays {
   /// Fluid force (pressure gradient, drag, buoyancy) of the last coupling update, N; the loop
   /// adds it to f every substep.
   std::vector<double> fluid_fx, fluid_fy, fluid_fz;
+  /// Drag coefficient f of the last deposit (F_drag = f (u_f - v)), kg/s; 0 without a fluid velocity.
+  std::vector<double> drag_coefficient;
   std::vector<double> rx, ry, rz;  ///< accumulated rotation vector, integral of w dt, rad
   std::vector<double> turned;      ///< accumulated rotation magnitude, integral of |w| dt, rad
   std::vector<double> radius;      ///< m

@@ -1,0 +1,216 @@
+#include "vans_incompressible.hpp"
+
+#include <Eigen/Sparse>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "quicksand/errors.hpp"
+
+namespace quicksand::vans {
+
+namespace {
+std::size_t next(std::size_t i, std::size_t n) { return i + 1 == n ? 0 : i + 1; }
+std::size_t prev(std::size_t i, std::size_t n) { return i == 0 ? n - 1 : i - 1; }
+double weighted(double va, double ua, double vb, double ub) { return va + vb > 0 ? (va * ua + vb * ub) / (va + vb) : 0.0; }
+
+// The six neighbours of a cell (x-, x+, y-, y+, z-, z+), npos where the z bound is.
+constexpr std::size_t none = static_cast<std::size_t>(-1);
+std::array<std::size_t, 6> neighbours(const FluidGrid& g, std::size_t ix, std::size_t iy, std::size_t iz) {
+  const auto [nx, ny, nz] = g.cells;
+  return {g.index(prev(ix, nx), iy, iz), g.index(next(ix, nx), iy, iz), g.index(ix, prev(iy, ny), iz),
+          g.index(ix, next(iy, ny), iz), iz > 0 ? g.index(ix, iy, iz - 1) : none,
+          iz + 1 < nz ? g.index(ix, iy, iz + 1) : none};
+}
+}  // namespace
+
+VansIncompressible::VansIncompressible(Parameters& params)
+    : top_(params.string("top") == "undrained" ? TopCondition::undrained : TopCondition::drained),
+      base_pressure_(TimeFunction::from_json(params.raw("base_pressure"))),
+      min_porosity_(params.number("min_porosity")),
+      tolerance_(params.number("tolerance")),
+      courant_(params.number("courant")),
+      advection_(params.boolean("advection")) {
+  fluid_.density = params.number("density");
+  fluid_.viscosity = params.number("viscosity");
+  fluid_.compressibility = 0;
+}
+
+void VansIncompressible::initialize(SimulationState& state, const RunContext& run, const DragLaw&) {
+  FluidGrid& g = state.fluid;
+  g.fluid = fluid_;
+  g.top = top_;
+  g.carries_velocity = true;
+  if (run.restarted) return;
+  g.base_pressure = base_pressure_(state.step.time);
+}
+
+double VansIncompressible::next_time_step() const {
+  return proposal_ > 0 ? proposal_ : std::numeric_limits<double>::infinity();
+}
+
+// Advection (first-order upwind) and viscous stress of the fluid, explicit, per unit volume, N/m^3.
+// The bounds are no-slip walls at rest tangentially and move with their plates vertically.
+std::array<double, 3> VansIncompressible::explicit_terms(const FluidGrid& g, std::size_t ix, std::size_t iy,
+                                                         std::size_t iz, const std::vector<double>& eps) const {
+  const std::size_t c = g.index(ix, iy, iz);
+  const auto nb = neighbours(g, ix, iy, iz);
+  const double h[3] = {g.dx(), g.dy(), g.dz()};
+  const std::vector<double>* u[3] = {&g.fluid_vx, &g.fluid_vy, &g.fluid_vz};
+  std::array<double, 3> e{};
+  for (int f = 0; f < 6; ++f) {
+    const int axis = f / 2;
+    const double sign = f % 2 == 0 ? -1.0 : 1.0;  // outward normal along the axis
+    const std::size_t o = nb[static_cast<std::size_t>(f)];
+    double value[3], eps_face;
+    if (o == none) {  // a z bound: the wall's velocity (vertical: the bound's own)
+      const double wall = f == 4 ? g.v_bottom : g.v_top;
+      for (int k = 0; k < 3; ++k) value[k] = k == 2 ? wall : 0.0;
+      eps_face = eps[c];
+      // viscous: the wall at half a cell
+      for (int k = 0; k < 3; ++k) e[static_cast<std::size_t>(k)] += fluid_.viscosity * eps_face * (value[k] - (*u[k])[c]) / (0.5 * h[2] * h[2]);
+      continue;
+    }
+    for (int k = 0; k < 3; ++k) value[k] = (*u[k])[o];
+    eps_face = 0.5 * (eps[c] + eps[o]);
+    for (int k = 0; k < 3; ++k)
+      e[static_cast<std::size_t>(k)] += fluid_.viscosity * eps_face * (value[k] - (*u[k])[c]) / (h[axis] * h[axis]);
+    if (advection_) {
+      const double normal = sign * 0.5 * ((*u[axis])[c] + (*u[axis])[o]);  // outward face velocity
+      const double flux = eps_face * normal / h[axis];                      // per unit volume, 1/s
+      for (int k = 0; k < 3; ++k)
+        e[static_cast<std::size_t>(k)] -= fluid_.density * flux * (normal > 0 ? (*u[k])[c] : value[k]);
+    }
+  }
+  return e;
+}
+
+VansIncompressible::Predictor VansIncompressible::predict(const FluidGrid& g, double dt) const {
+  const std::size_t n = g.count();
+  Predictor pr;
+  pr.eps.resize(n);
+  for (std::size_t c = 0; c < n; ++c) pr.eps[c] = std::max(min_porosity_, g.porosity(c));
+  for (auto& v : pr.u) v.resize(n);
+  pr.a.resize(n);
+  const double volume = g.cell_volume(), rho = fluid_.density;
+  const std::vector<double>* u[3] = {&g.fluid_vx, &g.fluid_vy, &g.fluid_vz};
+  const std::vector<double>* bv[3] = {&g.drag_vx, &g.drag_vy, &g.drag_vz};
+  for (std::size_t iz = 0; iz < g.cells[2]; ++iz)
+    for (std::size_t iy = 0; iy < g.cells[1]; ++iy)
+      for (std::size_t ix = 0; ix < g.cells[0]; ++ix) {
+        const std::size_t c = g.index(ix, iy, iz);
+        const double inertia = rho * pr.eps[c] / dt, drag = g.drag_sum[c] / volume;
+        const auto e = explicit_terms(g, ix, iy, iz, pr.eps);
+        for (int k = 0; k < 3; ++k)
+          pr.u[k][c] = (inertia * (*u[k])[c] + (*bv[k])[c] / volume + e[static_cast<std::size_t>(k)]) / (inertia + drag);
+        pr.a[c] = pr.eps[c] / (inertia + drag);
+      }
+  return pr;
+}
+
+// Mixture continuity per cell, sum over faces of A [(1 - eps) u_s + eps (u^ - a dp/dn)] = 0,
+// with p_base on the base face and p = 0 (drained) or the plate's velocity (undrained) on top.
+void VansIncompressible::solve_pressure(FluidGrid& g, const Predictor& pr, double now) const {
+  const std::size_t n = g.count();
+  const double h[3] = {g.dx(), g.dy(), g.dz()};
+  const double area[3] = {g.dy() * g.dz(), g.dx() * g.dz(), g.dx() * g.dy()};
+  const std::vector<double>* us[3] = {&g.solid_vx, &g.solid_vy, &g.solid_vz};
+  const auto& vs = g.solid_volume;
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(7 * n);
+  Eigen::VectorXd b(static_cast<Eigen::Index>(n));
+  for (std::size_t iz = 0; iz < g.cells[2]; ++iz)
+    for (std::size_t iy = 0; iy < g.cells[1]; ++iy)
+      for (std::size_t ix = 0; ix < g.cells[0]; ++ix) {
+        const std::size_t c = g.index(ix, iy, iz);
+        const auto nb = neighbours(g, ix, iy, iz);
+        double diagonal = 0, rhs = 0;
+        for (int f = 0; f < 6; ++f) {
+          const int axis = f / 2;
+          const double sign = f % 2 == 0 ? -1.0 : 1.0;
+          const std::size_t o = nb[static_cast<std::size_t>(f)];
+          if (o == none) {
+            const bool bottom = f == 4;
+            const double wall = bottom ? g.v_bottom : g.v_top;
+            if (!bottom && top_ == TopCondition::undrained) {  // the mixture moves with the plate
+              rhs -= area[2] * wall;
+              continue;
+            }
+            const double t = area[2] * pr.eps[c] * pr.a[c] / (0.5 * h[2]);
+            diagonal += t;
+            rhs += t * (bottom ? g.base_pressure : 0.0);
+            rhs -= sign * area[2] * ((1 - pr.eps[c]) * wall + pr.eps[c] * pr.u[2][c]);
+            continue;
+          }
+          if (o == c) continue;  // a single cell along a periodic axis
+          const double eps_face = 0.5 * (pr.eps[c] + pr.eps[o]), a_face = 0.5 * (pr.a[c] + pr.a[o]);
+          const double solid = weighted(vs[c], (*us[axis])[c], vs[o], (*us[axis])[o]);
+          const double predicted = 0.5 * (pr.u[axis][c] + pr.u[axis][o]);
+          const double t = area[axis] * eps_face * a_face / h[axis];
+          diagonal += t;
+          entries.emplace_back(static_cast<int>(c), static_cast<int>(o), -t);
+          rhs -= sign * area[axis] * ((1 - eps_face) * solid + eps_face * predicted);
+        }
+        entries.emplace_back(static_cast<int>(c), static_cast<int>(c), diagonal);
+        b[static_cast<Eigen::Index>(c)] = rhs;
+      }
+  Eigen::SparseMatrix<double> a(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  a.setFromTriplets(entries.begin(), entries.end());
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> cg;
+  cg.setTolerance(tolerance_);
+  cg.setMaxIterations(10 * static_cast<Eigen::Index>(n) + 100);
+  cg.compute(a);
+  const Eigen::Map<Eigen::VectorXd> guess(g.pressure.data(), static_cast<Eigen::Index>(n));
+  const Eigen::VectorXd p = cg.solveWithGuess(b, Eigen::VectorXd(guess));
+  if (cg.info() != Eigen::Success || !p.allFinite())
+    throw RunDiverged("vans_incompressible: the pressure solve did not converge at t = " + std::to_string(now) + " s (" +
+                      std::to_string(cg.iterations()) + " iterations)\n  check /grid, min_porosity and the fluid step");
+  std::copy(p.data(), p.data() + p.size(), g.pressure.begin());
+}
+
+// u = u^ - a grad p at the cells; the face pressures weighted by the mobility eps a, which the
+// grid calls permeability (eta eps a, m^2), as in the pressure equation.
+void VansIncompressible::correct(FluidGrid& g, const Predictor& pr) {
+  for (std::size_t c = 0; c < g.count(); ++c) g.permeability[c] = fluid_.viscosity * pr.eps[c] * pr.a[c];
+  double fastest = 0;
+  for (std::size_t iz = 0; iz < g.cells[2]; ++iz)
+    for (std::size_t iy = 0; iy < g.cells[1]; ++iy)
+      for (std::size_t ix = 0; ix < g.cells[0]; ++ix) {
+        const std::size_t c = g.index(ix, iy, iz);
+        const auto grad = pressure_gradient(g, ix, iy, iz);
+        g.fluid_vx[c] = pr.u[0][c] - pr.a[c] * grad[0];
+        g.fluid_vy[c] = pr.u[1][c] - pr.a[c] * grad[1];
+        g.fluid_vz[c] = pr.u[2][c] - pr.a[c] * grad[2];
+        fastest = std::max({fastest, std::abs(g.fluid_vx[c]), std::abs(g.fluid_vy[c]), std::abs(g.fluid_vz[c])});
+      }
+  const double h = std::min({g.dx(), g.dy(), g.dz()});
+  const double viscous = 0.25 * fluid_.density * h * h / fluid_.viscosity;  // explicit viscosity, with margin
+  const double convective = fastest > 0 ? courant_ * h / fastest : std::numeric_limits<double>::infinity();
+  proposal_ = std::min(viscous, convective);
+}
+
+void VansIncompressible::advance(SimulationState& state, double dt) {
+  FluidGrid& g = state.fluid;
+  const double now = state.step.time + dt;
+  g.base_pressure = base_pressure_(now);
+  const Predictor pr = predict(g, dt);
+  solve_pressure(g, pr, now);
+  correct(g, pr);
+  double top = 0, inflow = 0;
+  const std::size_t layer = g.cells[0] * g.cells[1];
+  const double area = g.dx() * g.dy();
+  for (std::size_t c = 0; c < layer; ++c) {  // fluid volume flux through the base face, upward
+    const double w = pr.u[2][c] - pr.a[c] * (g.pressure[c] - g.base_pressure) / (0.5 * g.dz());
+    inflow += area * pr.eps[c] * w;
+  }
+  if (top_ == TopCondition::undrained) {
+    for (std::size_t c = g.count() - layer; c < g.count(); ++c) top += g.pressure[c];
+    top /= static_cast<double>(layer);
+  }
+  g.top_pressure = top;
+  g.base_inflow = inflow;
+  g.base_volume += inflow * dt;
+}
+
+}  // namespace quicksand::vans
