@@ -1,7 +1,11 @@
 #include "quicksand/time_function.hpp"
 
 #include <algorithm>
+#include <fmt/format.h>
+
 #include <nlohmann/json.hpp>
+
+#include "quicksand/errors.hpp"
 
 namespace quicksand {
 
@@ -20,12 +24,27 @@ TimeFunction TimeFunction::table(std::vector<std::pair<double, double>> points) 
   return f;
 }
 
-TimeFunction TimeFunction::from_json(const nlohmann::json& j) {
+namespace {
+double required(const nlohmann::json& j, const std::string& key, const std::string& type, const std::string& pointer) {
+  if (!j.contains(key))
+    throw ParameterError({pointer, fmt::format("a \"{}\" needs \"{}\"", type, key),
+                          {"constant: value; ramp: rate (and initial, start); table: points [[t, v], ...]"}});
+  return j[key].get<double>();
+}
+}  // namespace
+
+TimeFunction TimeFunction::from_json(const nlohmann::json& j, const std::string& pointer) {
   const std::string type = j.at("type").get<std::string>();
-  if (type == "constant") return constant(j.at("value").get<double>());
-  if (type == "ramp") return ramp(j.value("initial", 0.0), j.at("rate").get<double>(), j.value("start", 0.0));
+  if (type == "constant") return constant(required(j, "value", type, pointer));
+  if (type == "ramp") return ramp(j.value("initial", 0.0), required(j, "rate", type, pointer), j.value("start", 0.0));
+  if (!j.contains("points")) required(j, "points", type, pointer);
   std::vector<std::pair<double, double>> points;
   for (const auto& p : j.at("points")) points.emplace_back(p.at(0).get<double>(), p.at(1).get<double>());
+  for (std::size_t k = 1; k < points.size(); ++k)
+    if (!(points[k].first > points[k - 1].first))
+      throw ParameterError({fmt::format("{}/points/{}", pointer, k),
+                            fmt::format("time {} s does not follow {} s", points[k].first, points[k - 1].first),
+                            {"give the points in increasing time"}});
   return table(std::move(points));
 }
 

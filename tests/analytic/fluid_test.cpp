@@ -271,6 +271,18 @@ TEST(Fluidization, TheStackLiftsWhenTheBasePressureCarriesItsBuoyantWeight) {
   for (std::size_t r = 0; r < audit.rows(); ++r) EXPECT_NEAR(pf[r], base[r], 1e-9 * buoyant_weight + 1e-9 * std::abs(base[r]));
 }
 
+TEST(AdaptiveStep, GrowsFromOneSubstepWithinItsLimit) {
+  // No /run/fluid/time_step: the first fluid step is one DEM step (1e-6 s); with a slow ramp
+  // the step control grows it, in whole substeps, up to max_time_step and no further.
+  json c = layer_case(0.01, {{"base_pressure", {{"type", "ramp"}, {"rate", 100}}}}, 0.01);
+  c["run"]["fluid"] = {{"max_time_step", 1e-4}, {"audit_every", 1e-5}};
+  TempDir dir("fluid");
+  const auto out = run_case(dir, "adaptive", c);
+  const auto dt = Csv(out / "fluid_audit.csv").column("fluid_dt_s");
+  EXPECT_NEAR(dt.front(), 1e-6, 1e-12);
+  EXPECT_NEAR(*std::max_element(dt.begin(), dt.end()), 1e-4, 1e-12);
+}
+
 TEST(BasalRamp, DrainedTopFollowsTheDiffusionSolution) { check_ramp(true); }
 TEST(BasalRamp, UndrainedTopFollowsTheDiffusionSolutionAndLags) { check_ramp(false); }
 

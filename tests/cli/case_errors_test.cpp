@@ -192,5 +192,39 @@ TEST(CaseErrors, AGridBoundOnAPlateThatDoesNotExist) {
                  "  the case has no plates: give a height with \"z\" instead\n");
 }
 
+json fluid_case() {
+  json c = small_case();
+  c["domain"] = {{"lower", {0, 0, 0}}, {"upper", {0.002, 0.002, 0.002}}, {"periodic", {true, true, false}}};
+  c["grid"] = {{"cell_size", 0.001}, {"bottom", {{"z", 0}}}, {"top", {{"z", 0.002}}}};
+  return c;
+}
+
+TEST(CaseErrors, ARampWithoutItsRate) {
+  json c = fluid_case();
+  c["fluid"] = {{"type", "darcy_compressible"}, {"base_pressure", {{"type", "ramp"}}}};
+  expect_refused(run_case(c),
+                 "config error: case.json at /fluid/base_pressure\n"
+                 "  a \"ramp\" needs \"rate\"\n"
+                 "  constant: value; ramp: rate (and initial, start); table: points [[t, v], ...]\n");
+}
+
+TEST(CaseErrors, APermeabilityFromNoDragLaw) {
+  json c = fluid_case();
+  c["fluid"] = {{"type", "darcy_compressible"}, {"permeability", "drag_law"}};
+  expect_refused(run_case(c),
+                 "config error: case.json at /fluid/permeability\n"
+                 "  \"drag_law\" needs a drag law with drag, and /drag gives none\n"
+                 "  select a law in /drag (e.g. {\"type\": \"gidaspow\"}) or use \"kozeny_carman\"\n");
+}
+
+TEST(CaseErrors, AFluidWriterWithoutAFluid) {
+  json c = small_case();
+  c["writers"] = {{{"type", "fluid_profiles"}}};
+  expect_refused(run_case(c),
+                 "config error: case.json at /writers/0\n"
+                 "  writer.fluid_profiles needs a fluid, and the case has none\n"
+                 "  select a /fluid solver and a /grid\n");
+}
+
 }  // namespace
 }  // namespace quicksand::test

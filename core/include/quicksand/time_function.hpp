@@ -19,8 +19,9 @@ class TimeFunction {
   /// Through the (time, value) points, in increasing time.
   static TimeFunction table(std::vector<std::pair<double, double>> points);
   /// Reads {"type": "constant", "value": v} | {"type": "ramp", "initial", "rate", "start"} |
-  /// {"type": "table", "points": [[t, v], ...]} (validated by the schema that declares it).
-  static TimeFunction from_json(const nlohmann::json& j);
+  /// {"type": "table", "points": [[t, v], ...]} (shape validated by the schema that declares
+  /// it); throws ParameterError at `pointer` for a missing key or times out of order.
+  static TimeFunction from_json(const nlohmann::json& j, const std::string& pointer);
 
   double operator()(double time) const;
 

@@ -44,10 +44,10 @@ CaseModels build_models(const ValidatedCase& validated, const Registry& registry
         models.controllers.push_back(build<BoundaryController>(m, registry, source));
         break;
       case Family::analysis_probe:
-        models.probes.push_back({build<AnalysisProbe>(m, registry, source), m.common.at("every").get<double>()});
+        models.probes.push_back({build<AnalysisProbe>(m, registry, source), m.common.at("every").get<double>(), m.pointer});
         break;
       case Family::writer:
-        models.writers.push_back({build<Writer>(m, registry, source), m.common.at("every").get<double>()});
+        models.writers.push_back({build<Writer>(m, registry, source), m.common.at("every").get<double>(), m.pointer});
         break;
     }
   }

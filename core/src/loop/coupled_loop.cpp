@@ -81,6 +81,7 @@ void CoupledLoop::prepare() {
                             {"add /grid with cell_size, bottom and top (see docs/cases.md)"}});
     state_.fluid = make_fluid_grid(*state_.domain.grid, state_);
   }
+  check_models();
   steps_ = choose_time_steps();
   steps_.skin = choose_skin();
   state_.step.dem_dt = steps_.dem;
@@ -96,6 +97,25 @@ void CoupledLoop::prepare() {
       throw ParameterError({"/domain", e.what(), {"enlarge the periodic box or make that axis non-periodic"}});
     }
   }
+}
+
+namespace {
+// Runs `check`, turning its ParameterError's pointer into one from the case's root.
+template <class F>
+void checked(const std::string& where, F&& check) {
+  try {
+    check();
+  } catch (const ParameterError& e) {
+    Diagnostic d = e.diagnostic();
+    d.pointer = where + d.pointer;
+    throw ParameterError(d);
+  }
+}
+}  // namespace
+
+void CoupledLoop::check_models() const {
+  if (models_.fluid->has_fluid()) checked("/fluid", [&] { models_.fluid->check(state_, *models_.drag); });
+  for (const auto& w : models_.writers) checked(w.pointer, [&] { w.model->check(state_); });
 }
 
 void CoupledLoop::contact_forces() {
@@ -216,7 +236,10 @@ void CoupledLoop::adapt_fluid_step() {
   if (!std::isfinite(proposal)) return;
   const double lowest = std::max(settings_.fluid_min_time_step, steps_.dem);
   const double fluid = std::clamp(proposal, lowest, std::max(lowest, settings_.fluid_max_time_step));
-  steps_.substeps = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(fluid / steps_.dem)));
+  // Rounded up (a step of one substep can grow), but never past max_time_step.
+  const auto most = std::max<std::size_t>(1, static_cast<std::size_t>(settings_.fluid_max_time_step / steps_.dem + time_epsilon));
+  const auto wanted = static_cast<std::size_t>(std::ceil(fluid / steps_.dem - time_epsilon));
+  steps_.substeps = std::clamp<std::size_t>(wanted, 1, most);
   steps_.fluid = static_cast<double>(steps_.substeps) * steps_.dem;
 }
 

@@ -3,12 +3,13 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
 
 namespace quicksand::coupling {
 
 /// The cells one particle touches along one axis and their weights (summing to 1).
 struct AxisWeights {
-  static constexpr std::size_t most = 16;
+  static constexpr std::size_t most = 64;
   std::size_t count = 0;
   std::array<std::size_t, most> cell{};
   std::array<double, most> weight{};
@@ -18,7 +19,10 @@ struct AxisWeights {
         weight[k] += w;
         return;
       }
-    if (count < most) cell[count] = c, weight[count++] = w;
+    if (count == most)
+      throw std::length_error("coupling: a particle's kernel spans more than 64 cells along one axis; "
+                              "lower /coupling/half_width or use larger cells");
+    cell[count] = c, weight[count++] = w;
   }
 };
 

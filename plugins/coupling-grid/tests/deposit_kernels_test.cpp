@@ -25,7 +25,7 @@ TEST(DepositKernels, WeightsSumToOneEverywhere) {
   std::uniform_real_distribution<double> u(0, 1);
   for (int n = 0; n < 2000; ++n) {
     const double xp = periodic.origin + u(rng) * 0.021, xb = bounded.origin + u(rng) * 0.015;
-    const double h = 0.0005 + 0.006 * u(rng);  // from a sixth of a cell to past half the bounded length
+    const double h = 0.0005 + 0.0085 * u(rng);  // from a sixth of a cell to past half the bounded length (7.5 mm)
     EXPECT_NEAR(total(centroid_weights(periodic, xp)), 1.0, exact);
     EXPECT_NEAR(total(smoothed_weights(periodic, xp, h)), 1.0, exact) << xp << " " << h;
     EXPECT_NEAR(total(smoothed_weights(bounded, xb, h)), 1.0, exact) << xb << " " << h;

@@ -11,7 +11,7 @@ namespace quicksand::darcy {
 
 DarcyCompressible::DarcyCompressible(Parameters& params)
     : top_(params.string("top") == "undrained" ? TopCondition::undrained : TopCondition::drained),
-      base_pressure_(TimeFunction::from_json(params.raw("base_pressure"))),
+      base_pressure_(TimeFunction::from_json(params.raw("base_pressure"), "/base_pressure")),
       from_drag_law_(params.string("permeability") == "drag_law"),
       kozeny_constant_(params.number("kozeny_constant")),
       min_porosity_(params.number("min_porosity")),
@@ -39,6 +39,14 @@ void DarcyCompressible::initialize(SimulationState& state, const RunContext& run
   std::fill(g.pressure.begin(), g.pressure.end(), initial_pressure_);
   g.top_pressure = top_ == TopCondition::undrained ? initial_pressure_ : 0.0;
   update_permeability(g);  // of the initial deposit
+}
+
+void DarcyCompressible::check(const SimulationState&, const DragLaw& drag) const {
+  if (!from_drag_law_) return;
+  const double k = drag.slow_flow_permeability(0.4, 1e-3, fluid_.density, fluid_.viscosity);
+  if (!(std::isfinite(k) && k > 0))
+    throw ParameterError({"/permeability", "\"drag_law\" needs a drag law with drag, and /drag gives none",
+                          {"select a law in /drag (e.g. {\"type\": \"gidaspow\"}) or use \"kozeny_carman\""}});
 }
 
 double DarcyCompressible::next_time_step() const {
@@ -94,7 +102,10 @@ void DarcyCompressible::assemble(const FluidGrid& g, double dt, Eigen::SparseMat
       for (std::size_t ix = 0; ix < nx; ++ix) {
         const std::size_t c = g.index(ix, iy, iz);
         const double k = g.permeability[c];
-        const double storage = g.porosity(c) * fluid_.compressibility * volume / dt;
+        // The porosity clamped as for k: a cell smaller than its particles can hold more solid
+        // than its volume (centroid deposition).
+        const double n = std::clamp(g.porosity(c), min_porosity_, max_porosity_);
+        const double storage = n * fluid_.compressibility * volume / dt;
         double diagonal = storage;
         double rhs = storage * g.pressure[c] - solid_divergence(g, ix, iy, iz);
         auto link = [&](std::size_t o, double area, double distance) {

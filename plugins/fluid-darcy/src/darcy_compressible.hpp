@@ -20,6 +20,7 @@ class DarcyCompressible final : public FluidSolver {
  public:
   explicit DarcyCompressible(Parameters& params);
   bool has_fluid() const override { return true; }
+  void check(const SimulationState& state, const DragLaw& drag) const override;
   void initialize(SimulationState& state, const RunContext& run, const DragLaw& drag) override;
   void advance(SimulationState& state, double dt) override;
   double next_time_step() const override;

@@ -27,7 +27,7 @@ std::array<std::size_t, 6> neighbours(const FluidGrid& g, std::size_t ix, std::s
 
 VansIncompressible::VansIncompressible(Parameters& params)
     : top_(params.string("top") == "undrained" ? TopCondition::undrained : TopCondition::drained),
-      base_pressure_(TimeFunction::from_json(params.raw("base_pressure"))),
+      base_pressure_(TimeFunction::from_json(params.raw("base_pressure"), "/base_pressure")),
       min_porosity_(params.number("min_porosity")),
       tolerance_(params.number("tolerance")),
       courant_(params.number("courant")),

@@ -8,9 +8,12 @@ namespace quicksand::io {
 
 FluidProfilesWriter::FluidProfilesWriter(Parameters& params) : file_(params.string("file")) {}
 
-void FluidProfilesWriter::initialize(const SimulationState& state, const RunContext& run) {
+void FluidProfilesWriter::check(const SimulationState& state) const {
   if (!state.fluid.active)
     throw ParameterError({"", "writer.fluid_profiles needs a fluid, and the case has none", {"select a /fluid solver and a /grid"}});
+}
+
+void FluidProfilesWriter::initialize(const SimulationState&, const RunContext& run) {
   out_.open(run.output_dir / file_);
   out_ << "time_s,layer,z_m,pressure_Pa,porosity,permeability_m2,solid_vz_m_s,fluid_vz_m_s\n";
 }

@@ -13,6 +13,7 @@ namespace quicksand::io {
 class FluidProfilesWriter final : public Writer {
  public:
   explicit FluidProfilesWriter(Parameters& params);
+  void check(const SimulationState& state) const override;
   void initialize(const SimulationState& state, const RunContext& run) override;
   void write(const SimulationState& state) override;
   void finalize(const SimulationState&) override { out_.close(); }

@@ -24,6 +24,9 @@ class FluidSolver : public Pluggable {
   /// restart (run.restarted) the fields come from the checkpoint and must be kept. `drag` is the case's drag law
   /// (it outlives the solver), for a solver that takes its permeability from it.
   virtual void initialize(SimulationState& state, const RunContext& run, const DragLaw& drag) = 0;
+  /// Refuses, before the run starts, settings that cannot work with this case and drag law:
+  /// throws ParameterError with a pointer relative to the solver's object. The grid exists.
+  virtual void check(const SimulationState&, const DragLaw&) const {}
   /// Advances the fluid fields of state.fluid from state.step.time by `dt` seconds.
   virtual void advance(SimulationState& state, double dt) = 0;
   /// The fluid step the solver proposes next (its accuracy control), s; infinity when it has

@@ -20,6 +20,7 @@ template <class I>
 struct Scheduled {
   std::shared_ptr<I> model;
   double every = 0;  ///< s
+  std::string pointer;  ///< where it sits in the case, for messages
 };
 
 /// The models a case selects, built from their validated parameters.

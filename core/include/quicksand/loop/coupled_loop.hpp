@@ -72,6 +72,7 @@ class CoupledLoop {
   bool at_rest() const;
   void contact_forces();
   void form_plates();
+  void check_models() const;
   void checkpoint_due();
   void write_checkpoint_file() const;
   TimeSteps choose_time_steps() const;
