@@ -28,34 +28,8 @@ gunzip -kf "$work/peers"/data/*.data.gz
 
 steps_of() { case $1 in 10k) echo "2000 10000";; 50k) echo "2000 2000";; 100k) echo "1000 1000";; esac; }
 
-# Our case for a bed: the peers' common.liggghts (Hertz, Mindlin tangential history, mu 0.5,
-# e 0.5 with LIGGGHTS' Tsuji damping, dt 2.7 us, skin 0.2 mm, floor and lid walls, gravity).
-make_case() {
-  python3 - "$1" "$2" <<'PY'
-import json, sys
-data, out = sys.argv[1], sys.argv[2]
-box = {}
-for line in open(data):
-    p = line.split()
-    if len(p) == 4 and p[2].endswith("lo"):
-        box[p[2][0]] = (float(p[0]), float(p[1]))
-    if line.startswith("Atoms"):
-        break
-case = {
-    "description": "peer benchmark bed " + data,
-    "run": {"duration": 1e-6, "dem": {"time_step": 2.7e-6, "skin": 2e-4}, "output": {"progress": "none"}},
-    "domain": {"lower": [box["x"][0], box["y"][0], box["z"][0]], "upper": [box["x"][1], box["y"][1], box["z"][1]],
-               "periodic": [True, True, False]},
-    "materials": {"glass": {"density": 2500, "youngs_modulus": 1e8, "poisson_ratio": 0.23, "friction": 0.5,
-                            "restitution": 0.5}},
-    "walls": [{"point": [0, 0, box["z"][0]], "normal": [0, 0, 1], "material": "glass"},
-              {"point": [0, 0, box["z"][1]], "normal": [0, 0, -1], "material": "glass"}],
-    "sources": [{"type": "lammps_data", "file": data, "material": "glass"}],
-    "contact": {"type": "hertz_mindlin", "damping": "tsuji"},
-}
-json.dump(case, open(out, "w"), indent=1)
-PY
-}
+# Our case for a bed: scripts/peer_case.py (the peers' common.liggghts settings).
+make_case() { python3 "$root/scripts/peer_case.py" "$1" "$2"; }
 
 for rep in $(seq 1 "$reps"); do
   for size in $sizes; do

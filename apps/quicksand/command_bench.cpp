@@ -32,13 +32,14 @@ double peak_memory_bytes() {
 }
 
 struct PhaseSplit {
-  double neighbour, contact, integration, other;
+  double neighbour, contact, integration, fluid, coupling, other;
 };
 
 PhaseSplit split_since(const PhaseTimer& now, const PhaseTimer& before, double total) {
   auto delta = [&](Phase p) { return now.seconds(p) - before.seconds(p); };
-  PhaseSplit s{delta(Phase::neighbour_update), delta(Phase::contact_forces), delta(Phase::integration), 0};
-  s.other = total - s.neighbour - s.contact - s.integration;
+  PhaseSplit s{delta(Phase::neighbour_update), delta(Phase::contact_forces), delta(Phase::integration),
+               delta(Phase::fluid_advance), delta(Phase::particles_to_grid) + delta(Phase::fluid_forces), 0};
+  s.other = total - s.neighbour - s.contact - s.integration - s.fluid - s.coupling;
   return s;
 }
 
@@ -52,6 +53,7 @@ int bench(const fs::path& file, const std::vector<std::string>& sets, std::uint6
   loop.initialize();
   loop.advance(warmup);
   const PhaseTimer before = loop.timer();
+  const std::uint64_t first_step = loop.state().step.dem_step;
   const auto start = std::chrono::steady_clock::now();
   loop.advance(steps);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -59,12 +61,13 @@ int bench(const fs::path& file, const std::vector<std::string>& sets, std::uint6
   const auto& state = loop.state();
   const double n = static_cast<double>(state.particles.size());
   const double z = n > 0 ? 2.0 * static_cast<double>(dem::touching_contacts(state).size()) / n : 0.0;
-  const double substeps = static_cast<double>(steps * loop.time_steps().substeps);
+  const double substeps = static_cast<double>(state.step.dem_step - first_step);
   std::cout << fmt::format(
       "BENCH particles={} steps={:.0f} seconds={:.3f} particle_steps_per_s={:.4g} bytes_per_particle={:.0f} "
-      "neighbour_s={:.3f} contact_s={:.3f} integration_s={:.3f} other_s={:.3f} neighbour_builds={} Z={:.3f}\n",
+      "neighbour_s={:.3f} contact_s={:.3f} integration_s={:.3f} fluid_s={:.3f} coupling_s={:.3f} other_s={:.3f} "
+      "neighbour_builds={} Z={:.3f}\n",
       state.particles.size(), substeps, seconds, n * substeps / seconds, peak_memory_bytes() / n, split.neighbour,
-      split.contact, split.integration, split.other, loop.neighbour_builds(), z);
+      split.contact, split.integration, split.fluid, split.coupling, split.other, loop.neighbour_builds(), z);
   loop.finalize();
   fs::remove_all(scratch);
   return exit_ok;
@@ -76,8 +79,8 @@ int bench_command(const std::vector<std::string>& args) {
   po::options_description opts(
       "usage: quicksand bench CASE.json [--warmup N] [--steps M] [--set ...]\n\n"
       "Runs N untimed fluid steps, then times M more, and prints one BENCH line: particle-steps per\n"
-      "second, peak memory per particle, the time in neighbour search, contact forces, integration\n"
-      "and the rest, the neighbour-list builds, and the final mean coordination number (centre\n"
+      "second, peak memory per particle, the time in neighbour search, contact forces, integration,\n"
+      "the fluid solver, the particle-grid coupling and the rest, the neighbour-list builds, and the final mean coordination number (centre\n"
       "distance < r_i + r_j, walls excluded: the proof of equal work beside the peers). Probes and\n"
       "writers of the case run too; for a clean figure leave them out.\n\noptions");
   opts.add_options()("help,h", "show this help")("warmup", po::value<std::uint64_t>()->default_value(2000),

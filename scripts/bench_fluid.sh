@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# The cost of the pore fluid in the reference paper's geometry: the peers' settled 100k bed
+# (50 d x 50 d x 39 d, ../shared/peers) run dry, with darcy_compressible and with
+# vans_incompressible (cells of about 3 d, 100 DEM substeps per fluid step, a basal ramp under an
+# undrained top), interleaved, printing the phase split of `quicksand bench` as a Markdown table.
+# Needs a built tree (scripts/setup.sh).
+# Usage: scripts/bench_fluid.sh [REPS=2] [WORK=build/bench_fluid] [PEERS=../shared/peers]
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+reps=${REPS:-2}
+work=$(mkdir -p "${WORK:-$root/build/bench_fluid}" && cd "${WORK:-$root/build/bench_fluid}" && pwd)
+peers=${PEERS:-$root/../shared/peers}
+cli=$root/build/bin/quicksand
+gunzip -c "$peers/data/settled_100k_mu0.0.data.gz" > "$work/bed.data"
+python3 "$root/scripts/peer_case.py" "$work/bed.data" "$work/dry.json"
+python3 - "$work" <<'PY'
+import json, sys
+work = sys.argv[1]
+dry = json.load(open(f"{work}/dry.json"))
+top = dry["domain"]["upper"][2]
+for solver, drag in (("darcy_compressible", None), ("vans_incompressible", "gidaspow")):
+    case = dict(dry)
+    case["run"] = dict(dry["run"], fluid={"time_step": 100 * 2.7e-6, "adaptive": False})
+    case["grid"] = {"cell_size": 0.003, "bottom": {"z": 0}, "top": {"z": top}}
+    case["fluid"] = {"type": solver, "top": "undrained", "base_pressure": {"type": "ramp", "rate": 798}}
+    case["coupling"] = {"type": "smoothed"}
+    if drag:
+        case["drag"] = {"type": drag}
+    json.dump(case, open(f"{work}/{solver}.json", "w"), indent=1)
+PY
+for rep in $(seq 1 "$reps"); do
+  for c in dry darcy_compressible vans_incompressible; do
+    steps="2 10"; [ "$c" = dry ] && steps="200 1000"  # the same 1000 timed DEM steps
+    read -r warm timed <<<"$steps"
+    "$cli" bench "$work/$c.json" --warmup "$warm" --steps "$timed" | tee "$work/$c.rep$rep.txt"
+  done
+done
+python3 - "$work" "$reps" <<'PY'
+import re, statistics, sys
+work, reps = sys.argv[1], int(sys.argv[2])
+def field(text, key):
+    return float(re.search(key + r"=(\S+)", text).group(1))
+print("| run | particle-steps/s | seconds | neighbour | contact | integration | fluid solver | coupling | other | fluid + coupling / DEM |")
+print("|---|---|---|---|---|---|---|---|---|---|")
+for c in ("dry", "darcy_compressible", "vans_incompressible"):
+    runs = [open(f"{work}/{c}.rep{r}.txt").read() for r in range(1, reps + 1)]
+    med = lambda k: statistics.median(field(t, k) for t in runs)
+    dem = med("neighbour_s") + med("contact_s") + med("integration_s")
+    print(f"| {c} | {med('particle_steps_per_s'):.3g} | {med('seconds'):.2f} | {med('neighbour_s'):.2f} | {med('contact_s'):.2f} | "
+          f"{med('integration_s'):.2f} | {med('fluid_s'):.3f} | {med('coupling_s'):.3f} | {med('other_s'):.2f} | "
+          f"{(med('fluid_s') + med('coupling_s')) / dem:.1%} |")
+print(f"\nmedians of {reps} repeats, one sitting")
+PY
