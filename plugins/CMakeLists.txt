@@ -9,6 +9,7 @@ add_subdirectory(io-text)
 add_subdirectory(io-vtk)
 add_subdirectory(none)
 add_subdirectory(probes-basic)
+add_subdirectory(shear-cell)
 add_subdirectory(sources-basic)
 add_subdirectory(template)
 
@@ -16,4 +17,4 @@ add_subdirectory(template)
 add_custom_target(quicksand_builtin_plugins)
 add_dependencies(quicksand_builtin_plugins quicksand_plugin_contact_hertz_mindlin quicksand_plugin_controllers_basic quicksand_plugin_coupling_grid
                  quicksand_plugin_drag_laws quicksand_plugin_fluid_darcy quicksand_plugin_fluid_vans quicksand_plugin_io_text quicksand_plugin_io_vtk quicksand_plugin_none
-                 quicksand_plugin_probes_basic quicksand_plugin_sources_basic quicksand_plugin_template)
+                 quicksand_plugin_probes_basic quicksand_plugin_shear_cell quicksand_plugin_sources_basic quicksand_plugin_template)

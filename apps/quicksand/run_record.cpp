@@ -42,7 +42,8 @@ json derived_record(const CoupledLoop& loop) {
   return {{"dem_time_step_s", t.dem}, {"fluid_time_step_s", t.fluid}, {"dem_substeps", t.substeps},
           {"fluid_steps", t.fluid_steps}, {"neighbour_skin_m", t.skin},
           {"neighbour_builds", loop.neighbour_builds()}, {"particles", loop.state().particles.size()},
-          {"end_time_s", loop.state().step.time}, {"stopped_at_rest", loop.stopped_at_rest()}};
+          {"end_time_s", loop.state().step.time}, {"stopped_at_rest", loop.stopped_at_rest()},
+          {"stop_reason", loop.stop_reason()}};
 }
 
 }  // namespace

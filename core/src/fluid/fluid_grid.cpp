@@ -16,7 +16,7 @@ void FluidGrid::save(io::BinaryWriter& out) const {
   out.value(active), out.value(cells), out.value(x0), out.value(y0), out.value(lx), out.value(ly);
   out.value(z_bottom), out.value(z_top), out.value(v_bottom), out.value(v_top);
   out.value(bottom_plate), out.value(top_plate), out.value(bottom_offset), out.value(top_offset);
-  out.value(fluid), out.value(top), out.value(base_pressure), out.value(top_pressure), out.value(base_inflow), out.value(base_volume),
+  out.value(fluid), out.value(top), out.value(base_pressure), out.value(base_pressure_controlled), out.value(top_pressure), out.value(base_inflow), out.value(base_volume),
       out.value(carries_velocity);
   out.value(drag_on_particles);
   for (const auto* field : const_cast<FluidGrid*>(this)->all_fields()) out.vector(*field);
@@ -26,7 +26,7 @@ void FluidGrid::restore(io::BinaryReader& in) {
   in.value(active), in.value(cells), in.value(x0), in.value(y0), in.value(lx), in.value(ly);
   in.value(z_bottom), in.value(z_top), in.value(v_bottom), in.value(v_top);
   in.value(bottom_plate), in.value(top_plate), in.value(bottom_offset), in.value(top_offset);
-  in.value(fluid), in.value(top), in.value(base_pressure), in.value(top_pressure), in.value(base_inflow), in.value(base_volume),
+  in.value(fluid), in.value(top), in.value(base_pressure), in.value(base_pressure_controlled), in.value(top_pressure), in.value(base_inflow), in.value(base_volume),
       in.value(carries_velocity);
   in.value(drag_on_particles);
   for (auto* field : all_fields()) in.vector(*field);

@@ -42,6 +42,7 @@ CaseModels build_models(const ValidatedCase& validated, const Registry& registry
         break;
       case Family::boundary_controller:
         models.controllers.push_back(build<BoundaryController>(m, registry, source));
+        models.controller_pointers.push_back(m.pointer);
         break;
       case Family::analysis_probe:
         models.probes.push_back({build<AnalysisProbe>(m, registry, source), m.common.at("every").get<double>(), m.pointer});

@@ -82,6 +82,15 @@ void CoupledLoop::prepare() {
     state_.fluid = make_fluid_grid(*state_.domain.grid, state_);
   }
   check_models();
+  if (!settings_.stop_plate.empty()) {
+    for (std::size_t k = 0; k < state_.plates.size(); ++k)
+      if (state_.plates[k].name == settings_.stop_plate) stop_plate_ = k;
+    if (!stop_plate_)
+      throw ParameterError({"/run/stop/plate", fmt::format("there is no plate named '{}'", settings_.stop_plate),
+                            {"name one of /plates"}});
+  } else if (settings_.stop_slip || settings_.stop_plate_speed) {
+    throw ParameterError({"/run/stop", "slip and plate_speed need the plate they watch", {"set /run/stop/plate"}});
+  }
   steps_ = choose_time_steps();
   steps_.skin = choose_skin();
   state_.step.dem_dt = steps_.dem;
@@ -116,6 +125,8 @@ void checked(const std::string& where, F&& check) {
 void CoupledLoop::check_models() const {
   if (models_.fluid->has_fluid()) checked("/fluid", [&] { models_.fluid->check(state_, *models_.drag); });
   for (const auto& w : models_.writers) checked(w.pointer, [&] { w.model->check(state_); });
+  for (std::size_t k = 0; k < models_.controllers.size(); ++k)
+    checked(models_.controller_pointers[k], [&] { models_.controllers[k]->check(state_); });
 }
 
 void CoupledLoop::contact_forces() {
@@ -182,6 +193,7 @@ void CoupledLoop::initialize() {
     next_probe_.assign(models_.probes.size(), 0.0);
     next_writer_.assign(models_.writers.size(), 0.0);
     next_checkpoint_ = settings_.checkpoint_every.value_or(0.0);
+    if (stop_plate_) stop_plate_x0_ = state_.plates[*stop_plate_].displacement[0];
   }
   sample_due();
 }
@@ -302,7 +314,10 @@ void CoupledLoop::dem_substep() {
   state_.step.time = static_cast<double>(state_.step.dem_step) * dt;
   if (state_.step.dem_step % settings_.check_every == 0) {
     check_finite();
-    stopped_ = stopped_ || at_rest();
+    if (!stopped_) {
+      stop_reason_ = stop_due();
+      stopped_ = !stop_reason_.empty();
+    }
   }
   sample_due();
 }
@@ -362,6 +377,7 @@ void CoupledLoop::save_checkpoint(std::ostream& stream) const {
   state_.fluid.save(out);
   models_.fluid->save(out);
   out.value(next_audit_);
+  out.value(stop_plate_x0_);
 }
 
 void CoupledLoop::restore_checkpoint(std::istream& stream) {
@@ -399,6 +415,7 @@ void CoupledLoop::restore_checkpoint(std::istream& stream) {
     throw io::CheckpointError("the checkpoint was written with another fluid setting (with or without a fluid solver)");
   models_.fluid->restore(in);
   in.value(next_audit_);
+  in.value(stop_plate_x0_);
   // The run may be longer than the one that wrote the checkpoint; the steps themselves are equal.
   saved.fluid_steps = steps_.fluid_steps;
   steps_ = saved;
@@ -419,6 +436,19 @@ void CoupledLoop::sample_due() {
     models_.writers[i].model->write(state_);
     next_writer_[i] += models_.writers[i].every;
   }
+}
+
+std::string CoupledLoop::stop_due() const {
+  if (state_.step.time < settings_.stop_after) return "";
+  if (at_rest()) return "at rest";
+  if (settings_.stop_base_pressure && state_.fluid.active && state_.fluid.base_pressure >= *settings_.stop_base_pressure)
+    return "base pressure";
+  if (stop_plate_) {
+    const RigidPlate& plate = state_.plates[*stop_plate_];
+    if (settings_.stop_slip && std::abs(plate.displacement[0] - stop_plate_x0_) >= *settings_.stop_slip) return "slip";
+    if (settings_.stop_plate_speed && std::abs(plate.velocity[0]) > *settings_.stop_plate_speed) return "plate speed";
+  }
+  return "";
 }
 
 bool CoupledLoop::at_rest() const {

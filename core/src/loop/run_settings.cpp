@@ -29,6 +29,10 @@ RunSettings RunSettings::from_json(const nlohmann::json& run) {
   const auto& stop = run.at("stop");
   if (stop.contains("kinetic_energy_per_particle")) s.stop_kinetic_energy = stop["kinetic_energy_per_particle"].get<double>();
   s.stop_after = stop.at("after").get<double>();
+  if (stop.contains("base_pressure")) s.stop_base_pressure = stop["base_pressure"].get<double>();
+  if (stop.contains("plate")) s.stop_plate = stop["plate"].get<std::string>();
+  if (stop.contains("slip")) s.stop_slip = stop["slip"].get<double>();
+  if (stop.contains("plate_speed")) s.stop_plate_speed = stop["plate_speed"].get<double>();
   const auto& checkpoint = run.at("checkpoint");
   if (checkpoint.contains("every")) s.checkpoint_every = checkpoint["every"].get<double>();
   s.checkpoint_at_end = checkpoint.at("at_end").get<bool>();

@@ -35,7 +35,7 @@ void DarcyCompressible::initialize(SimulationState& state, const RunContext& run
   g.top = top_;
   g.carries_velocity = false;
   if (run.restarted) return;  // the checkpoint has the fields
-  g.base_pressure = base_pressure_(state.step.time);
+  if (!g.base_pressure_controlled) g.base_pressure = base_pressure_(state.step.time);
   std::fill(g.pressure.begin(), g.pressure.end(), initial_pressure_);
   g.top_pressure = top_ == TopCondition::undrained ? initial_pressure_ : 0.0;
   update_permeability(g);  // of the initial deposit
@@ -132,7 +132,7 @@ void DarcyCompressible::assemble(const FluidGrid& g, double dt, Eigen::SparseMat
 
 void DarcyCompressible::advance(SimulationState& state, double dt) {
   FluidGrid& g = state.fluid;
-  g.base_pressure = base_pressure_(state.step.time + dt);
+  if (!g.base_pressure_controlled) g.base_pressure = base_pressure_(state.step.time + dt);
   update_permeability(g);
   Eigen::SparseMatrix<double> a;
   Eigen::VectorXd b;

@@ -43,7 +43,7 @@ void VansIncompressible::initialize(SimulationState& state, const RunContext& ru
   g.top = top_;
   g.carries_velocity = true;
   if (run.restarted) return;
-  g.base_pressure = base_pressure_(state.step.time);
+  if (!g.base_pressure_controlled) g.base_pressure = base_pressure_(state.step.time);
 }
 
 double VansIncompressible::next_time_step() const {
@@ -193,7 +193,7 @@ void VansIncompressible::correct(FluidGrid& g, const Predictor& pr) {
 void VansIncompressible::advance(SimulationState& state, double dt) {
   FluidGrid& g = state.fluid;
   const double now = state.step.time + dt;
-  g.base_pressure = base_pressure_(now);
+  if (!g.base_pressure_controlled) g.base_pressure = base_pressure_(now);
   const Predictor pr = predict(g, dt);
   solve_pressure(g, pr, now);
   correct(g, pr);

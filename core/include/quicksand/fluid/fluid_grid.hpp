@@ -52,6 +52,7 @@ struct FluidGrid {
   FluidProperties fluid;
   TopCondition top = TopCondition::drained;
   double base_pressure = 0;                  ///< prescribed excess pressure at the base, Pa
+  bool base_pressure_controlled = false;     ///< a controller sets base_pressure (the solver leaves it)
   double top_pressure = 0;                   ///< mean excess pressure on the top surface, Pa (set by the solver)
   double base_inflow = 0;                    ///< fluid volume flux into the domain through the base, m^3/s (set by the solver)
   double base_volume = 0;                    ///< its time integral since the start, m^3

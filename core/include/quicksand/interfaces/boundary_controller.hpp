@@ -10,6 +10,9 @@ namespace quicksand {
 class BoundaryController : public Pluggable {
  public:
   static constexpr Family family = Family::boundary_controller;
+  /// Refuses, before the run starts, a case it cannot drive (ParameterError, pointer relative
+  /// to its object): an unknown plate, no fluid. The plates and the fluid grid exist.
+  virtual void check(const SimulationState&) const {}
   /// Called once after the particles are inserted.
   virtual void initialize(SimulationState& state, const RunContext& run) = 0;
   /// Updates boundary loads or velocities for the substep that starts at `state.step.time`.

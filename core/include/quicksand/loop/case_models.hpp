@@ -32,6 +32,7 @@ struct CaseModels {
   std::shared_ptr<FluidSolver> fluid;
   std::shared_ptr<ParticleGridCoupling> coupling;
   std::vector<std::shared_ptr<BoundaryController>> controllers;
+  std::vector<std::string> controller_pointers;  ///< where each controller sits in the case
   std::vector<Scheduled<AnalysisProbe>> probes;
   std::vector<Scheduled<Writer>> writers;
 };

@@ -4,6 +4,8 @@
 #include <istream>
 #include <ostream>
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "quicksand/dem/neighbour_list.hpp"
 
@@ -54,7 +56,10 @@ class CoupledLoop {
 
   const TimeSteps& time_steps() const { return steps_; }
   /// Whether the run ended early because the particles came to rest (run/stop).
-  bool stopped_at_rest() const { return stopped_; }
+  bool stopped_at_rest() const { return stop_reason_ == "at rest"; }
+  /// Why the run ended before its duration ("" when it did not): "at rest", "base pressure",
+  /// "slip", "plate speed".
+  const std::string& stop_reason() const { return stop_reason_; }
   /// Neighbour-list builds so far (0 when the contact model needs no pairs).
   std::uint64_t neighbour_builds() const { return neighbours_ ? neighbours_->builds() : 0; }
   const SimulationState& state() const { return state_; }
@@ -70,6 +75,7 @@ class CoupledLoop {
   void sample_due();
   void check_finite() const;
   bool at_rest() const;
+  std::string stop_due() const;
   void contact_forces();
   void form_plates();
   void check_models() const;
@@ -92,6 +98,9 @@ class CoupledLoop {
   std::ofstream audit_;  // fluid_audit.csv
   bool restored_ = false;
   bool stopped_ = false;
+  std::string stop_reason_;
+  std::optional<std::size_t> stop_plate_;  // index of /run/stop/plate
+  double stop_plate_x0_ = 0;               // its x displacement at the start
   std::uint64_t materials_version_ = 0;  // of the table the contact model was initialized with
   bool finalized_ = false;
 };

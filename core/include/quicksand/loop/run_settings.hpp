@@ -29,6 +29,10 @@ struct RunSettings {
   std::size_t check_every = 100;          ///< DEM substeps between checks for NaN
   std::optional<double> stop_kinetic_energy;  ///< stop below this mean kinetic energy per particle, J
   double stop_after = 0;                  ///< but not before this time, s
+  std::optional<double> stop_base_pressure;  ///< stop once p_base reaches this, Pa
+  std::string stop_plate;                 ///< plate watched by the slip and speed criteria
+  std::optional<double> stop_slip;        ///< stop once that plate moved this far along x, m
+  std::optional<double> stop_plate_speed; ///< stop once it moves faster than this along x, m/s
   std::optional<double> checkpoint_every; ///< simulated time between checkpoints, s
   bool checkpoint_at_end = false;         ///< write a checkpoint when the run ends
   std::uint64_t case_fingerprint = 0;     ///< identifies the case's physics in its checkpoints

@@ -1,0 +1,11 @@
+quicksand_add_plugin(shear_cell
+  SOURCES src/plugin.cpp src/servo_normal_stress.cpp src/shear_probe.cpp src/shear_velocity.cpp
+  SCHEMAS ${PROJECT_SOURCE_DIR}/schemas/controller/servo_normal_stress.schema.json
+          ${PROJECT_SOURCE_DIR}/schemas/controller/shear_velocity.schema.json
+          ${PROJECT_SOURCE_DIR}/schemas/controller/shear_stress.schema.json
+          ${PROJECT_SOURCE_DIR}/schemas/controller/pore_pressure.schema.json
+          ${PROJECT_SOURCE_DIR}/schemas/probe/shear.schema.json)
+quicksand_set_warnings(quicksand_plugin_shear_cell)
+if(QUICKSAND_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,67 @@
+#include "servo_normal_stress.hpp"
+
+#include <cmath>
+
+#include "plate_lookup.hpp"
+#include "servo_kernel.hpp"
+
+namespace quicksand::shear {
+
+ServoNormalStress::ServoNormalStress(Parameters& params)
+    : plate_name_(params.string("plate")),
+      stress_(TimeFunction::from_json(params.raw("stress"), "/stress")),
+      force_mode_(params.string("mode") == "force"),
+      gain_(params.number("gain")),
+      max_speed_(params.number("max_speed")) {}
+
+void ServoNormalStress::check(const SimulationState& state) const { plate_index(state.plates, plate_name_); }
+
+void ServoNormalStress::initialize(SimulationState& state, const RunContext&) {
+  plate_ = plate_index(state.plates, plate_name_);
+  // The layer lies below a top plate: compression pushes it up (+z).
+  double plate_z = 0, others = 0;
+  std::size_t n_plate = 0, n_others = 0;
+  const auto& p = state.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.body[i] == static_cast<std::int32_t>(plate_)) plate_z += p.z[i], ++n_plate;
+    else if (p.body[i] < 0) others += p.z[i], ++n_others;
+  }
+  direction_ = (n_plate && n_others && plate_z / static_cast<double>(n_plate) < others / static_cast<double>(n_others)) ? 1.0 : -1.0;
+}
+
+// The contacts' normal stiffness on the plate, N/m: Hertz's tangent 3/2 F / delta per contact.
+double ServoNormalStress::contact_stiffness(const SimulationState& state) const {
+  if (!state.pairs) return 0;
+  const auto& p = state.particles;
+  const auto& pairs = *state.pairs;
+  const auto plate = static_cast<std::int32_t>(plate_);
+  double stiffness = 0;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const double f = pairs.normal_force[k];
+    if (!(f > 0)) continue;
+    const std::size_t i = pairs.i[k], j = pairs.j[k];
+    if ((p.body[i] == plate) == (p.body[j] == plate)) continue;  // exactly one member of the plate
+    const double d = std::sqrt((p.x[j] - p.x[i]) * (p.x[j] - p.x[i]) + (p.y[j] - p.y[i]) * (p.y[j] - p.y[i]) +
+                               (p.z[j] - p.z[i]) * (p.z[j] - p.z[i]));
+    const double overlap = p.radius[i] + p.radius[j] - d;
+    if (overlap > 0) stiffness += 1.5 * f / overlap;
+  }
+  return stiffness;
+}
+
+void ServoNormalStress::apply(SimulationState& state) {
+  RigidPlate& plate = state.plates[plate_];
+  const double target = stress_(state.step.time);
+  if (force_mode_) {
+    plate.axis[2] = PlateAxis::free;
+    plate.external_force[2] = direction_ * target * plate.area;
+    return;
+  }
+  plate.axis[2] = PlateAxis::prescribed;
+  // Compression positive: a top plate is pushed up (+z) by the layer it loads.
+  const double measured = -direction_ * (plate.contact_force[2] + plate.fluid_force[2]) / plate.area;
+  const double speed = servo_velocity(measured - target, contact_stiffness(state), plate.area, gain_, state.step.dem_dt, max_speed_);
+  plate.velocity[2] = -direction_ * speed;  // away from the layer when over-stressed
+}
+
+}  // namespace quicksand::shear

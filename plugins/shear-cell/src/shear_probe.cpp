@@ -1,0 +1,93 @@
+#include "shear_probe.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "plate_lookup.hpp"
+#include "quicksand/dem/contact_graph.hpp"
+#include "quicksand/state/particle_measures.hpp"
+
+namespace quicksand::shear {
+
+ShearProbe::ShearProbe(Parameters& params)
+    : top_name_(params.string("plate")),
+      bottom_name_(params.has("bottom") ? params.string("bottom") : ""),
+      pressure_choice_(params.string("pressure")),
+      file_(params.string("file")),
+      detector_(params.number("friction_drop")) {}
+
+void ShearProbe::initialize(const SimulationState& state, const RunContext& run) {
+  top_ = plate_index(state.plates, top_name_);
+  if (!bottom_name_.empty()) bottom_ = plate_index(state.plates, bottom_name_, "/bottom");
+  out_.open(run.output_dir / file_);
+  failure_file_ = run.output_dir / "failure.json";
+  out_ << "time_s,tau_Pa,sigma_n_Pa,sigma_c_Pa,p_base_Pa,p_mean_Pa,p_top_Pa,mu_app,mu_c,plate_vx_m_s,plate_vz_m_s,"
+          "thickness_m,shear_displacement_m,shear_strain,volumetric_strain,kinetic_energy_J,contacts\n";
+}
+
+// Layer thickness: between the fluid grid's bounds, else between the plates' inner surfaces
+// (the top plate's lowest member bottom and the bottom plate's highest member top, or z = 0).
+double ShearProbe::thickness(const SimulationState& state) const {
+  if (state.fluid.active) return state.fluid.z_top - state.fluid.z_bottom;
+  const auto& p = state.particles;
+  double top = std::numeric_limits<double>::infinity(), bottom = bottom_ ? -std::numeric_limits<double>::infinity() : 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.body[i] == static_cast<std::int32_t>(top_)) top = std::min(top, p.z[i] - p.radius[i]);
+    if (bottom_ && p.body[i] == static_cast<std::int32_t>(*bottom_)) bottom = std::max(bottom, p.z[i] + p.radius[i]);
+  }
+  return top - bottom;
+}
+
+void ShearProbe::sample(const SimulationState& state) {
+  const RigidPlate& plate = state.plates[top_];
+  const double area = plate.area;
+  const double tau = -plate.contact_force[0] / area;  // the layer resists the plate's motion along +x
+  const double sigma_c = plate.contact_force[2] / area;
+  const double sigma_n = (plate.contact_force[2] + plate.fluid_force[2]) / area;
+  double p_base = 0, p_mean = 0, p_top = 0;
+  if (state.fluid.active) {
+    const auto& g = state.fluid;
+    p_base = g.base_pressure;
+    p_top = g.top == TopCondition::drained ? 0.0 : g.top_pressure;
+    for (const double v : g.pressure) p_mean += v;
+    p_mean /= static_cast<double>(g.pressure.size());
+  }
+  const double p = pressure_choice_ == "base" ? p_base : pressure_choice_ == "top" ? p_top : p_mean;
+  const double mu_app = sigma_n - p != 0 ? tau / (sigma_n - p) : 0.0;
+  const double mu_c = sigma_c != 0 ? tau / sigma_c : 0.0;
+  const double h = thickness(state);
+  if (first_) h0_ = h, x0_ = plate.displacement[0], first_ = false;
+  const double slip = plate.displacement[0] - x0_;
+  const KineticEnergy e = kinetic_energy(state.particles);
+  out_ << fmt::format("{:.9e},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9e},{:.9e},{:.12e},{:.9e},{:.9e},{:.9e},{:.9e},{}\n",
+                      state.step.time, tau, sigma_n, sigma_c, p_base, p_mean, p_top, mu_app, mu_c, plate.velocity[0],
+                      plate.velocity[2], h, slip, slip / h0_, -(h - h0_) / h0_, e.translational + e.rotational,
+                      dem::touching_contacts(state).size());
+  if (detector_.add(state.step.time, mu_app, p)) write_failure();
+}
+
+void ShearProbe::write_failure() const {
+  nlohmann::json j;
+  if (const auto& onset = detector_.onset()) {
+    j = {{"failed", true},
+         {"time_s", onset->time},
+         {"mu_app_peak", onset->friction},
+         {"friction_drop", onset->drop},
+         {"p_f_Pa", onset->pressure},
+         {"pressure", pressure_choice_}};
+  } else {
+    j = {{"failed", false}};
+  }
+  std::ofstream(failure_file_) << j.dump(2) << "\n";
+}
+
+void ShearProbe::finalize() {
+  out_.close();
+  write_failure();
+}
+
+}  // namespace quicksand::shear

@@ -1,0 +1,37 @@
+#pragma once
+#include <fstream>
+#include <optional>
+#include <string>
+
+#include "friction_drop.hpp"
+#include "quicksand/interfaces/analysis_probe.hpp"
+#include "quicksand/parameters.hpp"
+
+namespace quicksand::shear {
+
+/// What every shear run reports (conventions.md, shear-cell quantities), as CSV at its
+/// interval: tau, sigma_n, sigma'_c, pore pressure at the base, layer mean and top, mu_app and
+/// mu_c, plate velocity, layer thickness, shear displacement and strain, eps_v, kinetic energy,
+/// contact count; and the failure onset (failure.json). Schemas/probe/shear.schema.json.
+class ShearProbe final : public AnalysisProbe {
+ public:
+  explicit ShearProbe(Parameters& params);
+  void initialize(const SimulationState& state, const RunContext& run) override;
+  void sample(const SimulationState& state) override;
+  void finalize() override;
+
+ private:
+  double thickness(const SimulationState& state) const;
+  void write_failure() const;
+
+  std::string top_name_, bottom_name_, pressure_choice_, file_;
+  std::size_t top_ = 0;
+  std::optional<std::size_t> bottom_;
+  FrictionDropDetector detector_;
+  double h0_ = 0, x0_ = 0;
+  bool first_ = true;
+  std::ofstream out_;
+  std::filesystem::path failure_file_;
+};
+
+}  // namespace quicksand::shear
