@@ -1,6 +1,8 @@
 #include "case_session.hpp"
 
 #include "quicksand/config/schema_check.hpp"
+#include <fmt/format.h>
+
 #include <fstream>
 
 #include "quicksand/errors.hpp"
@@ -59,6 +61,30 @@ void restore_from(CaseSession& session, const fs::path& file) {
 
 CaseSession open_case(Framework& framework, const fs::path& file, const std::vector<std::string>& set_texts,
                       const fs::path& output_dir) {
+  return open_case(framework, file, set_texts, output_dir, StageOptions{});
+}
+
+namespace {
+StageStart read_stage(const StageOptions& stage) {
+  const std::string where = "--from " + stage.checkpoint.string();
+  std::ifstream in(stage.checkpoint, std::ios::binary);
+  if (!in) throw ConfigError(where, {{"", "cannot open the checkpoint", {}}});
+  StageStart s;
+  s.checkpoint.assign(std::istreambuf_iterator<char>(in), {});
+  for (const auto& r : stage.resets) {
+    if (r == "rotation")
+      s.reset_rotation = true;
+    else if (r == "shear")
+      s.reset_shear = true;
+    else
+      throw ConfigError("--reset " + r, {{"", fmt::format("unknown reset '{}'", r), {"allowed: rotation, shear"}}});
+  }
+  return s;
+}
+}  // namespace
+
+CaseSession open_case(Framework& framework, const fs::path& file, const std::vector<std::string>& set_texts,
+                      const fs::path& output_dir, const StageOptions& stage) {
   CaseSession session;
   session.file = file;
   for (const auto& text : set_texts) session.overrides.push_back(parse_override(text));
@@ -82,9 +108,12 @@ CaseSession open_case(Framework& framework, const fs::path& file, const std::vec
     state.domain = read_domain(session.validated.resolved, state.materials);
     session.loop = std::make_unique<CoupledLoop>(settings, std::move(models), std::move(state),
                                                  RunContext{output_dir});
+    if (!stage.checkpoint.empty()) session.loop->start_stage_from(read_stage(stage));
     session.loop->prepare();
   } catch (const ParameterError& e) {
     throw ConfigError(source, {e.diagnostic()});
+  } catch (const io::CheckpointError& e) {
+    throw ConfigError("--from " + stage.checkpoint.string(), {{"", "cannot start a stage from this checkpoint", {e.what()}}});
   }
   return session;
 }

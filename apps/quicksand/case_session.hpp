@@ -26,6 +26,18 @@ CaseSession open_case(Framework& framework, const std::filesystem::path& file,
                       const std::vector<std::string>& set_texts,
                       const std::filesystem::path& output_dir);
 
+/// A stage to start from another run's checkpoint (`quicksand run --from FILE --reset ...`).
+struct StageOptions {
+  std::filesystem::path checkpoint;
+  std::vector<std::string> resets;  ///< "rotation", "shear"
+};
+
+/// As open_case(), the loop taking its particles, plates and contact history from `stage`'s
+/// checkpoint. Throws ConfigError for an unreadable checkpoint or an unknown reset.
+CaseSession open_case(Framework& framework, const std::filesystem::path& file,
+                      const std::vector<std::string>& set_texts, const std::filesystem::path& output_dir,
+                      const StageOptions& stage);
+
 /// Replaces the session's prepared state by the checkpoint `file`'s; throws ConfigError (naming
 /// the file) when it cannot be read or belongs to another case.
 void restore_from(CaseSession& session, const std::filesystem::path& file);

@@ -26,6 +26,7 @@ struct RunOptions {
   bool verbose = false;
   std::vector<std::string> sets;
   fs::path restart;
+  StageOptions stage;
 };
 
 // Refuses an existing folder unless --overwrite, and even then one that is not a run's output.
@@ -50,7 +51,7 @@ std::string command_line(const std::vector<std::string>& args) {
 int execute(const RunOptions& o, const std::vector<std::string>& args) {
   log_to_console(o.verbose);
   Framework framework;
-  CaseSession session = open_case(framework, o.case_file, o.sets, o.output);
+  CaseSession session = open_case(framework, o.case_file, o.sets, o.output, o.stage);
   if (!o.restart.empty()) restore_from(session, o.restart);
   check_output_folder(o);
   // Validation passed: from here on the run writes into its folder and keeps what it wrote.
@@ -104,6 +105,11 @@ int run_command(const std::vector<std::string>& args) {
       "set", po::value<std::vector<std::string>>()->composing(),
       "override a value: /json/pointer=VALUE (VALUE parsed as JSON, else a string); repeatable")(
       "restart", po::value<std::string>(), "resume from a checkpoint of this case (checkpoints/step_N.qsc)")(
+      "from", po::value<std::string>(),
+      "start a new stage from another run's checkpoint: its particles, plates, contact history and fluid "
+      "pressure carry over, time starts at 0 (the case has no sources)")(
+      "reset", po::value<std::vector<std::string>>()->composing(),
+      "with --from: zero the particles' accumulated 'rotation' or the plates' 'shear' displacement; repeatable")(
       "verbose,v", "show debug messages");
   return guarded([&] {
     const auto parsed = parse_arguments(args, opts, "case", 1);
@@ -118,6 +124,10 @@ int run_command(const std::vector<std::string>& args) {
     o.verbose = vm.count("verbose") > 0;
     o.sets = set_values(vm);
     if (vm.count("restart")) o.restart = vm["restart"].as<std::string>();
+    if (vm.count("from")) o.stage.checkpoint = vm["from"].as<std::string>();
+    if (vm.count("reset")) o.stage.resets = vm["reset"].as<std::vector<std::string>>();
+    if (o.stage.checkpoint.empty() && !o.stage.resets.empty()) throw po::error("--reset needs --from");
+    if (!o.stage.checkpoint.empty() && !o.restart.empty()) throw po::error("--from and --restart exclude each other");
     return execute(o, args);
   });
 }

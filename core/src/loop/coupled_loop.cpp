@@ -31,6 +31,28 @@ CoupledLoop::CoupledLoop(RunSettings settings, CaseModels models, SimulationStat
   state_.gravity = settings_.gravity;
 }
 
+namespace {
+constexpr char checkpoint_magic[8] = {'Q', 'S', 'C', 'H', 'K', 'P', 'T', '\0'};
+
+void save_plates(io::BinaryWriter& out, const std::vector<RigidPlate>& plates) {
+  out.value<std::uint64_t>(plates.size());
+  for (const auto& p : plates) {
+    out.string(p.name);
+    out.value(p.mass), out.value(p.area), out.value(p.gravity), out.value(p.axis), out.value(p.velocity);
+    out.value(p.displacement), out.value(p.external_force), out.value(p.contact_force), out.value(p.fluid_force);
+  }
+}
+
+void restore_plates(io::BinaryReader& in, std::vector<RigidPlate>& plates) {
+  plates.resize(in.value<std::uint64_t>());
+  for (auto& p : plates) {
+    in.string(p.name);
+    in.value(p.mass), in.value(p.area), in.value(p.gravity), in.value(p.axis), in.value(p.velocity);
+    in.value(p.displacement), in.value(p.external_force), in.value(p.contact_force), in.value(p.fluid_force);
+  }
+}
+}  // namespace
+
 TimeSteps CoupledLoop::choose_time_steps() const {
   TimeSteps t;
   if (settings_.dem_time_step) {
@@ -65,6 +87,9 @@ double CoupledLoop::choose_skin() const {
 
 void CoupledLoop::prepare() {
   ScopedPhase timed(timer_, Phase::setup);
+  if (stage_ && !models_.sources.empty())
+    throw ParameterError({"/sources", "a stage started from a checkpoint takes its particles from it",
+                          {"remove /sources, or run without --from"}});
   for (std::size_t k = 0; k < models_.sources.size(); ++k) {
     try {
       models_.sources[k]->insert(state_);
@@ -74,7 +99,10 @@ void CoupledLoop::prepare() {
       throw ParameterError(d);
     }
   }
-  form_plates();
+  if (stage_)
+    load_stage();
+  else
+    form_plates();
   if (models_.fluid->has_fluid()) {
     if (!state_.domain.grid)
       throw ParameterError({"/grid", "the fluid solver needs a grid, and the case sets none",
@@ -101,6 +129,7 @@ void CoupledLoop::prepare() {
     state_.pairs = &neighbours_->pairs();
     state_.wall_pairs = &neighbours_->wall_pairs();
     try {
+      carry_stage_history();
       neighbours_->build(state_.particles, state_.domain);
     } catch (const std::invalid_argument& e) {
       throw ParameterError({"/domain", e.what(), {"enlarge the periodic box or make that axis non-periodic"}});
@@ -165,6 +194,70 @@ void CoupledLoop::form_plates() {
                             {"widen the region, or check where the particles are"}});
     if (plate.mass == 0) plate.mass = members_mass;
     state_.plates.push_back(plate);
+  }
+}
+
+// The particles and plates of a stage checkpoint (the format of save_checkpoint()); each plate
+// the case names takes the case's motion, loads and area; the rest of the file is read by
+// carry_stage_history().
+void CoupledLoop::load_stage() {
+  stage_stream_.str(stage_->checkpoint);
+  io::BinaryReader in(stage_stream_);
+  char magic[8];
+  in.value(magic);
+  if (std::string_view(magic, 8) != std::string_view(checkpoint_magic, 8))
+    throw io::CheckpointError("not a quicksand checkpoint (it does not start with QSCHKPT)");
+  if (const auto version = in.value<std::uint32_t>(); version != checkpoint_format_version)
+    throw io::CheckpointError(fmt::format("the checkpoint has format version {}; this quicksand reads version {} only",
+                                          version, checkpoint_format_version));
+  in.value<std::uint64_t>();  // another case's fingerprint: a new stage may change its physics
+  StepInfo step;
+  TimeSteps steps;
+  in.value(step), in.value(steps);
+  state_.particles.restore(in);
+  std::vector<RigidPlate> plates;
+  restore_plates(in, plates);
+  std::vector<Wall> walls;
+  std::vector<double> next;
+  in.vector(walls), in.vector(next), in.vector(next);
+  in.value<double>();
+  stage_has_neighbours_ = in.value<std::uint8_t>() != 0;
+  for (const auto& spec : state_.domain.plates) {
+    auto it = std::find_if(plates.begin(), plates.end(), [&](const RigidPlate& p) { return p.name == spec.plate.name; });
+    if (it == plates.end())
+      throw io::CheckpointError(fmt::format("the checkpoint has no plate named '{}'", spec.plate.name));
+    it->axis = spec.plate.axis, it->external_force = spec.plate.external_force, it->gravity = spec.plate.gravity;
+    it->area = spec.plate.area;
+    if (spec.plate.mass > 0) it->mass = spec.plate.mass;
+    for (int k = 0; k < 3; ++k)
+      if (spec.plate.axis[k] == PlateAxis::prescribed) it->velocity[k] = spec.plate.velocity[k];
+  }
+  auto& p = state_.particles;
+  if (stage_->reset_rotation)
+    for (auto* v : {&p.rx, &p.ry, &p.rz, &p.turned}) std::fill(v->begin(), v->end(), 0.0);
+  for (auto& plate : plates) {
+    if (stage_->reset_shear) plate.displacement[0] = 0;
+    for (int k = 0; k < 3; ++k)  // members move with their plate's (new) velocity
+      for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.body[i] >= 0 && &plates[static_cast<std::size_t>(p.body[i])] == &plate)
+          (k == 0 ? p.vx : k == 1 ? p.vy : p.vz)[i] = plate.velocity[k];
+  }
+  state_.plates = std::move(plates);
+}
+
+// The stage checkpoint's neighbour lists, so that the first build carries their contact history
+// over by particle tags; then its fluid pressure and velocity where the grids agree.
+void CoupledLoop::carry_stage_history() {
+  if (!stage_ || !stage_has_neighbours_) return;
+  io::BinaryReader in(stage_stream_);
+  neighbours_->restore(in);
+  if (neighbours_->pairs().history.size() != neighbours_->pairs().size() * models_.contact->history_size())
+    throw io::CheckpointError("the checkpoint's contact model keeps another history than this case's");
+  FluidGrid saved;
+  saved.restore(in);
+  if (state_.fluid.active && saved.active && saved.cells == state_.fluid.cells) {
+    state_.fluid.pressure = saved.pressure;
+    state_.fluid.fluid_vx = saved.fluid_vx, state_.fluid.fluid_vy = saved.fluid_vy, state_.fluid.fluid_vz = saved.fluid_vz;
   }
 }
 
@@ -337,27 +430,6 @@ void CoupledLoop::write_checkpoint_file() const {
   save_checkpoint(out);
 }
 
-namespace {
-constexpr char checkpoint_magic[8] = {'Q', 'S', 'C', 'H', 'K', 'P', 'T', '\0'};
-
-void save_plates(io::BinaryWriter& out, const std::vector<RigidPlate>& plates) {
-  out.value<std::uint64_t>(plates.size());
-  for (const auto& p : plates) {
-    out.string(p.name);
-    out.value(p.mass), out.value(p.area), out.value(p.gravity), out.value(p.axis), out.value(p.velocity);
-    out.value(p.displacement), out.value(p.external_force), out.value(p.contact_force), out.value(p.fluid_force);
-  }
-}
-
-void restore_plates(io::BinaryReader& in, std::vector<RigidPlate>& plates) {
-  plates.resize(in.value<std::uint64_t>());
-  for (auto& p : plates) {
-    in.string(p.name);
-    in.value(p.mass), in.value(p.area), in.value(p.gravity), in.value(p.axis), in.value(p.velocity);
-    in.value(p.displacement), in.value(p.external_force), in.value(p.contact_force), in.value(p.fluid_force);
-  }
-}
-}  // namespace
 
 void CoupledLoop::save_checkpoint(std::ostream& stream) const {
   io::BinaryWriter out(stream);

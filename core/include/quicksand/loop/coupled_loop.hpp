@@ -5,6 +5,7 @@
 #include <ostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include "quicksand/dem/neighbour_list.hpp"
@@ -29,6 +30,15 @@ struct TimeSteps {
   double skin = 0;           ///< neighbour-list skin, m
 };
 
+/// A run that starts a new stage from another run's checkpoint: particles (with their contact
+/// history), plates (moved as the case now says) and the fluid's pressure and velocity carry
+/// over; time starts again at 0.
+struct StageStart {
+  std::string checkpoint;       ///< the checkpoint file's bytes
+  bool reset_rotation = false;  ///< zero the particles' accumulated rotation
+  bool reset_shear = false;     ///< zero the plates' accumulated displacement along x
+};
+
 /// The minimal core: runs the registered models through the named phases of a coupled step
 /// (fluid steps with DEM substeps inside). It holds no physics of its own beyond integration.
 class CoupledLoop {
@@ -38,6 +48,9 @@ class CoupledLoop {
   /// Inserts the particles and chooses the time steps; writes nothing. Throws ParameterError
   /// (pointer into the case) when no time step can be chosen.
   void prepare();
+  /// Makes prepare() take the particles, plates and contact history from a checkpoint of an
+  /// earlier stage instead of the case's sources (which must be empty).
+  void start_stage_from(StageStart stage) { stage_ = std::move(stage); }
   /// Replaces the prepared state by that of a checkpoint (particles, plates, walls, neighbour
   /// lists with history, time, schedules); throws io::CheckpointError for another format version,
   /// another case, or a damaged file. Call between prepare() and initialize().
@@ -78,6 +91,8 @@ class CoupledLoop {
   std::string stop_due() const;
   void contact_forces();
   void form_plates();
+  void load_stage();
+  void carry_stage_history();
   void check_models() const;
   void checkpoint_due();
   void write_checkpoint_file() const;
@@ -99,6 +114,9 @@ class CoupledLoop {
   bool restored_ = false;
   bool stopped_ = false;
   std::string stop_reason_;
+  std::optional<StageStart> stage_;
+  std::istringstream stage_stream_;  // the stage checkpoint, read in two passes
+  bool stage_has_neighbours_ = false;
   std::optional<std::size_t> stop_plate_;  // index of /run/stop/plate
   double stop_plate_x0_ = 0;               // its x displacement at the start
   std::uint64_t materials_version_ = 0;  // of the table the contact model was initialized with

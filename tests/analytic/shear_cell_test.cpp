@@ -1,0 +1,93 @@
+// The shear cell's controllers through the CLI: the normal-stress servo settles a step in its
+// target without overshoot; a plate under a shear stress it cannot carry slips and the run
+// stops on its speed; the pore_pressure controller drives the fluid's base; a stage started
+// from another run's checkpoint carries the layer over with time starting at 0.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "analytic_cases.hpp"
+
+namespace quicksand::test {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// Columns of 4 x 4 x 8 touching 1 mm spheres, the lowest layer a fixed plate, the highest a top
+// plate on a servo, no gravity.
+json stack_case(double duration, const json& controllers) {
+  return {{"run", {{"duration", duration}, {"gravity", {0, 0, 0}}, {"output", {{"progress", "none"}}}}},
+          {"domain", {{"lower", {0, 0, 0}}, {"upper", {0.004, 0.004, 0.02}}, {"periodic", {true, true, false}}}},
+          {"materials", {{"glass", {{"density", 2500}, {"youngs_modulus", 1e8}, {"poisson_ratio", 0.23}, {"restitution", 0.5}}}}},
+          {"sources", {{{"type", "lattice"}, {"material", "glass"}, {"diameter", 1e-3}, {"counts", {4, 4, 8}}}}},
+          {"plates", {{{"name", "bottom"}, {"region", {{"lower", {-1, -1, -1}}, {"upper", {1, 1, 1e-3}}}}},
+                      {{"name", "top"}, {"region", {{"lower", {-1, -1, 7e-3}}, {"upper", {1, 1, 1}}}}}}},
+          {"contact", {{"type", "hertz_mindlin"}}},
+          {"controllers", controllers},
+          {"probes", {{{"type", "shear"}, {"plate", "top"}, {"bottom", "bottom"}, {"every", 1e-4}}}}};
+}
+
+json servo(const json& stress) {
+  return {{"type", "servo_normal_stress"}, {"plate", "top"}, {"stress", stress}};
+}
+
+TEST(Servo, AStepInTheTargetSettlesWithoutOvershoot) {
+  const json step = {{"type", "table"}, {"points", {{0.004, 10000}, {0.004001, 20000}}}};
+  TempDir dir("shear");
+  const auto out = run_case(dir, "servo", stack_case(0.012, json::array({servo(step)})));
+  const Csv csv(out / "shear.csv");
+  const auto t = csv.column("time_s"), sigma = csv.column("sigma_n_Pa");
+  double before = 0, peak = 0, last = 0;
+  for (std::size_t r = 0; r < csv.rows(); ++r) {
+    if (t[r] > 0.003 && t[r] < 0.004) before = std::max(before, std::abs(sigma[r] - 10000));
+    if (t[r] > 0.004) peak = std::max(peak, sigma[r]), last = sigma[r];
+  }
+  // Measured: held at 10 kPa to 1 Pa, the step settled 0.8 ms later, never above 20 kPa + 1 Pa.
+  EXPECT_LT(before, 100) << "the first target is held within 1 %";
+  EXPECT_LT(peak, 20000 * 1.01) << "overshoot";
+  EXPECT_NEAR(last, 20000, 200);
+}
+
+TEST(ShearStress, AStressTheLayerCannotCarryMakesItSlipAndTheRunStops) {
+  // A frictionless stack carries no shear: under 1 kPa the top plate accelerates along x and the
+  // run stops when it passes 0.05 m/s, long before its duration.
+  json c = stack_case(0.05, {servo({{"type", "constant"}, {"value", 10000}}),
+                             {{"type", "shear_stress"}, {"plate", "top"}, {"stress", {{"type", "constant"}, {"value", 1000}}}}});
+  c["materials"]["glass"]["friction"] = 0.0;
+  c["run"]["stop"] = {{"plate", "top"}, {"plate_speed", 0.05}};
+  TempDir dir("shear");
+  const auto out = run_case(dir, "slip", c);
+  const auto resolved = json::parse(read_file(out / "resolved.json"));
+  EXPECT_EQ(resolved["provenance"]["derived"]["stop_reason"], "plate speed");
+  EXPECT_LT(resolved["provenance"]["derived"]["end_time_s"].get<double>(), 0.05);
+}
+
+TEST(Stage, AStageFromAnotherRunsCheckpointCarriesTheLayerOver) {
+  TempDir dir("shear");
+  json first = stack_case(0.004, json::array({servo({{"type", "constant"}, {"value", 10000}})}));
+  first["run"]["checkpoint"] = {{"at_end", true}};
+  const auto one = run_case(dir, "one", first);
+  fs::path checkpoint;
+  for (const auto& e : fs::directory_iterator(one / "checkpoints")) checkpoint = e.path();
+  // The second stage: no sources, the top plate now sheared at 1 mm/s; time starts at 0 with the
+  // layer already at 10 kPa.
+  json second = stack_case(0.001, {servo({{"type", "constant"}, {"value", 10000}}),
+                                    {{"type", "shear_velocity"}, {"plate", "top"}, {"velocity", {{"type", "constant"}, {"value", 0.001}}}}});
+  second.erase("sources");
+  dir.write("two.json", second);
+  const auto o = run_shell(cli() + " run two.json --output two --from " + checkpoint.string() + " --reset shear", dir.path());
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const Csv csv(dir.path() / "two" / "shear.csv");
+  EXPECT_EQ(csv.column("time_s").front(), 0.0);
+  EXPECT_NEAR(csv.column("sigma_n_Pa").front(), 10000, 100) << "the consolidated layer carried over";
+  EXPECT_NEAR(csv.column("shear_displacement_m").back(), 0.001 * 0.001, 2e-8);
+  // A stage refuses a case that still has sources.
+  dir.write("three.json", stack_case(0.001, json::array()));
+  const auto refused = run_shell(cli() + " run three.json --from " + checkpoint.string(), dir.path());
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("a stage started from a checkpoint takes its particles from it"), std::string::npos) << refused.err;
+}
+
+}  // namespace
+}  // namespace quicksand::test
