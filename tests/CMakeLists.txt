@@ -16,6 +16,20 @@ foreach(example IN LISTS examples)
                    --overwrite --set /run/duration=1e-4 --set /run/output/progress=none)
 endforeach()
 
+# The default example: its stage starts from the shipped layer (a few steps).
+set(sheared_layer "${PROJECT_SOURCE_DIR}/docs/examples/sheared_layer")
+add_test(NAME example.sheared_layer
+         COMMAND bash -c "xz -dc '${sheared_layer}/layer.qsc.xz' > '${CMAKE_CURRENT_BINARY_DIR}/layer.qsc' && \
+'$<TARGET_FILE:quicksand>' run '${sheared_layer}/pressurize.json' --from '${CMAKE_CURRENT_BINARY_DIR}/layer.qsc' \
+--reset shear --reset rotation --output '${CMAKE_CURRENT_BINARY_DIR}/examples/sheared_layer' --overwrite \
+--set /run/duration=2e-4 --set /run/output/progress=none")
+if(EXISTS "${PROJECT_SOURCE_DIR}/../shared/peers/data/settled_10k_mu0.5.data.gz")
+  add_test(NAME example.sheared_layer_preshear
+           COMMAND bash -c "gunzip -c '${PROJECT_SOURCE_DIR}/../shared/peers/data/settled_10k_mu0.5.data.gz' > '${CMAKE_CURRENT_BINARY_DIR}/bed10k.data' && \
+'$<TARGET_FILE:quicksand>' run '${sheared_layer}/preshear.json' --output '${CMAKE_CURRENT_BINARY_DIR}/examples/preshear' --overwrite \
+--set /run/duration=1e-4 --set /run/output/progress=none --set '/sources/0/file=${CMAKE_CURRENT_BINARY_DIR}/bed10k.data'")
+endif()
+
 # docs/cases.md's reference part is generated from the schemas: it must match them.
 add_test(NAME docs.cases_up_to_date
          COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/gen_docs.sh" --check "$<TARGET_FILE:quicksand>")

@@ -18,7 +18,8 @@ ShearProbe::ShearProbe(Parameters& params)
       bottom_name_(params.has("bottom") ? params.string("bottom") : ""),
       pressure_choice_(params.string("pressure")),
       file_(params.string("file")),
-      detector_(params.number("friction_drop")) {}
+      detector_(params.number("friction_drop")),
+      slip_speed_(params.number("slip_speed")) {}
 
 void ShearProbe::initialize(const SimulationState& state, const RunContext& run) {
   top_ = plate_index(state.plates, top_name_);
@@ -67,7 +68,9 @@ void ShearProbe::sample(const SimulationState& state) {
                       state.step.time, tau, sigma_n, sigma_c, p_base, p_mean, p_top, mu_app, mu_c, plate.velocity[0],
                       plate.velocity[2], h, slip, slip / h0_, -(h - h0_) / h0_, e.translational + e.rotational,
                       dem::touching_contacts(state).size());
-  if (detector_.add(state.step.time, mu_app, p)) write_failure();
+  const bool slipped = !slip_ && std::abs(plate.velocity[0]) > slip_speed_;
+  if (slipped) slip_ = SlipOnset{state.step.time, p, mu_app};
+  if (detector_.add(state.step.time, mu_app, p) || slipped) write_failure();
 }
 
 void ShearProbe::write_failure() const {
@@ -82,6 +85,11 @@ void ShearProbe::write_failure() const {
   } else {
     j = {{"failed", false}};
   }
+  j["pressure"] = pressure_choice_;
+  if (slip_)
+    j["slip_onset"] = {{"time_s", slip_->time}, {"p_Pa", slip_->pressure}, {"mu_app", slip_->friction}, {"speed_m_s", slip_speed_}};
+  else
+    j["slip_onset"] = nullptr;
   std::ofstream(failure_file_) << j.dump(2) << "\n";
 }
 

@@ -12,7 +12,8 @@ namespace quicksand::shear {
 /// What every shear run reports (conventions.md, shear-cell quantities), as CSV at its
 /// interval: tau, sigma_n, sigma'_c, pore pressure at the base, layer mean and top, mu_app and
 /// mu_c, plate velocity, layer thickness, shear displacement and strain, eps_v, kinetic energy,
-/// contact count; and the failure onset (failure.json). Schemas/probe/shear.schema.json.
+/// contact count; and the failure onset (failure.json): the first friction drop, and the
+/// slip onset (the plate faster than slip_speed along x). Schemas/probe/shear.schema.json.
 class ShearProbe final : public AnalysisProbe {
  public:
   explicit ShearProbe(Parameters& params);
@@ -28,6 +29,11 @@ class ShearProbe final : public AnalysisProbe {
   std::size_t top_ = 0;
   std::optional<std::size_t> bottom_;
   FrictionDropDetector detector_;
+  double slip_speed_;
+  struct SlipOnset {
+    double time, pressure, friction;
+  };
+  std::optional<SlipOnset> slip_;
   double h0_ = 0, x0_ = 0;
   bool first_ = true;
   std::ofstream out_;
