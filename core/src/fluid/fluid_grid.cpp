@@ -41,8 +41,6 @@ double interior_face(const FluidGrid& g, std::size_t a, std::size_t b) {
   return (ka * g.pressure[a] + kb * g.pressure[b]) / (ka + kb);
 }
 
-std::size_t wrap_next(std::size_t i, std::size_t n) { return i + 1 == n ? 0 : i + 1; }
-std::size_t wrap_prev(std::size_t i, std::size_t n) { return i == 0 ? n - 1 : i - 1; }
 }  // namespace
 
 std::array<double, 6> face_pressures(const FluidGrid& g, std::size_t ix, std::size_t iy, std::size_t iz) {

@@ -67,9 +67,6 @@ void DarcyCompressible::update_permeability(FluidGrid& g) const {
 
 namespace {
 double harmonic(double a, double b) { return a + b > 0 ? 2 * a * b / (a + b) : 0.0; }
-double weighted(double va, double ua, double vb, double ub) { return va + vb > 0 ? (va * ua + vb * ub) / (va + vb) : 0.0; }
-std::size_t next(std::size_t i, std::size_t n) { return i + 1 == n ? 0 : i + 1; }
-std::size_t prev(std::size_t i, std::size_t n) { return i == 0 ? n - 1 : i - 1; }
 }  // namespace
 
 // Net outward solid volume flux of a cell, m^3/s: the integral of div u_s over the cell, with
@@ -79,10 +76,10 @@ double DarcyCompressible::solid_divergence(const FluidGrid& g, std::size_t ix, s
   const auto [nx, ny, nz] = g.cells;
   const std::size_t c = g.index(ix, iy, iz);
   const auto& v = g.solid_volume;
-  auto face = [&](const std::vector<double>& u, std::size_t o) { return weighted(v[c], u[c], v[o], u[o]); };
+  auto face = [&](const std::vector<double>& u, std::size_t o) { return solid_face_velocity(v[c], u[c], v[o], u[o]); };
   const double ax = g.dy() * g.dz(), ay = g.dx() * g.dz(), az = g.dx() * g.dy();
-  double flux = ax * (face(g.solid_vx, g.index(next(ix, nx), iy, iz)) - face(g.solid_vx, g.index(prev(ix, nx), iy, iz)));
-  flux += ay * (face(g.solid_vy, g.index(ix, next(iy, ny), iz)) - face(g.solid_vy, g.index(ix, prev(iy, ny), iz)));
+  double flux = ax * (face(g.solid_vx, g.index(wrap_next(ix, nx), iy, iz)) - face(g.solid_vx, g.index(wrap_prev(ix, nx), iy, iz)));
+  flux += ay * (face(g.solid_vy, g.index(ix, wrap_next(iy, ny), iz)) - face(g.solid_vy, g.index(ix, wrap_prev(iy, ny), iz)));
   const double up = iz + 1 < nz ? face(g.solid_vz, g.index(ix, iy, iz + 1)) : g.v_top;
   const double down = iz > 0 ? face(g.solid_vz, g.index(ix, iy, iz - 1)) : g.v_bottom;
   return flux + az * (up - down);
@@ -114,10 +111,10 @@ void DarcyCompressible::assemble(const FluidGrid& g, double dt, Eigen::SparseMat
           diagonal += t;
           entries.emplace_back(static_cast<int>(c), static_cast<int>(o), -t);
         };
-        link(g.index(next(ix, nx), iy, iz), dy * dz, dx);
-        link(g.index(prev(ix, nx), iy, iz), dy * dz, dx);
-        link(g.index(ix, next(iy, ny), iz), dx * dz, dy);
-        link(g.index(ix, prev(iy, ny), iz), dx * dz, dy);
+        link(g.index(wrap_next(ix, nx), iy, iz), dy * dz, dx);
+        link(g.index(wrap_prev(ix, nx), iy, iz), dy * dz, dx);
+        link(g.index(ix, wrap_next(iy, ny), iz), dx * dz, dy);
+        link(g.index(ix, wrap_prev(iy, ny), iz), dx * dz, dy);
         if (iz + 1 < nz) link(g.index(ix, iy, iz + 1), dx * dy, dz);
         if (iz > 0) link(g.index(ix, iy, iz - 1), dx * dy, dz);
         const double boundary = k / eta * dx * dy / (0.5 * dz);  // centre to the bottom or top face

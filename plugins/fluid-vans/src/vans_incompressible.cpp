@@ -11,16 +11,13 @@
 namespace quicksand::vans {
 
 namespace {
-std::size_t next(std::size_t i, std::size_t n) { return i + 1 == n ? 0 : i + 1; }
-std::size_t prev(std::size_t i, std::size_t n) { return i == 0 ? n - 1 : i - 1; }
-double weighted(double va, double ua, double vb, double ub) { return va + vb > 0 ? (va * ua + vb * ub) / (va + vb) : 0.0; }
 
 // The six neighbours of a cell (x-, x+, y-, y+, z-, z+), npos where the z bound is.
 constexpr std::size_t none = static_cast<std::size_t>(-1);
 std::array<std::size_t, 6> neighbours(const FluidGrid& g, std::size_t ix, std::size_t iy, std::size_t iz) {
   const auto [nx, ny, nz] = g.cells;
-  return {g.index(prev(ix, nx), iy, iz), g.index(next(ix, nx), iy, iz), g.index(ix, prev(iy, ny), iz),
-          g.index(ix, next(iy, ny), iz), iz > 0 ? g.index(ix, iy, iz - 1) : none,
+  return {g.index(wrap_prev(ix, nx), iy, iz), g.index(wrap_next(ix, nx), iy, iz), g.index(ix, wrap_prev(iy, ny), iz),
+          g.index(ix, wrap_next(iy, ny), iz), iz > 0 ? g.index(ix, iy, iz - 1) : none,
           iz + 1 < nz ? g.index(ix, iy, iz + 1) : none};
 }
 }  // namespace
@@ -145,7 +142,7 @@ void VansIncompressible::solve_pressure(FluidGrid& g, const Predictor& pr, doubl
           }
           if (o == c) continue;  // a single cell along a periodic axis
           const double eps_face = 0.5 * (pr.eps[c] + pr.eps[o]), a_face = 0.5 * (pr.a[c] + pr.a[o]);
-          const double solid = weighted(vs[c], (*us[axis])[c], vs[o], (*us[axis])[o]);
+          const double solid = solid_face_velocity(vs[c], (*us[axis])[c], vs[o], (*us[axis])[o]);
           const double predicted = 0.5 * (pr.u[axis][c] + pr.u[axis][o]);
           const double t = area[axis] * eps_face * a_face / h[axis];
           diagonal += t;

@@ -89,6 +89,16 @@ struct FluidGrid {
   void restore(io::BinaryReader& in);
 };
 
+/// The next and previous cell index along a periodic axis of n cells.
+inline std::size_t wrap_next(std::size_t i, std::size_t n) { return i + 1 == n ? 0 : i + 1; }
+inline std::size_t wrap_prev(std::size_t i, std::size_t n) { return i == 0 ? n - 1 : i - 1; }
+
+/// The solid velocity on the face between two cells: their velocities ua, ub weighted by their
+/// solid volumes va, vb (0 between two empty cells), m/s.
+inline double solid_face_velocity(double va, double ua, double vb, double ub) {
+  return va + vb > 0 ? (va * ua + vb * ub) / (va + vb) : 0.0;
+}
+
 /// Excess pressure on the six faces of cell (ix, iy, iz): x-, x+, y-, y+, z-, z+. Interior faces
 /// take the flux-continuous (permeability-weighted) mean of the two cells; the base face is
 /// base_pressure; the top face is 0 when drained and the top cell's pressure when undrained.
