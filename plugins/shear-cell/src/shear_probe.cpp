@@ -19,7 +19,8 @@ ShearProbe::ShearProbe(Parameters& params)
       pressure_choice_(params.string("pressure")),
       file_(params.string("file")),
       detector_(params.number("friction_drop")),
-      slip_speed_(params.number("slip_speed")) {}
+      slip_speed_(params.number("slip_speed")),
+      after_(params.number("after")) {}
 
 void ShearProbe::initialize(const SimulationState& state, const RunContext& run) {
   top_ = plate_index(state.plates, top_name_);
@@ -68,6 +69,7 @@ void ShearProbe::sample(const SimulationState& state) {
                       state.step.time, tau, sigma_n, sigma_c, p_base, p_mean, p_top, mu_app, mu_c, plate.velocity[0],
                       plate.velocity[2], h, slip, slip / h0_, -(h - h0_) / h0_, e.translational + e.rotational,
                       dem::touching_contacts(state).size());
+  if (state.step.time < after_) return;  // a stage's first transient: no onset yet
   const bool slipped = !slip_ && std::abs(plate.velocity[0]) > slip_speed_;
   if (slipped) slip_ = SlipOnset{state.step.time, p, mu_app};
   if (detector_.add(state.step.time, mu_app, p) || slipped) write_failure();

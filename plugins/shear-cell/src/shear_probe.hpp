@@ -30,6 +30,7 @@ class ShearProbe final : public AnalysisProbe {
   std::optional<std::size_t> bottom_;
   FrictionDropDetector detector_;
   double slip_speed_;
+  double after_;  // s: no onset is detected before
   struct SlipOnset {
     double time, pressure, friction;
   };
