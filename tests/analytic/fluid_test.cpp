@@ -283,6 +283,20 @@ TEST(AdaptiveStep, GrowsFromOneSubstepWithinItsLimit) {
   EXPECT_NEAR(*std::max_element(dt.begin(), dt.end()), 1e-4, 1e-12);
 }
 
+TEST(PorePressureController, DrivesTheBaseInsteadOfTheSolversOwnRamp) {
+  // The solver's own base_pressure says 0; controller.pore_pressure ramps it at 1 MPa/s. With one
+  // DEM step per fluid step the value a fluid step uses is the controller's at its end exactly.
+  json c = layer_case(1e-4, {}, 1e-4);
+  c["run"]["fluid"]["audit_every"] = 1e-5;
+  c["controllers"] = {{{"type", "pore_pressure"}, {"pressure", {{"type", "ramp"}, {"rate", 1e6}}}}};
+  TempDir dir("fluid");
+  const auto out = run_case(dir, "controlled", c);
+  const Csv audit(out / "fluid_audit.csv");
+  const auto t = audit.column("time_s"), p = audit.column("base_pressure_Pa");
+  ASSERT_GE(audit.rows(), 9u);
+  for (std::size_t r = 0; r < audit.rows(); ++r) EXPECT_NEAR(p[r], 1e6 * t[r], 1e-6 * 1e6 * t[r]) << "t = " << t[r];  // 9 digits
+}
+
 TEST(BasalRamp, DrainedTopFollowsTheDiffusionSolution) { check_ramp(true); }
 TEST(BasalRamp, UndrainedTopFollowsTheDiffusionSolutionAndLags) { check_ramp(false); }
 

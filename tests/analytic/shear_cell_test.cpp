@@ -1,7 +1,7 @@
 // The shear cell's controllers through the CLI: the normal-stress servo settles a step in its
 // target without overshoot; a plate under a shear stress it cannot carry slips and the run
-// stops on its speed; the pore_pressure controller drives the fluid's base; a stage started
-// from another run's checkpoint carries the layer over with time starting at 0.
+// stops on its speed; a stage started from another run's checkpoint carries the layer over with
+// time starting at 0. (controller.pore_pressure is tested in fluid_test.cpp.)
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -21,7 +21,16 @@ class FrictionDropDetector {
   /// Takes one sample; returns true when it completes the first qualifying drop.
   bool add(double time, double friction, double pressure) {
     if (onset_) return false;
-    if (friction > peak_friction_) {  // a new maximum since the start (or since the last minimum)
+    const bool rising = friction > last_;
+    if (rising && falling_) {
+      // The last sample was a local minimum: the drop from the maximum before it fell short,
+      // and a new ascent (and its own maximum) starts here.
+      peak_friction_ = -std::numeric_limits<double>::infinity();
+      falling_ = false;
+    }
+    if (friction < last_) falling_ = true;
+    last_ = friction;
+    if (friction > peak_friction_) {
       peak_friction_ = friction, peak_time_ = time, peak_pressure_ = pressure;
       return false;
     }
@@ -37,6 +46,8 @@ class FrictionDropDetector {
   double threshold_;
   double peak_friction_ = -std::numeric_limits<double>::infinity();
   double peak_time_ = 0, peak_pressure_ = 0;
+  double last_ = -std::numeric_limits<double>::infinity();  // the previous sample
+  bool falling_ = false;                                     // since the last local maximum
   std::optional<Onset> onset_;
 };
 

@@ -39,7 +39,7 @@ void PorePressure::check(const SimulationState& state) const {
 
 void PorePressure::initialize(SimulationState& state, const RunContext&) {
   state.fluid.base_pressure_controlled = true;
-  state.fluid.base_pressure = pressure_(state.step.time);
+  state.fluid.base_pressure = pressure_(state.step.time + state.step.fluid_dt);  // for the first fluid step
 }
 
 void PorePressure::apply(SimulationState& state) {

@@ -22,6 +22,17 @@ TEST(FrictionDrop, TheFirstDropOfAtLeastTheThresholdFromAMaximum) {
   EXPECT_NEAR(d.onset()->drop, 0.012, 1e-12);
 }
 
+TEST(FrictionDrop, EachDropCountsFromItsOwnMaximum) {
+  // 0.45, a dip of 0.009 to 0.441, a lower maximum 0.445, then 0.436: 0.014 below the first
+  // maximum but only 0.009 below the one it falls from. Not a failure; 0.434 then is (0.011).
+  FrictionDropDetector d(0.01);
+  const double mu[] = {0.40, 0.45, 0.441, 0.445, 0.436};
+  for (int k = 0; k < 5; ++k) EXPECT_FALSE(d.add(k, mu[k], 0)) << k;
+  EXPECT_TRUE(d.add(5, 0.434, 0));
+  EXPECT_DOUBLE_EQ(d.onset()->friction, 0.445);
+  EXPECT_DOUBLE_EQ(d.onset()->time, 3);
+}
+
 TEST(FrictionDrop, NoDropNoFailure) {
   FrictionDropDetector d(0.01);
   for (int k = 0; k < 100; ++k) d.add(k, 0.3 + 0.0049 * (k % 2), 0);  // oscillates by less than 0.01
