@@ -117,8 +117,11 @@ TEST(FrictionSchedule, FrictionSwitchedOnMidwayStartsTheSlipToRoll) {
   c["probes"][0]["every"] = 0.005;
   TempDir dir("packing");
   const Trace t = read_trace(run_case(dir, "schedule", c) / "trace.csv", 0);
-  for (std::size_t q = 0; q < t.t.size(); ++q)
-    if (t.t[q] < 0.04) EXPECT_NEAR(t.vx[q], u0, 1e-9) << "frictionless until 40 ms, at " << t.t[q];
+  for (std::size_t q = 0; q < t.t.size(); ++q) {
+    if (t.t[q] < 0.04) {
+      EXPECT_NEAR(t.vx[q], u0, 1e-9) << "frictionless until 40 ms, at " << t.t[q];
+    }
+  }
   // Rolling from about 0.04 + 0.097 s: by 0.2 s the sphere rolls at 5/7 u0 (0.5 %, as in SlipToRoll).
   EXPECT_NEAR(t.vx.back(), 5 * u0 / 7, 5e-3 * 5 * u0 / 7);
   EXPECT_NEAR(t.wy.back() * Glass::radius, t.vx.back(), 1e-3 * u0);

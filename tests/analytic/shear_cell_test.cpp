@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "analytic_cases.hpp"
 
@@ -61,6 +62,24 @@ TEST(ShearStress, AStressTheLayerCannotCarryMakesItSlipAndTheRunStops) {
   const auto resolved = json::parse(read_file(out / "resolved.json"));
   EXPECT_EQ(resolved["provenance"]["derived"]["stop_reason"], "plate speed");
   EXPECT_LT(resolved["provenance"]["derived"]["end_time_s"].get<double>(), 0.05);
+}
+
+TEST(ShearStress, AHoldEndsOnceTheCreepHasSettled) {
+  // The top plate on a frozen stack (mu = 0.5 under 10 kPa carries 1 kPa): consolidated for 2 ms,
+  // then loaded along x; after the contacts' elastic response the plate stops, and the run ends
+  // on /run/stop/plate_speed_below (checked every 100 steps from 3 ms on).
+  json c = stack_case(0.05, {servo({{"type", "constant"}, {"value", 10000}}),
+                             {{"type", "shear_stress"}, {"plate", "top"},
+                              {"stress", {{"type", "table"}, {"points", {{0.002, 0}, {0.0025, 1000}}}}}}});
+  c["sources"][0]["frozen"] = true;
+  c["run"]["stop"] = {{"plate", "top"}, {"plate_speed_below", 1e-4}, {"after", 0.003}};
+  TempDir dir("shear");
+  const auto out = run_case(dir, "hold", c);
+  const auto resolved = json::parse(read_file(out / "resolved.json"));
+  EXPECT_EQ(resolved["provenance"]["derived"]["stop_reason"], "creep settled");
+  EXPECT_LT(resolved["provenance"]["derived"]["end_time_s"].get<double>(), 0.01);
+  const Csv csv(out / "shear.csv");
+  EXPECT_LT(std::abs(csv.column("shear_displacement_m").back()), 1e-5) << "the layer carried the stress";
 }
 
 TEST(Stage, AStageFromAnotherRunsCheckpointCarriesTheLayerOver) {

@@ -7,6 +7,11 @@ std::vector<std::vector<double>*> FluidGrid::all_fields() {
           &drag_vz,      &pressure, &permeability, &fluid_vx, &fluid_vy, &fluid_vz};
 }
 
+std::vector<const std::vector<double>*> FluidGrid::all_fields() const {
+  const auto fields = const_cast<FluidGrid*>(this)->all_fields();  // the same list, read-only
+  return {fields.begin(), fields.end()};
+}
+
 void FluidGrid::allocate() {
   const std::size_t n = count();
   for (auto* field : all_fields()) field->assign(n, 0.0);
@@ -19,7 +24,7 @@ void FluidGrid::save(io::BinaryWriter& out) const {
   out.value(fluid), out.value(top), out.value(base_pressure), out.value(base_pressure_controlled), out.value(top_pressure), out.value(base_inflow), out.value(base_volume),
       out.value(carries_velocity);
   out.value(drag_on_particles);
-  for (const auto* field : const_cast<FluidGrid*>(this)->all_fields()) out.vector(*field);
+  for (const auto* field : all_fields()) out.vector(*field);
 }
 
 void FluidGrid::restore(io::BinaryReader& in) {

@@ -116,7 +116,7 @@ void CoupledLoop::prepare() {
     if (!stop_plate_)
       throw ParameterError({"/run/stop/plate", fmt::format("there is no plate named '{}'", settings_.stop_plate),
                             {"name one of /plates"}});
-  } else if (settings_.stop_slip || settings_.stop_plate_speed) {
+  } else if (settings_.stop_slip || settings_.stop_plate_speed || settings_.stop_plate_creep) {
     throw ParameterError({"/run/stop", "slip and plate_speed need the plate they watch", {"set /run/stop/plate"}});
   }
   steps_ = choose_time_steps();
@@ -519,6 +519,7 @@ std::string CoupledLoop::stop_due() const {
     const RigidPlate& plate = state_.plates[*stop_plate_];
     if (settings_.stop_slip && std::abs(plate.displacement[0] - stop_plate_x0_) >= *settings_.stop_slip) return "slip";
     if (settings_.stop_plate_speed && std::abs(plate.velocity[0]) > *settings_.stop_plate_speed) return "plate speed";
+    if (settings_.stop_plate_creep && std::abs(plate.velocity[0]) < *settings_.stop_plate_creep) return "creep settled";
   }
   return "";
 }

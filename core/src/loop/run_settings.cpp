@@ -33,6 +33,7 @@ RunSettings RunSettings::from_json(const nlohmann::json& run) {
   if (stop.contains("plate")) s.stop_plate = stop["plate"].get<std::string>();
   if (stop.contains("slip")) s.stop_slip = stop["slip"].get<double>();
   if (stop.contains("plate_speed")) s.stop_plate_speed = stop["plate_speed"].get<double>();
+  if (stop.contains("plate_speed_below")) s.stop_plate_creep = stop["plate_speed_below"].get<double>();
   const auto& checkpoint = run.at("checkpoint");
   if (checkpoint.contains("every")) s.checkpoint_every = checkpoint["every"].get<double>();
   s.checkpoint_at_end = checkpoint.at("at_end").get<bool>();

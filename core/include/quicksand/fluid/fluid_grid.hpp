@@ -84,6 +84,7 @@ struct FluidGrid {
   void allocate();
   /// Every cell field, for allocation and checkpoints.
   std::vector<std::vector<double>*> all_fields();
+  std::vector<const std::vector<double>*> all_fields() const;
   /// Writes the grid and its fields (a checkpoint).
   void save(io::BinaryWriter& out) const;
   void restore(io::BinaryReader& in);

@@ -71,7 +71,7 @@ class CoupledLoop {
   /// Whether the run ended early because the particles came to rest (run/stop).
   bool stopped_at_rest() const { return stop_reason_ == "at rest"; }
   /// Why the run ended before its duration ("" when it did not): "at rest", "base pressure",
-  /// "slip", "plate speed".
+  /// "slip", "plate speed", "creep settled".
   const std::string& stop_reason() const { return stop_reason_; }
   /// Neighbour-list builds so far (0 when the contact model needs no pairs).
   std::uint64_t neighbour_builds() const { return neighbours_ ? neighbours_->builds() : 0; }

@@ -33,6 +33,7 @@ struct RunSettings {
   std::string stop_plate;                 ///< plate watched by the slip and speed criteria
   std::optional<double> stop_slip;        ///< stop once that plate moved this far along x, m
   std::optional<double> stop_plate_speed; ///< stop once it moves faster than this along x, m/s
+  std::optional<double> stop_plate_creep; ///< stop once it moves slower than this along x, m/s
   std::optional<double> checkpoint_every; ///< simulated time between checkpoints, s
   bool checkpoint_at_end = false;         ///< write a checkpoint when the run ends
   std::uint64_t case_fingerprint = 0;     ///< identifies the case's physics in its checkpoints
