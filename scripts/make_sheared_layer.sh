@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the default example's layer: runs docs/examples/sheared_layer/preshear.json on the
 # peers' settled 10k bed (mu = 0.5, ../shared/peers), i.e. consolidation at 20 kPa and shear at
-# 0.05 m/s to a strain of about 0.33 (about a minute on one core), stores its final checkpoint as
+# 0.05 m/s to a strain of about 0.33 (about a minute on one core), stores its final stage
+# checkpoint (checkpoints/stage.qsc: no ghosts or forces, only the contacts with history) as
 # docs/examples/sheared_layer/layer.qsc.xz, and prints tau_ss (mean and standard deviation of
 # tau over the second half of the shear) and the 0.90 tau_ss that pressurize.json applies.
 # Usage: scripts/make_sheared_layer.sh [WORK=build/sheared_layer] [PEERS=../shared/peers]
@@ -13,8 +14,7 @@ example=$root/docs/examples/sheared_layer
 gunzip -c "$peers/data/settled_10k_mu0.5.data.gz" > "$work/bed.data"
 "$root/build/bin/quicksand" run "$example/preshear.json" --output "$work/preshear" --overwrite \
   --set "/sources/0/file=$work/bed.data"
-checkpoint=$(ls "$work/preshear/checkpoints/"*.qsc | tail -1)
-xz -9e -c "$checkpoint" > "$example/layer.qsc.xz"
+xz -9e -c "$work/preshear/checkpoints/stage.qsc" > "$example/layer.qsc.xz"
 python3 - "$work/preshear/shear.csv" <<'PY'
 import csv, statistics, sys
 rows = [r for r in csv.DictReader(open(sys.argv[1])) if float(r["time_s"]) > 0.012]  # the shear stage

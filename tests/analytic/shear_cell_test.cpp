@@ -101,6 +101,23 @@ TEST(Stage, AStageFromAnotherRunsCheckpointCarriesTheLayerOver) {
   EXPECT_EQ(csv.column("time_s").front(), 0.0);
   EXPECT_NEAR(csv.column("sigma_n_Pa").front(), 10000, 100) << "the consolidated layer carried over";
   EXPECT_NEAR(csv.column("shear_displacement_m").back(), 0.001 * 0.001, 2e-8);
+  // The smaller stage checkpoint (no ghosts, forces or empty contacts) starts the same stage:
+  // the two runs end bitwise equal.
+  json again = second;
+  again["run"]["checkpoint"] = {{"at_end", true}};
+  dir.write("again.json", again);
+  first["run"]["checkpoint"] = {{"at_end", true}, {"stage_at_end", true}};
+  const auto one_more = run_case(dir, "one_more", first);
+  const fs::path stage = one_more / "checkpoints" / "stage.qsc";
+  ASSERT_TRUE(fs::exists(stage));
+  EXPECT_LT(fs::file_size(stage), fs::file_size(checkpoint));
+  for (const auto& [name, from] : {std::pair{std::string("full"), checkpoint}, std::pair{std::string("small"), stage}}) {
+    const auto r = run_shell(cli() + " run again.json --output " + name + " --from " + from.string(), dir.path());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  fs::path end;
+  for (const auto& e : fs::directory_iterator(dir.path() / "full" / "checkpoints")) end = e.path().filename();
+  EXPECT_TRUE(read_file(dir.path() / "full" / "checkpoints" / end) == read_file(dir.path() / "small" / "checkpoints" / end));
   // A stage refuses a case that still has sources.
   dir.write("three.json", stack_case(0.001, json::array()));
   const auto refused = run_shell(cli() + " run three.json --from " + checkpoint.string(), dir.path());

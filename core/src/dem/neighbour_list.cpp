@@ -284,6 +284,37 @@ void NeighbourList::save(io::BinaryWriter& out) const {
   out.value(builds_);
 }
 
+void NeighbourList::save_contacts(io::BinaryWriter& out, const ParticleArrays& p) const {
+  const std::size_t h = settings_.history_size;
+  auto local = [&](std::uint32_t k) { return k < p.size() ? k : p.owner[k - p.size()]; };
+  auto carries = [&](const std::vector<double>& history, const std::vector<double>& force, std::size_t k) {
+    bool any = force[k] != 0.0;
+    for (std::size_t q = 0; q < h; ++q) any = any || history[k * h + q] != 0.0;
+    return any;
+  };
+  PairList pairs;
+  WallPairList walls;
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    if (!carries(pairs_.history, pairs_.normal_force, k)) continue;
+    pairs.i.push_back(local(pairs_.i[k])), pairs.j.push_back(local(pairs_.j[k]));
+    pairs.history.insert(pairs.history.end(), pairs_.history.begin() + k * h, pairs_.history.begin() + (k + 1) * h);
+    pairs.normal_force.push_back(pairs_.normal_force[k]), pairs.tangential_force.push_back(pairs_.tangential_force[k]);
+  }
+  for (std::size_t k = 0; k < wall_pairs_.size(); ++k) {
+    if (!carries(wall_pairs_.history, wall_pairs_.normal_force, k)) continue;
+    walls.particle.push_back(wall_pairs_.particle[k]), walls.wall.push_back(wall_pairs_.wall[k]);
+    walls.history.insert(walls.history.end(), wall_pairs_.history.begin() + k * h, wall_pairs_.history.begin() + (k + 1) * h);
+    walls.normal_force.push_back(wall_pairs_.normal_force[k]), walls.tangential_force.push_back(wall_pairs_.tangential_force[k]);
+  }
+  using Doubles = std::initializer_list<const std::vector<double>*>;
+  for (const auto* v : {&pairs.i, &pairs.j, &walls.particle, &walls.wall}) out.vector(*v);
+  for (const auto* v : Doubles{&pairs.history, &pairs.normal_force, &pairs.tangential_force, &walls.history,
+                               &walls.normal_force, &walls.tangential_force, &x0_, &y0_, &z0_})
+    out.vector(*v);
+  out.vector(wall0_);
+  out.value(builds_);
+}
+
 void NeighbourList::restore(io::BinaryReader& in) {
   for (auto* v : {&pairs_.i, &pairs_.j, &wall_pairs_.particle, &wall_pairs_.wall}) in.vector(*v);
   for (auto* v : {&pairs_.history, &pairs_.normal_force, &pairs_.tangential_force, &wall_pairs_.history,

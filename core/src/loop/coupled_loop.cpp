@@ -452,6 +452,31 @@ void CoupledLoop::save_checkpoint(std::ostream& stream) const {
   out.value(stop_plate_x0_);
 }
 
+void CoupledLoop::save_stage_checkpoint(std::ostream& stream) const {
+  io::BinaryWriter out(stream);
+  out.value(checkpoint_magic);
+  out.value(checkpoint_format_version);
+  out.value(settings_.case_fingerprint);
+  out.value(state_.step);
+  out.value(steps_);
+  ParticleArrays particles = state_.particles;
+  particles.clear_ghosts();
+  particles.clear_forces();
+  for (auto* v : {&particles.fluid_fx, &particles.fluid_fy, &particles.fluid_fz}) std::fill(v->begin(), v->end(), 0.0);
+  particles.save(out);
+  save_plates(out, state_.plates);
+  out.vector(state_.domain.walls);
+  out.vector(std::vector<double>{});
+  out.vector(std::vector<double>{});
+  out.value(0.0);
+  out.value<std::uint8_t>(neighbours_ ? 1 : 0);
+  if (neighbours_) neighbours_->save_contacts(out, state_.particles);
+  state_.fluid.save(out);
+  models_.fluid->save(out);
+  out.value(next_audit_);
+  out.value(stop_plate_x0_);
+}
+
 void CoupledLoop::restore_checkpoint(std::istream& stream) {
   io::BinaryReader in(stream);
   char magic[8];
@@ -548,6 +573,12 @@ void CoupledLoop::finalize() {
   if (settings_.checkpoint_at_end) {
     ScopedPhase timed(timer_, Phase::checkpoints);
     write_checkpoint_file();
+  }
+  if (settings_.stage_at_end) {
+    ScopedPhase timed(timer_, Phase::checkpoints);
+    std::filesystem::create_directories(run_.output_dir / "checkpoints");
+    std::ofstream out(run_.output_dir / "checkpoints" / "stage.qsc", std::ios::binary);
+    save_stage_checkpoint(out);
   }
   ScopedPhase timed(timer_, Phase::finalize);
   for (auto& p : models_.probes) p.model->finalize();

@@ -37,6 +37,7 @@ RunSettings RunSettings::from_json(const nlohmann::json& run) {
   const auto& checkpoint = run.at("checkpoint");
   if (checkpoint.contains("every")) s.checkpoint_every = checkpoint["every"].get<double>();
   s.checkpoint_at_end = checkpoint.at("at_end").get<bool>();
+  s.stage_at_end = checkpoint.at("stage_at_end").get<bool>();
   return s;
 }
 

@@ -61,6 +61,10 @@ class NeighbourList {
   void save(io::BinaryWriter& out) const;
   /// Reads what save() wrote: the next rebuild happens exactly when it would have.
   void restore(io::BinaryReader& in);
+  /// Writes, in save()'s format, only the contacts that carry history or force, with ghosts
+  /// replaced by their owners: enough for a later build to carry the history over by tags
+  /// (a stage start), not for a bitwise restart.
+  void save_contacts(io::BinaryWriter& out, const ParticleArrays& p) const;
   double skin() const { return settings_.skin; }
 
  private:

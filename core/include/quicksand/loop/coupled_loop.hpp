@@ -57,6 +57,9 @@ class CoupledLoop {
   void restore_checkpoint(std::istream& in);
   /// Writes the whole state as a checkpoint.
   void save_checkpoint(std::ostream& out) const;
+  /// Writes a smaller checkpoint for starting a later stage (--from) only: no ghosts, no forces
+  /// (a stage recomputes them), only the contacts that carry history.
+  void save_stage_checkpoint(std::ostream& out) const;
   /// Initializes every model (probes and writers open their files) and takes the first samples.
   void initialize();
   /// Runs to the end of the duration, or until the stop criterion holds; throws RunDiverged when

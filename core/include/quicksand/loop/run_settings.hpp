@@ -36,6 +36,7 @@ struct RunSettings {
   std::optional<double> stop_plate_creep; ///< stop once it moves slower than this along x, m/s
   std::optional<double> checkpoint_every; ///< simulated time between checkpoints, s
   bool checkpoint_at_end = false;         ///< write a checkpoint when the run ends
+  bool stage_at_end = false;              ///< write checkpoints/stage.qsc (for --from) when the run ends
   std::uint64_t case_fingerprint = 0;     ///< identifies the case's physics in its checkpoints
 
   /// Reads the resolved `run` object.
