@@ -8,13 +8,18 @@ add_executable(quicksand
   command_plugins.cpp
   command_run.cpp
   command_schema.cpp
+  command_study.cpp
   command_validate.cpp
   exit_codes.cpp
   logging.cpp
   progress.cpp
   run_record.cpp
   schema_table.cpp
-  type_lookup.cpp)
+  type_lookup.cpp
+  study/expression.cpp
+  study/mohr_coulomb.cpp
+  study/study_plan.cpp
+  study/study_runner.cpp)
 target_link_libraries(quicksand PRIVATE Quicksand::core Boost::program_options)
 quicksand_set_warnings(quicksand)
 set_target_properties(quicksand PROPERTIES BUILD_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}"

@@ -127,7 +127,7 @@ int run_command(const std::vector<std::string>& args) {
     if (vm.count("from")) o.stage.checkpoint = vm["from"].as<std::string>();
     if (vm.count("reset")) o.stage.resets = vm["reset"].as<std::vector<std::string>>();
     if (o.stage.checkpoint.empty() && !o.stage.resets.empty()) throw po::error("--reset needs --from");
-    if (!o.stage.checkpoint.empty() && !o.restart.empty()) throw po::error("--from and --restart exclude each other");
+    // --from with --restart: a stage case resumed from its own checkpoint (--from prepares it).
     return execute(o, args);
   });
 }

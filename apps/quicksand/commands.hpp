@@ -11,5 +11,6 @@ int plugins_command(const std::vector<std::string>& args);
 int describe_command(const std::vector<std::string>& args);
 int schema_command(const std::vector<std::string>& args);
 int bench_command(const std::vector<std::string>& args);
+int study_command(const std::vector<std::string>& args);
 
 }  // namespace quicksand::cli

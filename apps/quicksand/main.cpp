@@ -24,6 +24,8 @@ commands:
                       print the case schema or a type's schema, or write them all
   bench CASE.json [--warmup N] [--steps M]
                       time the DEM substep: particle-steps per second, memory, phase split
+  study STUDY.json [--jobs N]
+                      run (or resume) a study: stages of cases over a parameter matrix
   --version           print the version and source revision
 )";
 
@@ -49,6 +51,7 @@ int main(int argc, char** argv) {
   if (command == "describe") return describe_command(args);
   if (command == "schema") return schema_command(args);
   if (command == "bench") return bench_command(args);
+  if (command == "study") return study_command(args);
   std::cerr << "usage error: unknown command \"" << command << "\"\n" << usage;
   return exit_usage;
 }

@@ -1,4 +1,4 @@
-add_executable(cli_tests case_errors_test.cpp plugin_search_test.cpp run_test.cpp)
+add_executable(cli_tests case_errors_test.cpp plugin_search_test.cpp run_test.cpp study_test.cpp)
 target_link_libraries(cli_tests PRIVATE quicksand_test_support GTest::gtest_main GTest::gmock)
 target_compile_definitions(cli_tests PRIVATE
   QUICKSAND_BUILD_ROOT="${PROJECT_BINARY_DIR}"
@@ -7,3 +7,11 @@ target_compile_definitions(cli_tests PRIVATE
 add_dependencies(cli_tests quicksand quicksand_builtin_plugins)
 quicksand_set_warnings(cli_tests)
 gtest_discover_tests(cli_tests DISCOVERY_MODE PRE_TEST)
+
+# The study command's stateless parts, compiled from the CLI's sources.
+add_executable(study_kernels_test study_kernels_test.cpp ${PROJECT_SOURCE_DIR}/apps/quicksand/study/expression.cpp
+               ${PROJECT_SOURCE_DIR}/apps/quicksand/study/mohr_coulomb.cpp)
+target_include_directories(study_kernels_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/quicksand)
+target_link_libraries(study_kernels_test PRIVATE GTest::gtest_main)
+quicksand_set_warnings(study_kernels_test)
+gtest_discover_tests(study_kernels_test DISCOVERY_MODE PRE_TEST)

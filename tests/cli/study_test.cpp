@@ -1,0 +1,133 @@
+// `quicksand study`: a three-stage study of tiny cases (a plate sliding on a frozen stack of
+// spheres): a consolidation, a calibration over a 2-value sigma_n matrix fitted by Mohr-Coulomb, and a hold
+// whose shear stress refers to the fit. Partial runs resume, interrupted cases continue from
+// their checkpoints, and at most `jobs` cases run at once.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "cli_support.hpp"
+
+namespace quicksand::test {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+json stack(double duration, const json& controllers, bool with_sources) {
+  json c = {{"run", {{"duration", duration}, {"gravity", {0, 0, 0}}, {"output", {{"progress", "none"}}}}},
+            {"domain", {{"lower", {0, 0, 0}}, {"upper", {0.004, 0.004, 0.02}}, {"periodic", {true, true, false}}}},
+            {"materials", {{"glass", {{"density", 2500}, {"youngs_modulus", 1e8}, {"poisson_ratio", 0.23}, {"restitution", 0.5}}}}},
+            {"plates", {{{"name", "bottom"}, {"region", {{"lower", {-1, -1, -1}}, {"upper", {1, 1, 1e-3}}}}},
+                        {{"name", "top"}, {"region", {{"lower", {-1, -1, 7e-3}}, {"upper", {1, 1, 1}}}}}}},
+            {"contact", {{"type", "hertz_mindlin"}}},
+            {"controllers", controllers},
+            {"probes", {{{"type", "shear"}, {"plate", "top"}, {"bottom", "bottom"}, {"every", 1e-4}}}}};
+  if (with_sources)
+    c["sources"] = {{{"type", "lattice"}, {"material", "glass"}, {"diameter", 1e-3}, {"counts", {4, 4, 8}}, {"frozen", true}}};
+  return c;
+}
+
+json servo(double stress) {
+  return {{"type", "servo_normal_stress"}, {"plate", "top"}, {"stress", {{"type", "constant"}, {"value", stress}}}};
+}
+
+json study_file() {
+  return {{"jobs", 2},
+          {"stages",
+           {{{"name", "consolidate"}, {"case", "consolidate.json"}},
+            {{"name", "calibrate"}, {"case", "calibrate.json"}, {"from", "stage:consolidate"}, {"reset", {"shear"}},
+             {"matrix", {{"sigma_n", {5000, 10000}}}},
+             {"set", {{"/controllers/0/stress/value", "= sigma_n"}}},
+             {"mohr_coulomb", true}},
+            {{"name", "hold"}, {"case", "hold.json"}, {"from", "stage:consolidate"}, {"reset", {"shear"}},
+             {"matrix", {{"ratio", {0.5, 0.8}}}},
+             {"set", {{"/controllers/1/stress/value", "= ratio * tau_ss(10000)"}}}}}}};
+}
+
+void write_cases(const TempDir& dir) {
+  dir.write("consolidate.json", stack(0.002, json::array({servo(10000)}), true));
+  dir.write("calibrate.json",
+            stack(0.004, json::array({servo(10000), {{"type", "shear_velocity"}, {"plate", "top"},
+                                                     {"velocity", {{"type", "constant"}, {"value", 0.01}}}}}), false));
+  json hold = stack(0.002, json::array({servo(10000), {{"type", "shear_stress"}, {"plate", "top"},
+                                                      {"stress", {{"type", "constant"}, {"value", 0}}}}}), false);
+  hold["run"]["checkpoint"] = {{"every", 0.0005}};
+  dir.write("hold.json", hold);
+  dir.write("study.json", study_file());
+}
+
+std::vector<std::string> log_lines(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+int count(const std::vector<std::string>& lines, const std::string& what) {
+  int n = 0;
+  for (const auto& l : lines) n += l.find(what) != std::string::npos;
+  return n;
+}
+
+TEST(Study, RunsResumesAndFitsMohrCoulomb) {
+  TempDir dir("study");
+  write_cases(dir);
+  const fs::path out = dir.path() / "study_output";
+  // A partial run: one case, then stop (as if killed after it).
+  auto o = run_shell(cli() + " study study.json --most-cases 1", dir.path());
+  EXPECT_NE(o.exit_code, 0) << "the study is not complete yet";
+  EXPECT_EQ(count(log_lines(out / "study.log"), " start "), 1);
+  // The rerun skips the finished case and runs the rest.
+  o = run_shell(cli() + " study study.json", dir.path());
+  ASSERT_EQ(o.exit_code, 0) << o.out << o.err;
+  auto lines = log_lines(out / "study.log");
+  EXPECT_EQ(count(lines, "skip consolidate/case"), 1);
+  EXPECT_EQ(count(lines, " start "), 5);  // 1 + 2 calibrations + 2 holds
+  for (const auto& l : lines) EXPECT_EQ(l.find("running=3"), std::string::npos) << "more than jobs = 2 at once: " << l;
+  EXPECT_GT(count(lines, "running=2"), 0) << "the two cases of a stage ran side by side";
+  // The fit goes through both steady states (two points: exactly, R^2 = 1). The plate rides over
+  // a layer of spheres with mu_p = 0.5, so tau/sigma_n is of that order (measured 0.46).
+  const auto fit = json::parse(read_file(out / "calibrate" / "mohr_coulomb.json"));
+  const double mu = fit["mu_mc"].get<double>(), c = fit["cohesion_Pa"].get<double>();
+  ASSERT_EQ(fit["cases"].size(), 2u);
+  for (const auto& k : fit["cases"]) {
+    const double sigma = k["sigma_n_Pa"].get<double>(), tau = k["tau_ss_Pa"].get<double>();
+    EXPECT_NEAR(c + mu * sigma, tau, 1e-6 * tau);
+    EXPECT_GT(tau / sigma, 0.3);
+    EXPECT_LT(tau / sigma, 0.6);
+  }
+  EXPECT_NEAR(fit["r2"].get<double>(), 1.0, 1e-9);
+  // The hold's shear stress came from the fit: tau / tau_ss(10 kPa) is the matrix's ratio.
+  const Csv summary(out / "summary.csv");
+  const auto ratio = summary.column("tau_over_tau_ss");
+  EXPECT_NEAR(ratio[ratio.size() - 2], 0.5, 1e-4);
+  EXPECT_NEAR(ratio.back(), 0.8, 1e-4);
+  // An interrupted case (its record says "running", as a killed run leaves it) resumes from its
+  // last checkpoint; the others are skipped.
+  const fs::path held = out / "hold" / "ratio-0.8";
+  auto record = json::parse(read_file(held / "resolved.json"));
+  record["provenance"]["status"] = "running";
+  std::ofstream(held / "resolved.json") << record.dump();
+  o = run_shell(cli() + " study study.json", dir.path());
+  ASSERT_EQ(o.exit_code, 0) << o.out << o.err;
+  lines = log_lines(out / "study.log");
+  EXPECT_EQ(count(lines, "resume hold/ratio-0.8"), 1);
+  EXPECT_TRUE(fs::exists(out / "hold" / "ratio-0.8.interrupted"));
+  EXPECT_EQ(json::parse(read_file(held / "resolved.json"))["provenance"]["status"], "completed");
+}
+
+TEST(Study, RefusesAnUnknownStageReference) {
+  TempDir dir("study");
+  write_cases(dir);
+  json s = study_file();
+  s["stages"][1]["from"] = "stage:consolidation";
+  dir.write("study.json", s);
+  const auto o = run_shell(cli() + " study study.json", dir.path());
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("no earlier stage named 'consolidation'"), std::string::npos) << o.err;
+}
+
+}  // namespace
+}  // namespace quicksand::test
