@@ -110,15 +110,7 @@ void CoupledLoop::prepare() {
     state_.fluid = make_fluid_grid(*state_.domain.grid, state_);
   }
   check_models();
-  if (!settings_.stop_plate.empty()) {
-    for (std::size_t k = 0; k < state_.plates.size(); ++k)
-      if (state_.plates[k].name == settings_.stop_plate) stop_plate_ = k;
-    if (!stop_plate_)
-      throw ParameterError({"/run/stop/plate", fmt::format("there is no plate named '{}'", settings_.stop_plate),
-                            {"name one of /plates"}});
-  } else if (settings_.stop_slip || settings_.stop_plate_speed || settings_.stop_plate_creep) {
-    throw ParameterError({"/run/stop", "slip and plate_speed need the plate they watch", {"set /run/stop/plate"}});
-  }
+  find_stop_plate();
   steps_ = choose_time_steps();
   steps_.skin = choose_skin();
   state_.step.dem_dt = steps_.dem;
@@ -150,6 +142,19 @@ void checked(const std::string& where, F&& check) {
   }
 }
 }  // namespace
+
+void CoupledLoop::find_stop_plate() {
+  if (settings_.stop_plate.empty()) {
+    if (settings_.stop_slip || settings_.stop_plate_speed || settings_.stop_plate_creep)
+      throw ParameterError({"/run/stop", "slip and plate speeds need the plate they watch", {"set /run/stop/plate"}});
+    return;
+  }
+  for (std::size_t k = 0; k < state_.plates.size(); ++k)
+    if (state_.plates[k].name == settings_.stop_plate) stop_plate_ = k;
+  if (!stop_plate_)
+    throw ParameterError({"/run/stop/plate", fmt::format("there is no plate named '{}'", settings_.stop_plate),
+                          {"name one of /plates"}});
+}
 
 void CoupledLoop::check_models() const {
   if (models_.fluid->has_fluid()) checked("/fluid", [&] { models_.fluid->check(state_, *models_.drag); });

@@ -97,6 +97,7 @@ class CoupledLoop {
   void load_stage();
   void carry_stage_history();
   void check_models() const;
+  void find_stop_plate();
   void checkpoint_due();
   void write_checkpoint_file() const;
   TimeSteps choose_time_steps() const;
