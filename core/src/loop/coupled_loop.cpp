@@ -436,13 +436,24 @@ void CoupledLoop::write_checkpoint_file() const {
 }
 
 
-void CoupledLoop::save_checkpoint(std::ostream& stream) const {
-  io::BinaryWriter out(stream);
+void CoupledLoop::save_header(io::BinaryWriter& out) const {
   out.value(checkpoint_magic);
   out.value(checkpoint_format_version);
   out.value(settings_.case_fingerprint);
   out.value(state_.step);
   out.value(steps_);
+}
+
+void CoupledLoop::save_fluid_tail(io::BinaryWriter& out) const {
+  state_.fluid.save(out);
+  models_.fluid->save(out);
+  out.value(next_audit_);
+  out.value(stop_plate_x0_);
+}
+
+void CoupledLoop::save_checkpoint(std::ostream& stream) const {
+  io::BinaryWriter out(stream);
+  save_header(out);
   state_.particles.save(out);
   save_plates(out, state_.plates);
   out.vector(state_.domain.walls);
@@ -451,19 +462,12 @@ void CoupledLoop::save_checkpoint(std::ostream& stream) const {
   out.value(next_checkpoint_);
   out.value<std::uint8_t>(neighbours_ ? 1 : 0);
   if (neighbours_) neighbours_->save(out);
-  state_.fluid.save(out);
-  models_.fluid->save(out);
-  out.value(next_audit_);
-  out.value(stop_plate_x0_);
+  save_fluid_tail(out);
 }
 
 void CoupledLoop::save_stage_checkpoint(std::ostream& stream) const {
   io::BinaryWriter out(stream);
-  out.value(checkpoint_magic);
-  out.value(checkpoint_format_version);
-  out.value(settings_.case_fingerprint);
-  out.value(state_.step);
-  out.value(steps_);
+  save_header(out);
   ParticleArrays particles = state_.particles;
   particles.clear_ghosts();
   particles.clear_forces();
@@ -476,10 +480,7 @@ void CoupledLoop::save_stage_checkpoint(std::ostream& stream) const {
   out.value(0.0);
   out.value<std::uint8_t>(neighbours_ ? 1 : 0);
   if (neighbours_) neighbours_->save_contacts(out, state_.particles);
-  state_.fluid.save(out);
-  models_.fluid->save(out);
-  out.value(next_audit_);
-  out.value(stop_plate_x0_);
+  save_fluid_tail(out);
 }
 
 void CoupledLoop::restore_checkpoint(std::istream& stream) {

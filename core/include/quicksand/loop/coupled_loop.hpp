@@ -9,6 +9,7 @@
 #include <string>
 
 #include "quicksand/dem/neighbour_list.hpp"
+#include "quicksand/io/binary_stream.hpp"
 
 #include "quicksand/interfaces/run_context.hpp"
 #include "quicksand/loop/case_models.hpp"
@@ -100,6 +101,8 @@ class CoupledLoop {
   void find_stop_plate();
   void checkpoint_due();
   void write_checkpoint_file() const;
+  void save_header(io::BinaryWriter& out) const;      // magic, version, fingerprint, step, time steps
+  void save_fluid_tail(io::BinaryWriter& out) const;  // fluid grid, solver state, audit and stop state
   TimeSteps choose_time_steps() const;
   double choose_skin() const;
 
