@@ -10,4 +10,4 @@ install(FILES "${PROJECT_BINARY_DIR}/QuicksandConfig.cmake"
               "${PROJECT_BINARY_DIR}/QuicksandConfigVersion.cmake"
               cmake/QuicksandAddPlugin.cmake cmake/QuicksandEmbedSchemas.cmake
         DESTINATION "${config_dir}")
-install(FILES schemas/case.schema.json DESTINATION "${QUICKSAND_SCHEMA_SUBDIR}")
+install(FILES schemas/case.schema.json schemas/study.schema.json DESTINATION "${QUICKSAND_SCHEMA_SUBDIR}")

@@ -19,7 +19,11 @@ add_executable(quicksand
   study/expression.cpp
   study/mohr_coulomb.cpp
   study/study_plan.cpp
-  study/study_runner.cpp)
+  study/study_runner.cpp
+  study/study_summary.cpp)
+# The study file's schema, embedded (quicksand::cli_schemas::schema("study")) and installed.
+quicksand_embed_schemas(quicksand quicksand::cli_schemas ${PROJECT_SOURCE_DIR}/schemas/study.schema.json)
+configure_file(${PROJECT_SOURCE_DIR}/schemas/study.schema.json ${QUICKSAND_SCHEMA_OUTPUT_DIR}/study.schema.json COPYONLY)
 target_link_libraries(quicksand PRIVATE Quicksand::core Boost::program_options)
 quicksand_set_warnings(quicksand)
 set_target_properties(quicksand PROPERTIES BUILD_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}"

@@ -11,6 +11,10 @@
 #include "quicksand/framework.hpp"
 #include "type_lookup.hpp"
 
+namespace quicksand::cli_schemas {
+std::string_view schema(std::string_view key);  // embedded by quicksand_embed_schemas()
+}
+
 namespace quicksand::cli {
 
 namespace fs = std::filesystem;
@@ -20,12 +24,13 @@ namespace {
 void dump_all(const Framework& framework, const fs::path& dir) {
   fs::create_directories(dir);
   std::ofstream(dir / "case.schema.json") << case_schema().dump(2) << "\n";
+  std::ofstream(dir / "study.schema.json") << nlohmann::json::parse(cli_schemas::schema("study")).dump(2) << "\n";
   for (const auto* t : framework.registry().all()) {
     const fs::path folder = dir / std::string(traits(t->family).schema_folder);
     fs::create_directories(folder);
     std::ofstream(folder / (t->name + ".schema.json")) << t->schema.dump(2) << "\n";
   }
-  std::cout << "wrote " << framework.registry().all().size() + 1 << " schemas under " << dir.string() << "\n";
+  std::cout << "wrote " << framework.registry().all().size() + 2 << " schemas under " << dir.string() << "\n";
 }
 }  // namespace
 

@@ -41,9 +41,10 @@ json study_file() {
              {"matrix", {{"sigma_n", {5000, 10000}}}},
              {"set", {{"/controllers/0/stress/value", "= sigma_n"}}},
              {"mohr_coulomb", true}},
-            {{"name", "hold"}, {"case", "hold.json"}, {"from", "stage:consolidate"}, {"reset", {"shear"}},
-             {"matrix", {{"ratio", {0.5, 0.8}}}},
-             {"set", {{"/controllers/1/stress/value", "= ratio * tau_ss(10000)"}}}}}}};
+            {{"name", "hold"}, {"case", "hold.json"}, {"from", "stage:calibrate"}, {"reset", {"shear"}},
+             {"matrix", {{"ratio", {0.5, 0.8}}, {"sigma_n", {5000, 10000}}}},
+             {"set", {{"/controllers/0/stress/value", "= sigma_n"},
+                      {"/controllers/1/stress/value", "= ratio * tau_ss(sigma_n)"}}}}}}};
 }
 
 void write_cases(const TempDir& dir) {
@@ -84,7 +85,7 @@ TEST(Study, RunsResumesAndFitsMohrCoulomb) {
   ASSERT_EQ(o.exit_code, 0) << o.out << o.err;
   auto lines = log_lines(out / "study.log");
   EXPECT_EQ(count(lines, "skip consolidate/case"), 1);
-  EXPECT_EQ(count(lines, " start "), 5);  // 1 + 2 calibrations + 2 holds
+  EXPECT_EQ(count(lines, " start "), 7);  // 1 + 2 calibrations + 2 x 2 holds
   for (const auto& l : lines) EXPECT_EQ(l.find("running=3"), std::string::npos) << "more than jobs = 2 at once: " << l;
   EXPECT_GT(count(lines, "running=2"), 0) << "the two cases of a stage ran side by side";
   // The fit goes through both steady states (two points: exactly, R^2 = 1). The plate rides over
@@ -99,22 +100,30 @@ TEST(Study, RunsResumesAndFitsMohrCoulomb) {
     EXPECT_LT(tau / sigma, 0.6);
   }
   EXPECT_NEAR(fit["r2"].get<double>(), 1.0, 1e-9);
-  // The hold's shear stress came from the fit: tau / tau_ss(10 kPa) is the matrix's ratio.
+  // Each hold's shear stress came from the fit: tau / tau_ss(sigma_n) is its matrix ratio, and it
+  // started from the calibration at its own sigma_n (the key they share).
   const Csv summary(out / "summary.csv");
-  const auto ratio = summary.column("tau_over_tau_ss");
-  EXPECT_NEAR(ratio[ratio.size() - 2], 0.5, 1e-4);
-  EXPECT_NEAR(ratio.back(), 0.8, 1e-4);
+  const auto ratio = summary.column("tau_over_tau_ss"), wanted = summary.column("ratio");
+  const auto sigma = summary.column("sigma_n");
+  ASSERT_EQ(ratio.size(), 7u);
+  for (std::size_t row = 3; row < 7; ++row) EXPECT_NEAR(ratio[row], wanted[row], 1e-4) << "row " << row;
+  for (const auto& [name, sigma_n] : {std::pair{"ratio-0.5_sigma_n-5000", "5000"}, {"ratio-0.8_sigma_n-10000", "10000"}}) {
+    const auto held = json::parse(read_file(out / "hold" / name / "resolved.json"));
+    const std::string from = std::string("calibrate/sigma_n-") + sigma_n + "/checkpoints/stage.qsc";
+    EXPECT_NE(held["provenance"]["command_line"].get<std::string>().find(from), std::string::npos) << name;
+  }
+  EXPECT_NEAR(sigma[3], 5000, 0) << "the matrix value in its column";
   // An interrupted case (its record says "running", as a killed run leaves it) resumes from its
   // last checkpoint; the others are skipped.
-  const fs::path held = out / "hold" / "ratio-0.8";
+  const fs::path held = out / "hold" / "ratio-0.8_sigma_n-10000";
   auto record = json::parse(read_file(held / "resolved.json"));
   record["provenance"]["status"] = "running";
   std::ofstream(held / "resolved.json") << record.dump();
   o = run_shell(cli() + " study study.json", dir.path());
   ASSERT_EQ(o.exit_code, 0) << o.out << o.err;
   lines = log_lines(out / "study.log");
-  EXPECT_EQ(count(lines, "resume hold/ratio-0.8"), 1);
-  EXPECT_TRUE(fs::exists(out / "hold" / "ratio-0.8.interrupted"));
+  EXPECT_EQ(count(lines, "resume hold/ratio-0.8_sigma_n-10000"), 1);
+  EXPECT_TRUE(fs::exists(out / "hold" / "ratio-0.8_sigma_n-10000.interrupted"));
   EXPECT_EQ(json::parse(read_file(held / "resolved.json"))["provenance"]["status"], "completed");
 }
 
@@ -127,6 +136,64 @@ TEST(Study, RefusesAnUnknownStageReference) {
   const auto o = run_shell(cli() + " study study.json", dir.path());
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_NE(o.err.find("no earlier stage named 'consolidation'"), std::string::npos) << o.err;
+}
+
+// Eight spheres on a lattice, run briefly; the particles written as LAMMPS data at the end.
+json spheres(bool with_sources) {
+  json c = {{"run", {{"duration", 2e-5}, {"gravity", {0, 0, 0}}, {"output", {{"progress", "none"}}}}},
+            {"domain", {{"lower", {0, 0, 0}}, {"upper", {0.004, 0.004, 0.004}}, {"periodic", {true, true, false}}}},
+            {"materials", {{"glass", {{"density", 2500}, {"youngs_modulus", 1e8}, {"poisson_ratio", 0.23}}}}},
+            {"contact", {{"type", "hertz_mindlin"}}},
+            {"writers", {{{"type", "lammps_data"}, {"every", 1.0}}}}};
+  if (with_sources)
+    c["sources"] = {{{"type", "lattice"}, {"material", "glass"}, {"diameter", 1e-3}, {"counts", {2, 2, 2}}, {"spacing", 2e-3}}};
+  return c;
+}
+
+TEST(Study, PicksTheCaseItStartsFromAndPassesStageFolders) {
+  TempDir dir("study");
+  dir.write("make.json", spheres(true));
+  dir.write("continue.json", spheres(false));
+  json reread = spheres(false);
+  reread["sources"] = {{{"type", "lammps_data"}, {"file", "none.data"}, {"material", "glass"}}};
+  dir.write("reread.json", reread);
+  json s = {{"stages",
+             {{{"name", "make"}, {"case", "make.json"}, {"matrix", {{"k", {1, 2}}}}},
+              {{"name", "continue"}, {"case", "continue.json"}, {"from", {{"stage", "make"}, {"where", {{"k", 2}}}}}},
+              {{"name", "reread"}, {"case", "reread.json"}, {"matrix", {{"k", {1}}}},
+               {"set", {{"/sources/0/file", "${stage:make}/particles.data"}}}}}}};
+  dir.write("study.json", s);
+  auto o = run_shell(cli() + " study study.json", dir.path());
+  ASSERT_EQ(o.exit_code, 0) << o.out << o.err;
+  const fs::path out = dir.path() / "study_output";
+  const auto continued = json::parse(read_file(out / "continue" / "case" / "resolved.json"));
+  EXPECT_NE(continued["provenance"]["command_line"].get<std::string>().find("make/k-2/checkpoints/stage.qsc"), std::string::npos)
+      << "where picks k = 2";
+  const auto reread_record = json::parse(read_file(out / "reread" / "k-1" / "resolved.json"));
+  EXPECT_EQ(reread_record["sources"][0]["file"].get<std::string>(), (out / "make" / "k-1" / "particles.data").string())
+      << "${stage:make} is the folder of make's case with the same k";
+  EXPECT_EQ(reread_record["provenance"]["derived"]["particles"].get<int>(), 8);
+  // Without `where`, "stage:make" is ambiguous for a case that has no k: refused before anything runs.
+  s["stages"][1]["from"] = "stage:make";
+  dir.write("study.json", s);
+  o = run_shell(cli() + " study study.json", dir.path());
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("2 case(s) of stage 'make' match case case"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("/stages/1/from"), std::string::npos) << o.err;
+}
+
+TEST(Study, RefusesWhatItsSchemaDoesNotAllow) {
+  TempDir dir("study");
+  write_cases(dir);
+  json s = study_file();
+  s["stages"][1]["mohr_coulomb"] = "yes";
+  s["stages"][2]["resett"] = json::array();
+  dir.write("study.json", s);
+  const auto o = run_shell(cli() + " study study.json", dir.path());
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("/stages/1/mohr_coulomb"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("resett"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "study_output")) << "nothing runs or is written";
 }
 
 }  // namespace

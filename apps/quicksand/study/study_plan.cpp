@@ -3,8 +3,14 @@
 #include <fmt/format.h>
 
 #include <fstream>
+#include <stdexcept>
 
+#include "quicksand/config/schema_check.hpp"
 #include "quicksand/errors.hpp"
+
+namespace quicksand::cli_schemas {
+std::string_view schema(std::string_view key);  // embedded by quicksand_embed_schemas()
+}
 
 namespace quicksand::cli::study {
 
@@ -41,9 +47,8 @@ std::string case_name(const json& variables) {
   for (const auto& [key, v] : variables.items()) name += (name.empty() ? "" : "_") + key + "-" + value_text(v);
   return name;
 }
-}  // namespace
 
-StudyPlan make_plan(const fs::path& file) {
+json read_validated(const fs::path& file) {
   std::ifstream in(file);
   if (!in) throw ConfigError(file.string(), {{"", "cannot open the study file", {}}});
   json doc;
@@ -52,59 +57,110 @@ StudyPlan make_plan(const fs::path& file) {
   } catch (const json::parse_error& e) {
     throw ConfigError(file.string(), {{"", "not valid JSON", {e.what()}}});
   }
+  static const json schema = json::parse(cli_schemas::schema("study"));
+  const auto problems = check_against_schema(schema, doc, "");
+  if (!problems.empty()) throw ConfigError(file.string(), problems);
+  fill_defaults(schema, doc);
+  return doc;
+}
+
+StageSource read_source(const json& from, const fs::path& dir) {
+  StageSource s;
+  if (from.is_object()) {
+    s.stage = from["stage"].get<std::string>();
+    s.where = from.value("where", json::object());
+  } else if (const std::string text = from.get<std::string>(); text.rfind("stage:", 0) == 0) {
+    s.stage = text.substr(6);
+  } else {
+    s.file = dir / text;
+  }
+  return s;
+}
+
+// Every reference of a stage to an earlier one names a stage above it and, for each case, exactly
+// one of that stage's cases.
+void check_references(const StudyPlan& plan, const Stage& stage, const fs::path& file, const std::string& at) {
+  auto check = [&](const std::string& source, const json& where, const std::string& pointer) {
+    bool known = false;
+    for (const auto& earlier : plan.stages) known = known || earlier.name == source;
+    if (!known) refuse(file, pointer, fmt::format("no earlier stage named '{}'", source), "a stage above this one");
+    for (const auto& c : stage.cases) try {
+        referred_case(plan, source, where, c);
+      } catch (const std::invalid_argument& e) {
+        refuse(file, pointer, e.what(), "\"where\": {key: value} picking one case of that stage's matrix");
+      }
+  };
+  if (!stage.from.stage.empty()) check(stage.from.stage, stage.from.where, at + "/from");
+  for (const auto& [pointer, v] : stage.set.items())
+    if (v.is_string())
+      for (const auto& source : stage_tokens(v.get<std::string>())) check(source, json::object(), at + "/set" + pointer);
+}
+
+Stage read_stage(const json& j, const fs::path& dir, const fs::path& file, const std::string& at, const StudyPlan& plan) {
+  Stage stage;
+  stage.name = j["name"].get<std::string>();
+  for (const auto& earlier : plan.stages)
+    if (earlier.name == stage.name) refuse(file, at + "/name", fmt::format("a second stage named '{}'", stage.name), "unique names");
+  stage.case_file = dir / j["case"].get<std::string>();
+  if (!fs::exists(stage.case_file))
+    refuse(file, at + "/case", fmt::format("no case file {}", stage.case_file.string()), "a path relative to the study file");
+  if (j.contains("from")) stage.from = read_source(j["from"], dir);
+  for (const auto& r : j["reset"]) stage.resets.push_back(r.get<std::string>());
+  stage.matrix = j["matrix"];
+  stage.set = j["set"];
+  stage.mohr_coulomb = j["mohr_coulomb"].get<bool>();
+  for (const auto& variables : combinations(stage.matrix)) {
+    StudyCase c{stage.name, case_name(variables), variables, {}};
+    c.output = plan.output / stage.name / c.name;
+    stage.cases.push_back(c);
+  }
+  check_references(plan, stage, file, at);
+  return stage;
+}
+}  // namespace
+
+StudyPlan make_plan(const fs::path& file) {
+  const json doc = read_validated(file);
   const fs::path dir = fs::absolute(file).parent_path();
   StudyPlan plan;
   plan.file = fs::absolute(file);
-  for (const auto& [key, v] : doc.items())
-    if (key != "description" && key != "jobs" && key != "output" && key != "stages")
-      refuse(file, "/" + key, fmt::format("unknown key \"{}\"", key), "allowed keys: description, jobs, output, stages");
-  if (doc.contains("jobs") && !(doc["jobs"].is_number_integer() && doc["jobs"].get<long long>() >= 1))
-    refuse(file, "/jobs", "jobs must be an integer of at least 1", "the number of cases run at once");
-  plan.jobs = doc.value("jobs", 1);
+  plan.jobs = doc["jobs"].get<std::size_t>();
   plan.output = dir / doc.value("output", file.stem().string() + "_output");
-  if (!doc.contains("stages") || !doc["stages"].is_array() || doc["stages"].empty())
-    refuse(file, "/stages", "a study needs a list of stages", "[{\"name\": ..., \"case\": ...}, ...]");
-  for (std::size_t s = 0; s < doc["stages"].size(); ++s) {
-    const json& j = doc["stages"][s];
-    const std::string at = fmt::format("/stages/{}", s);
-    for (const auto& [key, v] : j.items())
-      if (key != "name" && key != "case" && key != "from" && key != "reset" && key != "matrix" && key != "set" &&
-          key != "mohr_coulomb")
-        refuse(file, at + "/" + key, fmt::format("unknown key \"{}\"", key),
-               "allowed keys: case, from, matrix, mohr_coulomb, name, reset, set");
-    if (!j.contains("name") || !j["name"].is_string()) refuse(file, at + "/name", "a stage needs a name", "a string");
-    if (!j.contains("case") || !j["case"].is_string())
-      refuse(file, at + "/case", "a stage needs a case file", "a path relative to the study file");
-    Stage stage;
-    stage.name = j["name"].get<std::string>();
-    for (const auto& earlier : plan.stages)
-      if (earlier.name == stage.name) refuse(file, at + "/name", fmt::format("a second stage named '{}'", stage.name), "unique names");
-    stage.case_file = dir / j["case"].get<std::string>();
-    if (!fs::exists(stage.case_file))
-      refuse(file, at + "/case", fmt::format("no case file {}", stage.case_file.string()), "a path relative to the study file");
-    stage.from = j.value("from", "");
-    if (!stage.from.empty() && stage.from.rfind("stage:", 0) != 0) stage.from = (dir / stage.from).string();
-    if (stage.from.rfind("stage:", 0) == 0) {
-      const std::string source = stage.from.substr(6);
-      bool known = false;
-      for (const auto& earlier : plan.stages) known = known || earlier.name == source;
-      if (!known) refuse(file, at + "/from", fmt::format("no earlier stage named '{}'", source), "\"stage:NAME\" of a stage above");
-    }
-    for (const auto& r : j.value("reset", json::array())) stage.resets.push_back(r.get<std::string>());
-    stage.matrix = j.value("matrix", json::object());
-    for (const auto& [key, values] : stage.matrix.items())
-      if (!values.is_array() || values.empty())
-        refuse(file, at + "/matrix/" + key, "a matrix entry needs a list of values", "[v1, v2, ...]");
-    stage.set = j.value("set", json::object());
-    stage.mohr_coulomb = j.value("mohr_coulomb", false);
-    for (const auto& variables : combinations(stage.matrix)) {
-      StudyCase c{stage.name, case_name(variables), variables, {}};
-      c.output = plan.output / stage.name / c.name;
-      stage.cases.push_back(c);
-    }
-    plan.stages.push_back(stage);
-  }
+  for (std::size_t s = 0; s < doc["stages"].size(); ++s)
+    plan.stages.push_back(read_stage(doc["stages"][s], dir, file, fmt::format("/stages/{}", s), plan));
   return plan;
+}
+
+const StudyCase& referred_case(const StudyPlan& plan, const std::string& stage, const json& where, const StudyCase& c) {
+  const StudyCase* found = nullptr;
+  std::size_t matches = 0;
+  for (const auto& s : plan.stages) {
+    if (s.name != stage) continue;
+    for (const auto& candidate : s.cases) {
+      bool agrees = true;
+      for (const auto& [key, v] : candidate.variables.items()) {
+        if (where.contains(key)) agrees = agrees && where[key] == v;
+        else if (c.variables.contains(key)) agrees = agrees && c.variables[key] == v;
+      }
+      for (const auto& [key, v] : where.items()) agrees = agrees && candidate.variables.contains(key);
+      if (agrees) found = &candidate, ++matches;
+    }
+  }
+  if (matches != 1)
+    throw std::invalid_argument(fmt::format("{} case(s) of stage '{}' match case {}{}", matches, stage, c.name,
+                                            where.empty() ? "" : " where " + where.dump()));
+  return *found;
+}
+
+std::vector<std::string> stage_tokens(const std::string& text) {
+  std::vector<std::string> out;
+  for (std::size_t at = 0; (at = text.find("${stage:", at)) != std::string::npos;) {
+    const std::size_t end = text.find('}', at);
+    if (end == std::string::npos) break;
+    out.push_back(text.substr(at + 8, end - at - 8));
+    at = end;
+  }
+  return out;
 }
 
 }  // namespace quicksand::cli::study

@@ -16,14 +16,23 @@ struct StudyCase {
   std::filesystem::path output;           ///< its output folder
 };
 
+/// Where a stage's cases start: nothing (their own sources), a checkpoint file, or the stage
+/// checkpoint of an earlier stage's case.
+struct StageSource {
+  std::filesystem::path file;                      ///< a checkpoint, or empty
+  std::string stage;                               ///< an earlier stage, or empty
+  nlohmann::json where = nlohmann::json::object(); ///< values of that stage's keys picking its case
+  bool empty() const { return file.empty() && stage.empty(); }
+};
+
 /// A stage: a case file run for every combination of its matrix (schemas/study.schema.json).
 struct Stage {
   std::string name;
   std::filesystem::path case_file;
-  std::string from;                       ///< "", a checkpoint path, or "stage:NAME"
+  StageSource from;
   std::vector<std::string> resets;
   nlohmann::json matrix = nlohmann::json::object();
-  nlohmann::json set = nlohmann::json::object();  ///< pointer -> value, "= expr" or "${var}" strings
+  nlohmann::json set = nlohmann::json::object();  ///< pointer -> value, "= expr" or "${...}" strings
   bool mohr_coulomb = false;
   std::vector<StudyCase> cases;           ///< filled by make_plan
 };
@@ -35,8 +44,18 @@ struct StudyPlan {
   std::vector<Stage> stages;
 };
 
-/// Reads and validates a study file (ConfigError naming the JSON pointer on a bad one) and
-/// expands each stage's matrix (the Cartesian product, keys in alphabetical order).
+/// Reads a study file, validates it against schemas/study.schema.json and its references (case
+/// files, earlier stages, one matching case per reference; ConfigError naming the JSON pointer),
+/// and expands each stage's matrix (the Cartesian product, keys in alphabetical order).
 StudyPlan make_plan(const std::filesystem::path& file);
+
+/// The case of the earlier stage `stage` that `c` refers to: the one whose variables agree with
+/// `where` and, on the keys they share, with `c`'s. Throws std::invalid_argument when none or
+/// more than one does.
+const StudyCase& referred_case(const StudyPlan& plan, const std::string& stage, const nlohmann::json& where,
+                               const StudyCase& c);
+
+/// The stage names a set value's "${stage:NAME}" tokens refer to, in order.
+std::vector<std::string> stage_tokens(const std::string& text);
 
 }  // namespace quicksand::cli::study

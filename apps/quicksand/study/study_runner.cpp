@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <mutex>
@@ -12,6 +13,7 @@
 
 #include "expression.hpp"
 #include "mohr_coulomb.hpp"
+#include "study_summary.hpp"
 #include "quicksand/errors.hpp"
 
 namespace quicksand::cli::study {
@@ -44,8 +46,24 @@ std::optional<fs::path> last_checkpoint(const fs::path& output) {
   return last;
 }
 
-// A case's --set values: "= expr" evaluated in the scope, "${var}" replaced in strings.
-std::vector<std::string> set_values(const Stage& stage, const StudyCase& c, const Scope& base) {
+// A string value with its "${key}" tokens replaced by the case's matrix values and its
+// "${stage:NAME}" tokens by the output folder of the earlier stage's case it refers to.
+std::string substituted(std::string text, const StudyCase& c, const StudyPlan& plan) {
+  for (const auto& source : stage_tokens(text)) {
+    const std::string token = "${stage:" + source + "}";
+    const std::string folder = referred_case(plan, source, json::object(), c).output.string();
+    for (std::size_t at; (at = text.find(token)) != std::string::npos;) text.replace(at, token.size(), folder);
+  }
+  for (const auto& [key, var] : c.variables.items()) {
+    const std::string token = "${" + key + "}";
+    for (std::size_t at; (at = text.find(token)) != std::string::npos;)
+      text.replace(at, token.size(), var.is_string() ? var.get<std::string>() : var.dump());
+  }
+  return text;
+}
+
+// A case's --set values: "= expr" evaluated in the scope, other strings substituted.
+std::vector<std::string> set_values(const Stage& stage, const StudyCase& c, const Scope& base, const StudyPlan& plan) {
   Scope scope = base;
   for (const auto& [key, v] : c.variables.items())
     if (v.is_number()) scope.numbers[key] = v.get<double>();
@@ -53,7 +71,7 @@ std::vector<std::string> set_values(const Stage& stage, const StudyCase& c, cons
   for (const auto& [pointer, v] : stage.set.items()) {
     json value = v;
     if (v.is_string()) {
-      std::string text = v.get<std::string>();
+      const std::string text = v.get<std::string>();
       if (text.rfind("=", 0) == 0) {
         try {
           value = evaluate(text.substr(1), scope);
@@ -61,12 +79,7 @@ std::vector<std::string> set_values(const Stage& stage, const StudyCase& c, cons
           throw ConfigError("stage " + stage.name, {{"/set" + pointer, e.what(), {}}});
         }
       } else {
-        for (const auto& [key, var] : c.variables.items()) {
-          const std::string token = "${" + key + "}";
-          for (std::size_t at; (at = text.find(token)) != std::string::npos;)
-            text.replace(at, token.size(), var.is_string() ? var.get<std::string>() : var.dump());
-        }
-        value = text;
+        value = substituted(text, c, plan);
       }
     }
     out.push_back(pointer + "=" + value.dump());
@@ -75,20 +88,10 @@ std::vector<std::string> set_values(const Stage& stage, const StudyCase& c, cons
 }
 
 // The checkpoint a case starts from: a file, or the stage checkpoint of the earlier stage's case
-// whose variables agree with this case's on the keys they share.
+// it refers to.
 std::string start_from(const Stage& stage, const StudyCase& c, const StudyPlan& plan) {
-  if (stage.from.rfind("stage:", 0) != 0) return stage.from;
-  const std::string source = stage.from.substr(6);
-  for (const auto& s : plan.stages) {
-    if (s.name != source) continue;
-    for (const auto& candidate : s.cases) {
-      bool agrees = true;
-      for (const auto& [key, v] : candidate.variables.items())
-        if (c.variables.contains(key) && c.variables[key] != v) agrees = false;
-      if (agrees) return (candidate.output / "checkpoints" / "stage.qsc").string();
-    }
-  }
-  throw ConfigError("stage " + stage.name, {{"/from", fmt::format("no case of stage '{}' matches case {}", source, c.name), {}}});
+  if (stage.from.stage.empty()) return stage.from.file.string();
+  return (referred_case(plan, stage.from.stage, stage.from.where, c).output / "checkpoints" / "stage.qsc").string();
 }
 
 class Log {
@@ -122,59 +125,6 @@ void write_mohr_coulomb(const Stage& stage, const StudyPlan& plan, Scope& scope)
   scope.functions["tau_ss"] = [fit](double s) { return fit.cohesion + fit.friction * s; };
 }
 
-// The applied value of the first controller of `type` in a resolved case, or NaN.
-double controller_value(const json& resolved, const std::string& type, const std::string& key) {
-  for (const auto& c : resolved.value("controllers", json::array()))
-    if (c.value("type", "") == type && c.contains(key) && c[key].value("type", "") == "constant") return c[key]["value"].get<double>();
-  return std::nan("");
-}
-
-void write_summary(const StudyPlan& plan, const Scope& scope) {
-  std::ofstream csv(plan.output / "summary.csv"), md(plan.output / "summary.md");
-  csv << "stage,case,status,tau_Pa,sigma_n_Pa,tau_over_tau_ss,p_f_Pa,p_f_predicted_Pa,time_to_failure_s,friction_drop,slip_velocity_m_s\n";
-  md << "| stage | case | status | tau/tau_ss | p_f (Pa) | p_f predicted (Pa) | time to failure (s) | friction drop | slip velocity at failure (m/s) |\n"
-        "|---|---|---|---|---|---|---|---|---|\n";
-  const auto fit = scope.functions.find("tau_ss");
-  for (const auto& stage : plan.stages)
-    for (const auto& c : stage.cases) {
-      const std::string status = status_of(c.output);
-      json resolved, failure;
-      if (std::ifstream in(c.output / "resolved.json"); in) resolved = json::parse(in, nullptr, false);
-      if (std::ifstream in(c.output / "failure.json"); in) failure = json::parse(in, nullptr, false);
-      const double tau = resolved.is_object() ? controller_value(resolved, "shear_stress", "stress") : std::nan("");
-      const double sigma = resolved.is_object() ? controller_value(resolved, "servo_normal_stress", "stress") : std::nan("");
-      double p_f = std::nan(""), t_f = std::nan(""), drop = std::nan(""), v = std::nan("");
-      if (failure.is_object() && failure.contains("slip_onset") && failure["slip_onset"].is_object()) {
-        p_f = failure["slip_onset"]["p_Pa"].get<double>(), t_f = failure["slip_onset"]["time_s"].get<double>();
-      }
-      if (failure.is_object() && failure.value("failed", false)) drop = failure["friction_drop"].get<double>();
-      if (!std::isnan(t_f)) {  // the plate's velocity at the onset, from shear.csv
-        std::ifstream in(c.output / "shear.csv");
-        std::string line;
-        std::getline(in, line);
-        while (std::getline(in, line)) {
-          const double t = std::stod(line.substr(0, line.find(',')));
-          if (t < t_f - 1e-12) continue;
-          std::size_t at = 0;
-          for (int k = 0; k < 9; ++k) at = line.find(',', at) + 1;
-          v = std::stod(line.substr(at));
-          break;
-        }
-      }
-      double ratio = std::nan(""), predicted = std::nan("");
-      if (fit != scope.functions.end() && !std::isnan(tau) && !std::isnan(sigma)) {
-        ratio = tau / fit->second(sigma);
-        const double mu = scope.numbers.at("mu_mc"), cohesion = scope.numbers.at("c_mc");
-        predicted = sigma - (tau - cohesion) / mu;  // tau = c + mu (sigma_n - p)
-      }
-      auto num = [](double x, const char* f) { return std::isnan(x) ? std::string() : fmt::format(fmt::runtime(f), x); };
-      csv << fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", stage.name, c.name, status, num(tau, "{:.6g}"), num(sigma, "{:.6g}"),
-                         num(ratio, "{:.4f}"), num(p_f, "{:.6g}"), num(predicted, "{:.6g}"), num(t_f, "{:.6g}"),
-                         num(drop, "{:.4f}"), num(v, "{:.4g}"));
-      md << fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", stage.name, c.name, status, num(ratio, "{:.2f}"),
-                        num(p_f, "{:.0f}"), num(predicted, "{:.0f}"), num(t_f, "{:.4f}"), num(drop, "{:.3f}"), num(v, "{:.3g}"));
-    }
-}
 }  // namespace
 
 std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const RunLimits& limits) {
@@ -183,6 +133,7 @@ std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const Ru
   const std::size_t jobs = limits.jobs.value_or(plan.jobs);
   std::size_t started = 0, incomplete = 0;
   Scope scope;
+  scope.functions["sqrt"] = [](double x) { return std::sqrt(x); };
   for (const auto& stage : plan.stages) {
     std::vector<const StudyCase*> todo;
     for (const auto& c : stage.cases) {
@@ -209,7 +160,7 @@ std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const Ru
         std::string command = quote(quicksand.string()) + " run " + quote(stage.case_file.string()) + " --output " +
                               quote(c.output.string()) + " --overwrite --set /run/output/progress=none" +
                               " --set /run/checkpoint/stage_at_end=true";
-        for (const auto& s : set_values(stage, c, scope)) command += " --set " + quote(s);
+        for (const auto& s : set_values(stage, c, scope, plan)) command += " --set " + quote(s);
         const auto checkpoint = fs::exists(c.output) ? last_checkpoint(c.output) : std::nullopt;
         if (checkpoint) {  // interrupted: resume it from its last checkpoint, keeping what it wrote
           const fs::path kept = c.output.string() + ".interrupted";
