@@ -30,6 +30,13 @@ if(EXISTS "${PROJECT_SOURCE_DIR}/../shared/peers/data/settled_10k_mu0.5.data.gz"
 --set /run/duration=1e-4 --set /run/output/progress=none --set '/sources/0/file=${CMAKE_CURRENT_BINARY_DIR}/bed10k.data'")
 endif()
 
+# The shipped studies: their study files and every case of them pass the schemas (--dry-run
+# checks each case file with its values and prints the plan, running nothing).
+foreach(study IN ITEMS reduced full)
+  add_test(NAME study.${study}_checks
+           COMMAND quicksand study "${PROJECT_SOURCE_DIR}/docs/studies/${study}/study.json" --dry-run)
+endforeach()
+
 # docs/cases.md's reference part is generated from the schemas: it must match them.
 add_test(NAME docs.cases_up_to_date
          COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/gen_docs.sh" --check "$<TARGET_FILE:quicksand>")

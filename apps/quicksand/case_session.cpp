@@ -83,8 +83,7 @@ StageStart read_stage(const StageOptions& stage) {
 }
 }  // namespace
 
-CaseSession open_case(Framework& framework, const fs::path& file, const std::vector<std::string>& set_texts,
-                      const fs::path& output_dir, const StageOptions& stage) {
+CaseSession check_case(Framework& framework, const fs::path& file, const std::vector<std::string>& set_texts) {
   CaseSession session;
   session.file = file;
   for (const auto& text : set_texts) session.overrides.push_back(parse_override(text));
@@ -99,6 +98,13 @@ CaseSession open_case(Framework& framework, const fs::path& file, const std::vec
 
   session.validated = resolve_case(doc, source, framework.registry(), framework.schemas(), session.overrides);
   make_paths_absolute(session.validated, framework.registry(), fs::absolute(file).parent_path());
+  return session;
+}
+
+CaseSession open_case(Framework& framework, const fs::path& file, const std::vector<std::string>& set_texts,
+                      const fs::path& output_dir, const StageOptions& stage) {
+  CaseSession session = check_case(framework, file, set_texts);
+  const std::string source = file.string();
   CaseModels models = build_models(session.validated, framework.registry(), source);
   SimulationState state;
   state.materials = MaterialTable::from_json(session.validated.resolved["materials"]);

@@ -26,6 +26,11 @@ CaseSession open_case(Framework& framework, const std::filesystem::path& file,
                       const std::vector<std::string>& set_texts,
                       const std::filesystem::path& output_dir);
 
+/// The first part of open_case(): reads `file`, applies the `--set` texts, loads the plugins and
+/// validates (session.loop stays empty: no particles inserted, nothing built). Throws ConfigError.
+CaseSession check_case(Framework& framework, const std::filesystem::path& file,
+                       const std::vector<std::string>& set_texts);
+
 /// A stage to start from another run's checkpoint (`quicksand run --from FILE --reset ...`).
 struct StageOptions {
   std::filesystem::path checkpoint;

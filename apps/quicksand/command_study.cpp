@@ -1,10 +1,14 @@
 #include <boost/program_options.hpp>
+#include <fmt/format.h>
 #include <filesystem>
 #include <iostream>
 
+#include "case_session.hpp"
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "logging.hpp"
+#include "quicksand/errors.hpp"
 #include "study/study_plan.hpp"
 #include "study/study_runner.hpp"
 
@@ -13,25 +17,48 @@ namespace quicksand::cli {
 namespace fs = std::filesystem;
 namespace po = boost::program_options;
 
+namespace {
+// Every case's file with its values against the schemas: a typo in the last stage, or a bad value
+// in its matrix, is refused before the first case runs.
+void check_stage_cases(const study::StudyPlan& plan) {
+  for (const auto& stage : plan.stages)
+    for (const auto& c : stage.cases) {
+      Framework framework;
+      try {
+        check_case(framework, stage.case_file, study::checkable_sets(stage, c, plan));
+      } catch (const ConfigError& e) {
+        throw ConfigError(fmt::format("{} (stage {}, case {})", e.source(), stage.name, c.name), e.diagnostics());
+      }
+    }
+}
+}  // namespace
+
 int study_command(const std::vector<std::string>& args) {
   po::options_description opts(
-      "usage: quicksand study STUDY.json [--jobs N] [--most-cases N]\n\n"
+      "usage: quicksand study STUDY.json [--jobs N] [--most-cases N] [--dry-run]\n\n"
       "Runs a study: its stages in order, each stage's case for every combination of its matrix, up to\n"
       "N cases at once, into the study's output folder. Rerun it to resume: completed cases are skipped\n"
       "and interrupted ones continue from their last checkpoint. Writes study.log, each Mohr-Coulomb\n"
       "stage's mohr_coulomb.json, and summary.csv and summary.md.\n\noptions");
   opts.add_options()("help,h", "show this help")("jobs", po::value<std::size_t>(), "cases at once (default: the study's jobs)")(
-      "most-cases", po::value<std::size_t>(), "start at most this many case runs, then stop (a partial run)");
+      "most-cases", po::value<std::size_t>(), "start at most this many case runs, then stop (a partial run)")(
+      "dry-run", "check the study file and print each case's command line; run nothing");
   return guarded([&] {
     const auto parsed = parse_arguments(args, opts, "study", 1);
     if (!parsed) return static_cast<int>(exit_ok);
     const auto& vm = *parsed;
     if (!vm.count("study")) throw po::error("missing the study file: quicksand study STUDY.json");
     const auto plan = study::make_plan(vm["study"].as<std::string>());
+    log_to_console(false);
+    check_stage_cases(plan);
+    const auto self = fs::read_symlink("/proc/self/exe");
+    if (vm.count("dry-run")) {
+      study::print_plan(plan, self, std::cout);
+      return static_cast<int>(exit_ok);
+    }
     study::RunLimits limits;
     if (vm.count("jobs")) limits.jobs = vm["jobs"].as<std::size_t>();
     if (vm.count("most-cases")) limits.most_cases = vm["most-cases"].as<std::size_t>();
-    const auto self = fs::read_symlink("/proc/self/exe");
     const std::size_t incomplete = study::run_study(plan, self, limits);
     std::cout << "study: " << plan.output.string() << "/summary.md; " << incomplete << " case(s) not complete\n";
     return static_cast<int>(incomplete == 0 ? exit_ok : exit_failure);

@@ -196,5 +196,17 @@ TEST(Study, RefusesWhatItsSchemaDoesNotAllow) {
   EXPECT_FALSE(fs::exists(dir.path() / "study_output")) << "nothing runs or is written";
 }
 
+TEST(Study, RefusesABadValueInAnyCaseBeforeTheFirstRuns) {
+  TempDir dir("study");
+  write_cases(dir);
+  json s = study_file();
+  s["stages"][2]["set"]["/run/duration"] = "= 0.002 * (0.6 - ratio) / 0.1";  // negative for the later ratio only
+  dir.write("study.json", s);
+  const auto o = run_shell(cli() + " study study.json", dir.path());
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("stage hold, case ratio-0.8_sigma_n-5000) at /run/duration"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "study_output" / "consolidate")) << "no case ran";
+}
+
 }  // namespace
 }  // namespace quicksand::test

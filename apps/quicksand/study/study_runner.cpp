@@ -63,7 +63,11 @@ std::string substituted(std::string text, const StudyCase& c, const StudyPlan& p
 }
 
 // A case's --set values: "= expr" evaluated in the scope, other strings substituted.
-std::vector<std::string> set_values(const Stage& stage, const StudyCase& c, const Scope& base, const StudyPlan& plan) {
+// What to do with an expression that cannot be evaluated (yet: it needs a later fit).
+enum class Unevaluated { refuse, keep, drop };
+
+std::vector<std::string> set_values(const Stage& stage, const StudyCase& c, const Scope& base, const StudyPlan& plan,
+                                    Unevaluated unevaluated) {
   Scope scope = base;
   for (const auto& [key, v] : c.variables.items())
     if (v.is_number()) scope.numbers[key] = v.get<double>();
@@ -76,7 +80,8 @@ std::vector<std::string> set_values(const Stage& stage, const StudyCase& c, cons
         try {
           value = evaluate(text.substr(1), scope);
         } catch (const std::invalid_argument& e) {
-          throw ConfigError("stage " + stage.name, {{"/set" + pointer, e.what(), {}}});
+          if (unevaluated == Unevaluated::refuse) throw ConfigError("stage " + stage.name, {{"/set" + pointer, e.what(), {}}});
+          if (unevaluated == Unevaluated::drop) continue;
         }
       } else {
         value = substituted(text, c, plan);
@@ -92,6 +97,26 @@ std::vector<std::string> set_values(const Stage& stage, const StudyCase& c, cons
 std::string start_from(const Stage& stage, const StudyCase& c, const StudyPlan& plan) {
   if (stage.from.stage.empty()) return stage.from.file.string();
   return (referred_case(plan, stage.from.stage, stage.from.where, c).output / "checkpoints" / "stage.qsc").string();
+}
+
+// `quicksand run` of a case, its values set, from its stage's start (without --restart).
+std::string case_command(const Stage& stage, const StudyCase& c, const Scope& scope, const StudyPlan& plan,
+                         const fs::path& quicksand, Unevaluated unevaluated) {
+  std::string command = quote(quicksand.string()) + " run " + quote(stage.case_file.string()) + " --output " +
+                        quote(c.output.string()) + " --overwrite --set /run/output/progress=none" +
+                        " --set /run/checkpoint/stage_at_end=true";
+  for (const auto& s : set_values(stage, c, scope, plan, unevaluated)) command += " --set " + quote(s);
+  if (!stage.from.empty()) {
+    command += " --from " + quote(start_from(stage, c, plan));
+    for (const auto& r : stage.resets) command += " --reset " + r;
+  }
+  return command;
+}
+
+Scope base_scope() {
+  Scope scope;
+  scope.functions["sqrt"] = [](double x) { return std::sqrt(x); };
+  return scope;
 }
 
 class Log {
@@ -132,8 +157,7 @@ std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const Ru
   Log log(plan.output / "study.log");
   const std::size_t jobs = limits.jobs.value_or(plan.jobs);
   std::size_t started = 0, incomplete = 0;
-  Scope scope;
-  scope.functions["sqrt"] = [](double x) { return std::sqrt(x); };
+  Scope scope = base_scope();
   for (const auto& stage : plan.stages) {
     std::vector<const StudyCase*> todo;
     for (const auto& c : stage.cases) {
@@ -157,21 +181,14 @@ std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const Ru
           if (limits.most_cases && started >= *limits.most_cases) return;
           ++started;
         }
-        std::string command = quote(quicksand.string()) + " run " + quote(stage.case_file.string()) + " --output " +
-                              quote(c.output.string()) + " --overwrite --set /run/output/progress=none" +
-                              " --set /run/checkpoint/stage_at_end=true";
-        for (const auto& s : set_values(stage, c, scope, plan)) command += " --set " + quote(s);
+        std::string command = case_command(stage, c, scope, plan, quicksand, Unevaluated::refuse);
         const auto checkpoint = fs::exists(c.output) ? last_checkpoint(c.output) : std::nullopt;
         if (checkpoint) {  // interrupted: resume it from its last checkpoint, keeping what it wrote
           const fs::path kept = c.output.string() + ".interrupted";
           fs::remove_all(kept);
           fs::rename(c.output, kept);
           command += " --restart " + quote((kept / "checkpoints" / checkpoint->filename()).string());
-        }
-        if (!stage.from.empty()) {  // (a resumed stage case is prepared from it too)
-          command += " --from " + quote(start_from(stage, c, plan));
-          for (const auto& r : stage.resets) command += " --reset " + r;
-        }
+        }  // (a resumed stage case is prepared from its start too: --from with --restart)
         fs::create_directories(c.output.parent_path());
         log.line(checkpoint ? "resume" : "start", c, ++running);
         const int rc = std::system((command + " > " + quote(c.output.string() + ".log") + " 2>&1").c_str());
@@ -191,6 +208,24 @@ std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const Ru
   }
   write_summary(plan, scope);
   return incomplete;
+}
+
+std::vector<std::string> checkable_sets(const Stage& stage, const StudyCase& c, const StudyPlan& plan) {
+  return set_values(stage, c, base_scope(), plan, Unevaluated::drop);
+}
+
+void print_plan(const StudyPlan& plan, const fs::path& quicksand, std::ostream& out) {
+  const Scope scope = base_scope();
+  out << "study " << plan.file.string() << " -> " << plan.output.string() << " (" << plan.jobs << " at once)\n";
+  for (const auto& stage : plan.stages) {
+    out << "\nstage " << stage.name << ": " << stage.cases.size() << " case(s)" << (stage.mohr_coulomb ? ", Mohr-Coulomb fit" : "")
+        << "\n";
+    for (const auto& c : stage.cases) {
+      const std::string status = status_of(c.output);
+      out << "  " << c.name << (status.empty() ? "" : " [" + status + "]") << "\n    "
+          << case_command(stage, c, scope, plan, quicksand, Unevaluated::keep) << "\n";
+    }
+  }
 }
 
 }  // namespace quicksand::cli::study

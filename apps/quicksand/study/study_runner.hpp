@@ -2,6 +2,9 @@
 #include <cstddef>
 #include <filesystem>
 #include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
 
 #include "study_plan.hpp"
 
@@ -21,5 +24,14 @@ struct RunLimits {
 /// end), mohr_coulomb.json and summary.csv / summary.md in the plan's output folder. Returns the
 /// number of cases that did not complete.
 std::size_t run_study(const StudyPlan& plan, const std::filesystem::path& quicksand, const RunLimits& limits);
+
+/// The `--set` texts of case `c` that can be computed before any stage has run (an expression
+/// needing an earlier stage's fit is left out): for checking its case file up front.
+std::vector<std::string> checkable_sets(const Stage& stage, const StudyCase& c, const StudyPlan& plan);
+
+/// Prints what run_study would do, without running anything: each stage's cases, their status
+/// and their `quicksand run` command lines (an expression that needs an earlier stage's fit is
+/// shown as written).
+void print_plan(const StudyPlan& plan, const std::filesystem::path& quicksand, std::ostream& out);
 
 }  // namespace quicksand::cli::study
