@@ -196,6 +196,19 @@ TEST(Study, RefusesWhatItsSchemaDoesNotAllow) {
   EXPECT_FALSE(fs::exists(dir.path() / "study_output")) << "nothing runs or is written";
 }
 
+TEST(Study, RefusesAnExpressionThatCannotEvaluateBeforeTheFirstRuns) {
+  TempDir dir("study");
+  write_cases(dir);
+  json s = study_file();
+  s["stages"][2]["set"]["/controllers/1/stress/value"] = "= ratoi * tau_ss(sigma_n)";
+  dir.write("study.json", s);
+  const auto o = run_shell(cli() + " study study.json", dir.path());
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("at /controllers/1/stress/value"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("ratoi"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "study_output" / "consolidate")) << "no case ran";
+}
+
 TEST(Study, RefusesABadValueInAnyCaseBeforeTheFirstRuns) {
   TempDir dir("study");
   write_cases(dir);

@@ -62,10 +62,29 @@ std::string substituted(std::string text, const StudyCase& c, const StudyPlan& p
   return text;
 }
 
-// A case's --set values: "= expr" evaluated in the scope, other strings substituted.
 // What to do with an expression that cannot be evaluated (yet: it needs a later fit).
 enum class Unevaluated { refuse, keep, drop };
 
+// Whether `expression` would evaluate once the fits of the stages above `stage` exist (their
+// values stand in as placeholders): what a check before the run can say of it.
+bool evaluates_after_fits(const std::string& expression, Scope scope, const Stage& stage, const StudyPlan& plan) {
+  bool fit_above = false;
+  for (const auto& s : plan.stages) {
+    if (&s == &stage) break;
+    fit_above = fit_above || s.mohr_coulomb;
+  }
+  if (!fit_above) return false;
+  scope.numbers["mu_mc"] = 1, scope.numbers["c_mc"] = 0;
+  scope.functions["tau_ss"] = [](double x) { return x; };
+  try {
+    evaluate(expression, scope);
+    return true;
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
+}
+
+// A case's --set values: "= expr" evaluated in the scope, other strings substituted.
 std::vector<std::string> set_values(const Stage& stage, const StudyCase& c, const Scope& base, const StudyPlan& plan,
                                     Unevaluated unevaluated) {
   Scope scope = base;
@@ -80,7 +99,9 @@ std::vector<std::string> set_values(const Stage& stage, const StudyCase& c, cons
         try {
           value = evaluate(text.substr(1), scope);
         } catch (const std::invalid_argument& e) {
-          if (unevaluated == Unevaluated::refuse) throw ConfigError("stage " + stage.name, {{"/set" + pointer, e.what(), {}}});
+          if (unevaluated == Unevaluated::refuse || !evaluates_after_fits(text.substr(1), scope, stage, plan))
+            throw ConfigError(fmt::format("{} (stage {}, case {}), set", plan.file.string(), stage.name, c.name),
+                              {{pointer, e.what(), {"numbers, matrix keys, + - * / ( ), sqrt(x); tau_ss(s), mu_mc, c_mc after a fit"}}});
           if (unevaluated == Unevaluated::drop) continue;
         }
       } else {
