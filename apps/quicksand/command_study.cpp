@@ -24,8 +24,9 @@ void check_stage_cases(const study::StudyPlan& plan) {
   for (const auto& stage : plan.stages)
     for (const auto& c : stage.cases) {
       Framework framework;
+      const auto sets = study::checkable_sets(stage, c, plan);
       try {
-        check_case(framework, stage.case_file, study::checkable_sets(stage, c, plan));
+        check_case(framework, stage.case_file, sets);
       } catch (const ConfigError& e) {
         throw ConfigError(fmt::format("{} (stage {}, case {})", e.source(), stage.name, c.name), e.diagnostics());
       }

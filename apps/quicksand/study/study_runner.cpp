@@ -100,7 +100,7 @@ std::vector<std::string> set_values(const Stage& stage, const StudyCase& c, cons
           value = evaluate(text.substr(1), scope);
         } catch (const std::invalid_argument& e) {
           if (unevaluated == Unevaluated::refuse || !evaluates_after_fits(text.substr(1), scope, stage, plan))
-            throw ConfigError(fmt::format("{} (stage {}, case {}), set", plan.file.string(), stage.name, c.name),
+            throw ConfigError(fmt::format("{} (stage {}, case {}) in its set", plan.file.string(), stage.name, c.name),
                               {{pointer, e.what(), {"numbers, matrix keys, + - * / ( ), sqrt(x); tau_ss(s), mu_mc, c_mc after a fit"}}});
           if (unevaluated == Unevaluated::drop) continue;
         }
