@@ -127,6 +127,23 @@ TEST(Study, RunsResumesAndFitsMohrCoulomb) {
   EXPECT_EQ(json::parse(read_file(held / "resolved.json"))["provenance"]["status"], "completed");
 }
 
+// apps/plot/plot_study.py draws the calibration, the onsets against the fit and the friction
+// histories from a study's output (skipped where Debian's python3-matplotlib is missing).
+TEST(Study, PlotsItsOutput) {
+  if (run_shell("/usr/bin/python3 -c 'import matplotlib'", fs::current_path()).exit_code != 0)
+    GTEST_SKIP() << "python3-matplotlib is not installed (scripts/test.sh installs it)";
+  TempDir dir("study");
+  write_cases(dir);
+  ASSERT_EQ(run_shell(cli() + " study study.json", dir.path()).exit_code, 0);
+  const auto o = run_shell("/usr/bin/python3 " QUICKSAND_SOURCE_DIR "/apps/plot/plot_study.py study_output", dir.path());
+  ASSERT_EQ(o.exit_code, 0) << o.out << o.err;
+  for (const char* name : {"mohr_coulomb.png", "onsets.png", "friction.png"}) {
+    const std::string png = read_file(dir.path() / "study_output" / "plots" / name);
+    EXPECT_GT(png.size(), 10000u) << name;
+    EXPECT_EQ(png.substr(1, 3), "PNG") << name;
+  }
+}
+
 TEST(Study, RefusesAnUnknownStageReference) {
   TempDir dir("study");
   write_cases(dir);
