@@ -6,6 +6,9 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <sstream>
+#include <tuple>
+#include <utility>
 
 #include "mohr_coulomb.hpp"
 
@@ -30,23 +33,35 @@ double controller_value(const json& resolved, const std::string& type, const std
   return none;
 }
 
-// The sheared plate's velocity (shear.csv's column 10) at the first sample at or after t.
-double velocity_at(const fs::path& shear_csv, double t) {
+std::vector<std::string> cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream in(line);
+  for (std::string cell; std::getline(in, cell, ',');) out.push_back(cell);
+  return out;
+}
+
+// The sheared plate's velocity (shear.csv's plate_vx_m_s) at the first sample at or after t, and
+// its largest magnitude from then on, m/s.
+std::pair<double, double> velocities_from(const fs::path& shear_csv, double t) {
   std::ifstream in(shear_csv);
   std::string line;
   std::getline(in, line);
-  while (std::getline(in, line)) {
-    if (std::stod(line.substr(0, line.find(','))) < t - 1e-12) continue;
-    std::size_t at = 0;
-    for (int k = 0; k < 9; ++k) at = line.find(',', at) + 1;
-    return std::stod(line.substr(at));
+  const auto header = cells(line);
+  const auto column = static_cast<std::size_t>(std::find(header.begin(), header.end(), "plate_vx_m_s") - header.begin());
+  double first = none, peak = none;
+  while (column < header.size() && std::getline(in, line)) {
+    const auto row = cells(line);
+    if (row.size() <= column || std::stod(row[0]) < t - 1e-12) continue;
+    const double v = std::stod(row[column]);
+    if (std::isnan(first)) first = v, peak = std::abs(v);
+    peak = std::max(peak, std::abs(v));
   }
-  return none;
+  return {first, peak};
 }
 
 struct Row {
   double tau = none, sigma = none, tau_ss = none, ratio = none, p_f = none, predicted = none, t_f = none, drop = none,
-         v = none;
+         v = none, v_peak = none;
 };
 
 Row failure_row(const StudyCase& c, const Scope& scope) {
@@ -56,7 +71,7 @@ Row failure_row(const StudyCase& c, const Scope& scope) {
   r.sigma = controller_value(resolved, "servo_normal_stress", "stress");
   if (failure.is_object() && failure.contains("slip_onset") && failure["slip_onset"].is_object()) {
     r.p_f = failure["slip_onset"]["p_Pa"].get<double>(), r.t_f = failure["slip_onset"]["time_s"].get<double>();
-    r.v = velocity_at(c.output / "shear.csv", r.t_f);
+    std::tie(r.v, r.v_peak) = velocities_from(c.output / "shear.csv", r.t_f);
   }
   if (failure.is_object() && failure.value("failed", false)) r.drop = failure["friction_drop"].get<double>();
   const auto fit = scope.functions.find("tau_ss");
@@ -89,12 +104,12 @@ void write_summary(const StudyPlan& plan, const Scope& scope) {
   std::string head = "stage,case,status";
   for (const auto& k : keys) head += "," + k;
   csv << head << ",tau_Pa,sigma_n_Pa,tau_ss_Pa,tau_over_tau_ss,p_f_Pa,p_f_predicted_Pa,time_to_failure_s,friction_drop,"
-                 "slip_velocity_m_s\n";
+                 "slip_velocity_m_s,peak_slip_velocity_m_s\n";
   std::string md_head = "| stage | case | status |", rule = "|---|---|---|";
   for (const auto& k : keys) md_head += " " + k + " |", rule += "---|";
   md << md_head << " τ (Pa) | σ_n (Pa) | τ_ss (Pa) | τ/τ_ss | p_f (Pa) | p_f predicted (Pa) | time to failure (s) | friction drop |"
-                   " slip velocity at failure (m/s) |\n"
-     << rule << "---|---|---|---|---|---|---|---|---|\n";
+                   " slip velocity at failure (m/s) | peak slip velocity (m/s) |\n"
+     << rule << "---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& stage : plan.stages)
     for (const auto& c : stage.cases) {
       const Row r = stage.mohr_coulomb ? calibration_row(c) : failure_row(c, scope);
@@ -106,13 +121,14 @@ void write_summary(const StudyPlan& plan, const Scope& scope) {
       const json resolved = read_json(c.output / "resolved.json");
       const std::string status =
           resolved.is_object() && resolved.contains("provenance") ? resolved["provenance"].value("status", "") : "";
-      csv << fmt::format("{},{},{}{},{},{},{},{},{},{},{},{},{}\n", stage.name, c.name, status, vars_csv, num(r.tau, "{:.6g}"),
+      csv << fmt::format("{},{},{}{},{},{},{},{},{},{},{},{},{},{}\n", stage.name, c.name, status, vars_csv, num(r.tau, "{:.6g}"),
                          num(r.sigma, "{:.6g}"), num(r.tau_ss, "{:.6g}"), num(r.ratio, "{:.4f}"), num(r.p_f, "{:.6g}"),
-                         num(r.predicted, "{:.6g}"), num(r.t_f, "{:.6g}"), num(r.drop, "{:.4f}"), num(r.v, "{:.4g}"));
-      md << fmt::format("| {} | {} | {} |{} {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", stage.name, c.name, status, vars_md,
+                         num(r.predicted, "{:.6g}"), num(r.t_f, "{:.6g}"), num(r.drop, "{:.4f}"), num(r.v, "{:.4g}"),
+                         num(r.v_peak, "{:.4g}"));
+      md << fmt::format("| {} | {} | {} |{} {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", stage.name, c.name, status, vars_md,
                         num(r.tau, "{:.0f}"), num(r.sigma, "{:.0f}"), num(r.tau_ss, "{:.0f}"), num(r.ratio, "{:.2f}"),
                         num(r.p_f, "{:.0f}"), num(r.predicted, "{:.0f}"), num(r.t_f, "{:.4f}"), num(r.drop, "{:.3f}"),
-                        num(r.v, "{:.3g}"));
+                        num(r.v, "{:.3g}"), num(r.v_peak, "{:.3g}"));
     }
 }
 
