@@ -84,11 +84,13 @@ void check_references(const StudyPlan& plan, const Stage& stage, const fs::path&
     bool known = false;
     for (const auto& earlier : plan.stages) known = known || earlier.name == source;
     if (!known) refuse(file, pointer, fmt::format("no earlier stage named '{}'", source), "a stage above this one");
-    for (const auto& c : stage.cases) try {
+    for (const auto& c : stage.cases) {
+      try {
         referred_case(plan, source, where, c);
       } catch (const std::invalid_argument& e) {
         refuse(file, pointer, e.what(), "\"where\": {key: value} picking one case of that stage's matrix");
       }
+    }
   };
   if (!stage.from.stage.empty()) check(stage.from.stage, stage.from.where, at + "/from");
   for (const auto& [pointer, v] : stage.set.items())
@@ -105,6 +107,9 @@ Stage read_stage(const json& j, const fs::path& dir, const fs::path& file, const
   if (!fs::exists(stage.case_file))
     refuse(file, at + "/case", fmt::format("no case file {}", stage.case_file.string()), "a path relative to the study file");
   if (j.contains("from")) stage.from = read_source(j["from"], dir);
+  if (!stage.from.file.empty() && !fs::exists(stage.from.file))
+    refuse(file, at + "/from", fmt::format("no checkpoint file {}", stage.from.file.string()),
+           "a checkpoint relative to the study file, or \"stage:NAME\"");
   for (const auto& r : j["reset"]) stage.resets.push_back(r.get<std::string>());
   stage.matrix = j["matrix"];
   stage.set = j["set"];
