@@ -243,6 +243,7 @@ void NeighbourList::build(ParticleArrays& p, const Domain& domain) {
   }
   pair_walls(p, domain);
   carry_history(p);
+  ++pairs_.generation;
   // The reference positions for the displacement check.
   x0_.assign(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(p.size()));
   y0_.assign(p.y.begin(), p.y.begin() + static_cast<std::ptrdiff_t>(p.size()));
@@ -322,6 +323,7 @@ void NeighbourList::restore(io::BinaryReader& in) {
     in.vector(*v);
   in.vector(wall0_);
   in.value(builds_);
+  ++pairs_.generation;
 }
 
 }  // namespace quicksand::dem

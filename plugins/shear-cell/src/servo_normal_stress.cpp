@@ -29,18 +29,25 @@ void ServoNormalStress::initialize(SimulationState& state, const RunContext&) {
   direction_ = (n_plate && n_others && plate_z / static_cast<double>(n_plate) < others / static_cast<double>(n_others)) ? 1.0 : -1.0;
 }
 
-// The contacts' normal stiffness on the plate, N/m: Hertz's tangent 3/2 F / delta per contact.
-double ServoNormalStress::contact_stiffness(const SimulationState& state) const {
+// The contacts' normal stiffness on the plate, N/m: Hertz's tangent 3/2 F / delta per contact,
+// summed over the pairs with exactly one member of the plate (listed again only when the pair
+// list changes: a pass over all pairs every step cost 15 % of a shear run).
+double ServoNormalStress::contact_stiffness(const SimulationState& state) {
   if (!state.pairs) return 0;
   const auto& p = state.particles;
   const auto& pairs = *state.pairs;
-  const auto plate = static_cast<std::int32_t>(plate_);
+  if (pairs.generation != pairs_generation_) {
+    const auto plate = static_cast<std::int32_t>(plate_);
+    plate_pairs_.clear();
+    for (std::size_t k = 0; k < pairs.size(); ++k)
+      if ((p.body[pairs.i[k]] == plate) != (p.body[pairs.j[k]] == plate)) plate_pairs_.push_back(k);
+    pairs_generation_ = pairs.generation;
+  }
   double stiffness = 0;
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
+  for (const std::size_t k : plate_pairs_) {
     const double f = pairs.normal_force[k];
     if (!(f > 0)) continue;
     const std::size_t i = pairs.i[k], j = pairs.j[k];
-    if ((p.body[i] == plate) == (p.body[j] == plate)) continue;  // exactly one member of the plate
     const double d = std::sqrt((p.x[j] - p.x[i]) * (p.x[j] - p.x[i]) + (p.y[j] - p.y[i]) * (p.y[j] - p.y[i]) +
                                (p.z[j] - p.z[i]) * (p.z[j] - p.z[i]));
     const double overlap = p.radius[i] + p.radius[j] - d;

@@ -1,5 +1,7 @@
 #pragma once
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "quicksand/interfaces/boundary_controller.hpp"
 #include "quicksand/parameters.hpp"
@@ -20,7 +22,7 @@ class ServoNormalStress final : public BoundaryController {
   void apply(SimulationState& state) override;
 
  private:
-  double contact_stiffness(const SimulationState& state) const;
+  double contact_stiffness(const SimulationState& state);
 
   std::string plate_name_;
   TimeFunction stress_;
@@ -28,6 +30,8 @@ class ServoNormalStress final : public BoundaryController {
   double gain_, max_speed_;
   double direction_ = -1;  // +1 when the layer lies above the plate (a bottom plate)
   std::size_t plate_ = 0;
+  std::vector<std::size_t> plate_pairs_;  // the pairs with exactly one member of the plate
+  std::uint64_t pairs_generation_ = ~std::uint64_t{0};
 };
 
 }  // namespace quicksand::shear

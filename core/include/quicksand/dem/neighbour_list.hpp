@@ -18,6 +18,7 @@ struct PairList {
   std::vector<double> normal_force;      ///< |F_n| of the last force evaluation, N (0: not touching)
   std::vector<double> tangential_force;  ///< |F_t| of the last force evaluation, N
   std::size_t stride = 0;
+  std::uint64_t generation = 0;  ///< changes whenever i and j do (a build, a restore): for caches of pair indices
   std::size_t size() const { return i.size(); }
 };
 
