@@ -4,6 +4,7 @@
 // their checkpoints, and at most `jobs` cases run at once.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -113,9 +114,19 @@ TEST(Study, RunsResumesAndFitsMohrCoulomb) {
     EXPECT_NE(held["provenance"]["command_line"].get<std::string>().find(from), std::string::npos) << name;
   }
   EXPECT_NEAR(sigma[3], 5000, 0) << "the matrix value in its column";
-  // An interrupted case (its record says "running", as a killed run leaves it) resumes from its
-  // last checkpoint; the others are skipped.
+  // An interrupted case (its record says "running", as a killed run leaves it, and only its first
+  // checkpoint written) resumes from that checkpoint; the others are skipped. The resumed folder
+  // holds the whole series, the interrupted rows before the resumed ones, equal to the
+  // uninterrupted run's byte for byte (a bitwise restart, the probe's references and onset
+  // detectors carried in the checkpoint), and the same failure.json.
   const fs::path held = out / "hold" / "ratio-0.8_sigma_n-10000";
+  const std::string whole_series = read_file(held / "shear.csv"), whole_failure = read_file(held / "failure.json");
+  std::vector<fs::path> checkpoints;
+  for (const auto& e : fs::directory_iterator(held / "checkpoints"))
+    if (e.path().filename().string().rfind("step_", 0) == 0) checkpoints.push_back(e.path());
+  std::sort(checkpoints.begin(), checkpoints.end());
+  ASSERT_GE(checkpoints.size(), 3u);
+  for (std::size_t k = 1; k < checkpoints.size(); ++k) fs::remove(checkpoints[k]);
   auto record = json::parse(read_file(held / "resolved.json"));
   record["provenance"]["status"] = "running";
   std::ofstream(held / "resolved.json") << record.dump();
@@ -125,6 +136,9 @@ TEST(Study, RunsResumesAndFitsMohrCoulomb) {
   EXPECT_EQ(count(lines, "resume hold/ratio-0.8_sigma_n-10000"), 1);
   EXPECT_TRUE(fs::exists(out / "hold" / "ratio-0.8_sigma_n-10000.interrupted"));
   EXPECT_EQ(json::parse(read_file(held / "resolved.json"))["provenance"]["status"], "completed");
+  EXPECT_NE(read_file(held / "resolved.json").find("--restart"), std::string::npos);
+  EXPECT_EQ(read_file(held / "shear.csv"), whole_series);
+  EXPECT_EQ(read_file(held / "failure.json"), whole_failure);
 }
 
 // apps/plot/plot_study.py draws the calibration, the onsets against the fit and the friction

@@ -8,7 +8,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <mutex>
+#include <sstream>
 #include <thread>
 
 #include "expression.hpp"
@@ -44,6 +46,30 @@ std::optional<fs::path> last_checkpoint(const fs::path& output) {
   for (const auto& e : fs::directory_iterator(output / "checkpoints", ec))
     if (e.path().filename().string().rfind("step_", 0) == 0 && (!last || e.path() > *last)) last = e.path();
   return last;
+}
+
+// After a resumed run: each time series (a CSV whose first column is time_s) of the interrupted
+// folder `kept` that the resumed run in `output` wrote too gets the interrupted run's rows before
+// the resumed run's first sample put in front, so that the case's folder holds the whole series.
+void stitch_series(const fs::path& kept, const fs::path& output) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(kept, ec)) {
+    if (e.path().extension() != ".csv" || !fs::exists(output / e.path().filename())) continue;
+    std::ifstream old_in(e.path()), new_in(output / e.path().filename());
+    std::string old_header, new_header, line;
+    std::getline(old_in, old_header), std::getline(new_in, new_header);
+    if (old_header != new_header || old_header.rfind("time_s,", 0) != 0) continue;
+    std::vector<std::string> resumed;
+    while (std::getline(new_in, line)) resumed.push_back(line);
+    const double first = resumed.empty() ? std::numeric_limits<double>::infinity() : std::stod(resumed.front());
+    std::ostringstream whole;
+    whole << new_header << "\n";
+    while (std::getline(old_in, line))
+      if (!line.empty() && std::stod(line) < first - 1e-9 * std::max(1.0, std::abs(first))) whole << line << "\n";
+    for (const auto& r : resumed) whole << r << "\n";
+    new_in.close();
+    std::ofstream(output / e.path().filename()) << whole.str();
+  }
 }
 
 // A string value with its "${key}" tokens replaced by the case's matrix values and its
@@ -213,6 +239,7 @@ std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const Ru
         fs::create_directories(c.output.parent_path());
         log.line(checkpoint ? "resume" : "start", c, ++running);
         const int rc = std::system((command + " > " + quote(c.output.string() + ".log") + " 2>&1").c_str());
+        if (checkpoint) stitch_series(c.output.string() + ".interrupted", c.output);
         log.line(rc == 0 ? "done" : fmt::format("exit-{}", rc), c, --running);
       }
     };

@@ -45,10 +45,10 @@ CaseModels build_models(const ValidatedCase& validated, const Registry& registry
         models.controller_pointers.push_back(m.pointer);
         break;
       case Family::analysis_probe:
-        models.probes.push_back({build<AnalysisProbe>(m, registry, source), m.common.at("every").get<double>(), m.pointer});
+        models.probes.push_back({build<AnalysisProbe>(m, registry, source), m.common.at("every").get<double>(), m.pointer, m.type});
         break;
       case Family::writer:
-        models.writers.push_back({build<Writer>(m, registry, source), m.common.at("every").get<double>(), m.pointer});
+        models.writers.push_back({build<Writer>(m, registry, source), m.common.at("every").get<double>(), m.pointer, m.type});
         break;
     }
   }

@@ -1,6 +1,7 @@
 #include "quicksand/loop/coupled_loop.hpp"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -212,9 +213,10 @@ void CoupledLoop::load_stage() {
   in.value(magic);
   if (std::string_view(magic, 8) != std::string_view(checkpoint_magic, 8))
     throw io::CheckpointError("not a quicksand checkpoint (it does not start with QSCHKPT)");
-  if (const auto version = in.value<std::uint32_t>(); version != checkpoint_format_version)
-    throw io::CheckpointError(fmt::format("the checkpoint has format version {}; this quicksand reads version {} only",
-                                          version, checkpoint_format_version));
+  if (const auto version = in.value<std::uint32_t>();
+      version < oldest_stage_format_version || version > checkpoint_format_version)
+    throw io::CheckpointError(fmt::format("the checkpoint has format version {}; a stage starts from versions {} to {}",
+                                          version, oldest_stage_format_version, checkpoint_format_version));
   in.value<std::uint64_t>();  // another case's fingerprint: a new stage may change its physics
   StepInfo step;
   TimeSteps steps;
@@ -277,6 +279,7 @@ void CoupledLoop::initialize() {
   if (state_.fluid.active) open_fluid_audit();
   for (auto& c : models_.controllers) c->initialize(state_, run_);
   for (auto& p : models_.probes) p.model->initialize(state_, run_);
+  if (restored_) restore_probe_states();
   for (auto& w : models_.writers) w.model->initialize(state_, run_);
   models_.contact->initialize(state_);
   materials_version_ = state_.materials.version();
@@ -451,6 +454,30 @@ void CoupledLoop::save_fluid_tail(io::BinaryWriter& out) const {
   out.value(stop_plate_x0_);
 }
 
+void CoupledLoop::save_probe_states(io::BinaryWriter& out) const {
+  out.value<std::uint64_t>(models_.probes.size());
+  for (const auto& p : models_.probes) {
+    std::ostringstream bytes;
+    io::BinaryWriter blob(bytes);
+    p.model->save(blob);
+    out.string(p.type);
+    out.string(bytes.str());
+  }
+}
+
+void CoupledLoop::restore_probe_states() {
+  for (std::size_t i = 0; i < models_.probes.size(); ++i) {
+    auto& p = models_.probes[i];
+    if (i >= probe_states_.size() || probe_states_[i].first != p.type) {
+      spdlog::warn("{} ({}) was not in the checkpoint at that place: it starts afresh (its references from now)", p.pointer, p.type);
+      continue;
+    }
+    std::istringstream bytes(probe_states_[i].second);
+    io::BinaryReader blob(bytes);
+    p.model->restore(blob);
+  }
+}
+
 void CoupledLoop::save_checkpoint(std::ostream& stream) const {
   io::BinaryWriter out(stream);
   save_header(out);
@@ -463,6 +490,7 @@ void CoupledLoop::save_checkpoint(std::ostream& stream) const {
   out.value<std::uint8_t>(neighbours_ ? 1 : 0);
   if (neighbours_) neighbours_->save(out);
   save_fluid_tail(out);
+  save_probe_states(out);
 }
 
 void CoupledLoop::save_stage_checkpoint(std::ostream& stream) const {
@@ -481,6 +509,7 @@ void CoupledLoop::save_stage_checkpoint(std::ostream& stream) const {
   out.value<std::uint8_t>(neighbours_ ? 1 : 0);
   if (neighbours_) neighbours_->save_contacts(out, state_.particles);
   save_fluid_tail(out);
+  out.value<std::uint64_t>(0);  // no probe states: a new stage's probes start afresh
 }
 
 void CoupledLoop::restore_checkpoint(std::istream& stream) {
@@ -519,6 +548,8 @@ void CoupledLoop::restore_checkpoint(std::istream& stream) {
   models_.fluid->restore(in);
   in.value(next_audit_);
   in.value(stop_plate_x0_);
+  probe_states_.resize(in.value<std::uint64_t>());
+  for (auto& [type, bytes] : probe_states_) in.string(type), in.string(bytes);
   // The run may be longer than the one that wrote the checkpoint; the steps themselves are equal.
   saved.fluid_steps = steps_.fluid_steps;
   steps_ = saved;

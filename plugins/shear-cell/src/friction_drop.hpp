@@ -1,6 +1,9 @@
 #pragma once
+#include <cstdint>
 #include <limits>
 #include <optional>
+
+#include "quicksand/io/binary_stream.hpp"
 
 namespace quicksand::shear {
 
@@ -41,6 +44,20 @@ class FrictionDropDetector {
     return false;
   }
   const std::optional<Onset>& onset() const { return onset_; }
+
+  /// Writes the detector's state (a checkpoint).
+  void save(io::BinaryWriter& out) const {
+    out.value(peak_friction_), out.value(peak_time_), out.value(peak_pressure_), out.value(last_);
+    out.value<std::uint8_t>(falling_), out.value<std::uint8_t>(onset_.has_value());
+    if (onset_) out.value(*onset_);
+  }
+  /// Reads what save() wrote.
+  void restore(io::BinaryReader& in) {
+    in.value(peak_friction_), in.value(peak_time_), in.value(peak_pressure_), in.value(last_);
+    falling_ = in.value<std::uint8_t>() != 0;
+    onset_.reset();
+    if (in.value<std::uint8_t>() != 0) onset_ = in.value<Onset>();
+  }
 
  private:
   double threshold_;

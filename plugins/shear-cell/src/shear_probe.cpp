@@ -95,6 +95,23 @@ void ShearProbe::write_failure() const {
   std::ofstream(failure_file_) << j.dump(2) << "\n";
 }
 
+// The references (initial thickness and displacement), the friction-drop detector and the slip
+// onset: a resumed run reports the same strains and onsets as an uninterrupted one.
+void ShearProbe::save(io::BinaryWriter& out) const {
+  out.value(h0_), out.value(x0_), out.value<std::uint8_t>(first_);
+  detector_.save(out);
+  out.value<std::uint8_t>(slip_.has_value());
+  if (slip_) out.value(*slip_);
+}
+
+void ShearProbe::restore(io::BinaryReader& in) {
+  in.value(h0_), in.value(x0_);
+  first_ = in.value<std::uint8_t>() != 0;
+  detector_.restore(in);
+  slip_.reset();
+  if (in.value<std::uint8_t>() != 0) slip_ = in.value<SlipOnset>();
+}
+
 void ShearProbe::finalize() {
   out_.close();
   write_failure();

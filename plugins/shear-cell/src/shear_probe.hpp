@@ -20,6 +20,8 @@ class ShearProbe final : public AnalysisProbe {
   void initialize(const SimulationState& state, const RunContext& run) override;
   void sample(const SimulationState& state) override;
   void finalize() override;
+  void save(io::BinaryWriter& out) const override;
+  void restore(io::BinaryReader& in) override;
 
  private:
   double thickness(const SimulationState& state) const;

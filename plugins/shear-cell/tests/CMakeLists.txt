@@ -1,5 +1,5 @@
 add_executable(shear_cell_tests shear_kernels_test.cpp)
-target_include_directories(shear_cell_tests PRIVATE ../src)
+target_include_directories(shear_cell_tests PRIVATE ../src ${PROJECT_SOURCE_DIR}/core/include)
 target_link_libraries(shear_cell_tests PRIVATE GTest::gtest_main)
 quicksand_set_warnings(shear_cell_tests)
 gtest_discover_tests(shear_cell_tests DISCOVERY_MODE PRE_TEST)

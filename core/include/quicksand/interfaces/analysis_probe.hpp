@@ -1,5 +1,6 @@
 #pragma once
 #include "quicksand/family.hpp"
+#include "quicksand/io/binary_stream.hpp"
 #include "quicksand/interfaces/pluggable.hpp"
 #include "quicksand/interfaces/run_context.hpp"
 #include "quicksand/state/simulation_state.hpp"
@@ -17,6 +18,10 @@ class AnalysisProbe : public Pluggable {
   virtual void sample(const SimulationState& state) = 0;
   /// Flushes and closes the outputs; called at the end of a run and after a failed one.
   virtual void finalize() = 0;
+  /// Writes the probe's running state (references, detectors; not its outputs) for a checkpoint.
+  virtual void save(io::BinaryWriter&) const {}
+  /// Reads what save() wrote, after initialize() on a restart: the probe goes on as if never stopped.
+  virtual void restore(io::BinaryReader&) {}
 };
 
 }  // namespace quicksand

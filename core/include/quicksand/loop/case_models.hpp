@@ -21,6 +21,7 @@ struct Scheduled {
   std::shared_ptr<I> model;
   double every = 0;  ///< s
   std::string pointer;  ///< where it sits in the case, for messages
+  std::string type;     ///< its registered type name
 };
 
 /// The models a case selects, built from their validated parameters.

@@ -103,6 +103,8 @@ class CoupledLoop {
   void write_checkpoint_file() const;
   void save_header(io::BinaryWriter& out) const;      // magic, version, fingerprint, step, time steps
   void save_fluid_tail(io::BinaryWriter& out) const;  // fluid grid, solver state, audit and stop state
+  void save_probe_states(io::BinaryWriter& out) const;  // each probe's type and running state
+  void restore_probe_states();                          // after the probes' initialize() on a restart
   TimeSteps choose_time_steps() const;
   double choose_skin() const;
 
@@ -119,6 +121,7 @@ class CoupledLoop {
   double next_audit_ = 0;
   std::ofstream audit_;  // fluid_audit.csv
   bool restored_ = false;
+  std::vector<std::pair<std::string, std::string>> probe_states_;  // read from a checkpoint: type, bytes
   bool stopped_ = false;
   std::string stop_reason_;
   std::optional<StageStart> stage_;
