@@ -39,6 +39,12 @@ def number(text):
         return math.nan
 
 
+def save(fig, out, name, dpi=120):
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, name), dpi=dpi)
+    plt.close(fig)
+
+
 def plot_mohr_coulomb(study, stages, out):
     fig, ax = plt.subplots(figsize=(5, 4))
     for stage in stages:
@@ -56,9 +62,7 @@ def plot_mohr_coulomb(study, stages, out):
     ax.set_ylim(bottom=0)
     ax.legend(fontsize=7)
     ax.set_title("Mohr-Coulomb calibration")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "mohr_coulomb.png"), dpi=120)
-    plt.close(fig)
+    save(fig, out, "mohr_coulomb.png")
 
 
 def plot_onsets(cases, out, rows_key, columns_key):
@@ -82,9 +86,7 @@ def plot_onsets(cases, out, rows_key, columns_key):
     ax.set_ylabel("layer-mean p at slip onset (kPa)")
     ax.legend(fontsize=7)
     ax.set_title("Failure pressure against Mohr-Coulomb")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "onsets.png"), dpi=120)
-    plt.close(fig)
+    save(fig, out, "onsets.png")
 
 
 def plot_friction(study, cases, out, rows_key, columns_key, curves_key):
@@ -109,9 +111,7 @@ def plot_friction(study, cases, out, rows_key, columns_key, curves_key):
             ax.set_ylabel("mu_app = tau/(sigma_n - p)")
             ax.legend(fontsize=7)
     fig.suptitle("Apparent friction during pressurization (dashed: slip onset)")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "friction.png"), dpi=110)
-    plt.close(fig)
+    save(fig, out, "friction.png", dpi=110)
 
 
 def main():
