@@ -139,6 +139,34 @@ TEST(Study, RunsResumesAndFitsMohrCoulomb) {
   EXPECT_NE(read_file(held / "resolved.json").find("--restart"), std::string::npos);
   EXPECT_EQ(read_file(held / "shear.csv"), whole_series);
   EXPECT_EQ(read_file(held / "failure.json"), whole_failure);
+  // Interrupted again: once after the resumed run's first checkpoint (it resumes from that one,
+  // the earlier interruption's rows kept in front), once before it wrote any (it resumes from
+  // the earlier interruption's checkpoint again). The series stays whole both times.
+  auto interrupt = [&](bool keep_first_checkpoint) {
+    std::vector<fs::path> own;
+    for (const auto& e : fs::directory_iterator(held / "checkpoints"))
+      if (e.path().filename().string().rfind("step_", 0) == 0) own.push_back(e.path());
+    std::sort(own.begin(), own.end());
+    for (std::size_t k = keep_first_checkpoint ? 1 : 0; k < own.size(); ++k) fs::remove(own[k]);
+    if (keep_first_checkpoint) {  // as a killed resumed run leaves it: its series from its restart on
+      std::istringstream rows(whole_series);
+      std::string line, cut;
+      for (int k = 0; std::getline(rows, line); ++k)
+        if (k == 0 || k > 3) cut += line + "\n";
+      std::ofstream(held / "shear.csv") << cut;
+    }
+    auto r = json::parse(read_file(held / "resolved.json"));
+    r["provenance"]["status"] = "running";
+    std::ofstream(held / "resolved.json") << r.dump();
+  };
+  for (const bool keep_first : {true, false}) {
+    interrupt(keep_first);
+    o = run_shell(cli() + " study study.json", dir.path());
+    ASSERT_EQ(o.exit_code, 0) << o.out << o.err;
+    EXPECT_EQ(read_file(held / "shear.csv"), whole_series) << (keep_first ? "from its own checkpoint" : "from the earlier one");
+    EXPECT_EQ(read_file(held / "failure.json"), whole_failure);
+  }
+  EXPECT_EQ(count(log_lines(out / "study.log"), "resume hold/ratio-0.8_sigma_n-10000"), 3);
 }
 
 // apps/plot/plot_study.py draws the calibration, the onsets against the fit and the friction

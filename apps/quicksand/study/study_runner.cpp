@@ -72,6 +72,25 @@ void stitch_series(const fs::path& kept, const fs::path& output) {
   }
 }
 
+// Where an interrupted case resumes, its folder moved to <case>.interrupted: its own last
+// checkpoint (the rows of an earlier interruption put in front of its series first), or, when a
+// resumed run stopped before writing one, the last one of the earlier interruption again. None
+// for a case that never wrote a checkpoint: it runs from its start.
+std::optional<fs::path> resume_point(const fs::path& output) {
+  const fs::path kept = output.string() + ".interrupted";
+  if (const auto own = fs::exists(output) ? last_checkpoint(output) : std::nullopt) {
+    if (fs::exists(kept)) stitch_series(kept, output);
+    fs::remove_all(kept);
+    fs::rename(output, kept);
+    return kept / "checkpoints" / own->filename();
+  }
+  if (const auto earlier = fs::exists(kept) ? last_checkpoint(kept) : std::nullopt) {
+    fs::remove_all(output);
+    return earlier;
+  }
+  return std::nullopt;
+}
+
 // A string value with its "${key}" tokens replaced by the case's matrix values and its
 // "${stage:NAME}" tokens by the output folder of the earlier stage's case it refers to.
 std::string substituted(std::string text, const StudyCase& c, const StudyPlan& plan) {
@@ -229,13 +248,9 @@ std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const Ru
           ++started;
         }
         std::string command = case_command(stage, c, scope, plan, quicksand, Unevaluated::refuse);
-        const auto checkpoint = fs::exists(c.output) ? last_checkpoint(c.output) : std::nullopt;
-        if (checkpoint) {  // interrupted: resume it from its last checkpoint, keeping what it wrote
-          const fs::path kept = c.output.string() + ".interrupted";
-          fs::remove_all(kept);
-          fs::rename(c.output, kept);
-          command += " --restart " + quote((kept / "checkpoints" / checkpoint->filename()).string());
-        }  // (a resumed stage case is prepared from its start too: --from with --restart)
+        const auto checkpoint = resume_point(c.output);
+        if (checkpoint)  // (a resumed stage case is prepared from its start too: --from with --restart)
+          command += " --restart " + quote(checkpoint->string());
         fs::create_directories(c.output.parent_path());
         log.line(checkpoint ? "resume" : "start", c, ++running);
         const int rc = std::system((command + " > " + quote(c.output.string() + ".log") + " 2>&1").c_str());
