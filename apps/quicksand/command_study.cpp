@@ -62,7 +62,8 @@ int study_command(const std::vector<std::string>& args) {
     if (vm.count("jobs")) limits.jobs = vm["jobs"].as<std::size_t>();
     if (vm.count("most-cases")) limits.most_cases = vm["most-cases"].as<std::size_t>();
     const std::size_t incomplete = study::run_study(plan, self, limits);
-    std::cout << "study: " << plan.output.string() << "/summary.md; " << incomplete << " case(s) not complete\n";
+    std::cout << "study: " << plan.output.string() << "/summary.md; " << incomplete << " case(s) not complete"
+              << (incomplete ? " (rerun the same command to resume)" : "") << "\n";
     return static_cast<int>(incomplete == 0 ? exit_ok : exit_failure);
   });
 }

@@ -186,6 +186,36 @@ TEST(Study, PlotsItsOutput) {
   }
 }
 
+// Ctrl-C reaches the running case (std::system ignores it in the study itself): the study then
+// starts no other case, and the rerun resumes.
+TEST(Study, StopsStartingCasesAfterCtrlC) {
+  TempDir dir("study");
+  write_cases(dir);
+  dir.write("long.json", stack(2.0, json::array({servo(10000)}), true));  // seconds of wall time
+  dir.write("study.json", json{{"stages", {{{"name", "long"}, {"case", "long.json"}, {"matrix", {{"k", {1, 2}}}}}}}});
+  // The study runs in its own session with SIGINT at its default, as a terminal's foreground job;
+  // its process group gets SIGINT, as Ctrl-C sends it, once the first case runs.
+  const std::string driver = R"(
+import os, signal, subprocess, sys, time
+study = subprocess.Popen(sys.argv[1:], stdout=open("study.out", "w"), stderr=subprocess.STDOUT,
+                         start_new_session=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+for _ in range(400):
+    if os.path.exists("study_output/study.log") and " start " in open("study_output/study.log").read():
+        break
+    time.sleep(0.025)
+time.sleep(0.3)
+os.killpg(study.pid, signal.SIGINT)
+print("exit=%d" % study.wait())
+)";
+  std::ofstream(dir.path() / "ctrl_c.py") << driver;
+  const auto o = run_shell("python3 ctrl_c.py " + cli() + " study study.json", dir.path());
+  EXPECT_EQ(o.out.find("exit=0"), std::string::npos) << o.out << read_file(dir.path() / "study.out");
+  const auto lines = log_lines(dir.path() / "study_output" / "study.log");
+  EXPECT_EQ(count(lines, " start "), 1) << "no case starts after the interrupted one";
+  EXPECT_EQ(count(lines, "interrupted long/k-1"), 1);
+  EXPECT_FALSE(fs::exists(dir.path() / "study_output" / "long" / "k-2"));
+}
+
 TEST(Study, RefusesAnUnknownStageReference) {
   TempDir dir("study");
   write_cases(dir);

@@ -6,12 +6,15 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <mutex>
 #include <sstream>
 #include <thread>
+
+#include <sys/wait.h>
 
 #include "expression.hpp"
 #include "mohr_coulomb.hpp"
@@ -70,6 +73,14 @@ void stitch_series(const fs::path& kept, const fs::path& output) {
     new_in.close();
     std::ofstream(output / e.path().filename()) << whole.str();
   }
+}
+
+// Whether std::system's status says the case was ended by SIGINT or SIGTERM: the user's Ctrl-C
+// reaches the case (std::system ignores it in the study itself), or its shell's 128 + signal.
+bool interrupted_by_user(int status) {
+  if (status == -1) return false;
+  if (WIFSIGNALED(status)) return WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM;
+  return WIFEXITED(status) && (WEXITSTATUS(status) == 128 + SIGINT || WEXITSTATUS(status) == 128 + SIGTERM);
 }
 
 // Where an interrupted case resumes, its folder moved to <case>.interrupted: its own last
@@ -223,6 +234,7 @@ std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const Ru
   Log log(plan.output / "study.log");
   const std::size_t jobs = limits.jobs.value_or(plan.jobs);
   std::size_t started = 0, incomplete = 0;
+  std::atomic<bool> stop{false};  // Ctrl-C (or a TERM) ended a case: start no other
   Scope scope = base_scope();
   for (const auto& stage : plan.stages) {
     std::vector<const StudyCase*> todo;
@@ -244,7 +256,7 @@ std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const Ru
         const StudyCase& c = *todo[k];
         {
           std::lock_guard<std::mutex> lock(count);
-          if (limits.most_cases && started >= *limits.most_cases) return;
+          if (stop || (limits.most_cases && started >= *limits.most_cases)) return;
           ++started;
         }
         std::string command = case_command(stage, c, scope, plan, quicksand, Unevaluated::refuse);
@@ -255,7 +267,8 @@ std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const Ru
         log.line(checkpoint ? "resume" : "start", c, ++running);
         const int rc = std::system((command + " > " + quote(c.output.string() + ".log") + " 2>&1").c_str());
         if (checkpoint) stitch_series(c.output.string() + ".interrupted", c.output);
-        log.line(rc == 0 ? "done" : fmt::format("exit-{}", rc), c, --running);
+        if (interrupted_by_user(rc)) stop = true;
+        log.line(rc == 0 ? "done" : stop ? "interrupted" : fmt::format("exit-{}", rc), c, --running);
       }
     };
     std::vector<std::thread> threads;
