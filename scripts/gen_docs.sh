@@ -1,45 +1,57 @@
 #!/usr/bin/env bash
-# Regenerates the schema-derived part of docs/cases.md (between the generated markers) from the
-# built CLI: `quicksand describe case --markdown` and `quicksand describe --all --markdown`.
-# With --check, changes nothing and fails when docs/cases.md is out of date.
+# Regenerates the schema-derived parts of docs/ (between the generated markers) from the built
+# CLI: docs/cases.md from `quicksand describe case --markdown` and `quicksand describe --all
+# --markdown`, docs/studies.md from `quicksand describe study --markdown`.
+# With --check, changes nothing and fails when a page is out of date.
 # Usage: scripts/gen_docs.sh [--check] [path/to/quicksand]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 check=0
 if [ "${1:-}" = "--check" ]; then check=1; shift; fi
 cli=${1:-build/bin/quicksand}
-doc=docs/cases.md
 begin='<!-- generated:begin (scripts/gen_docs.sh) -->'
 end='<!-- generated:end -->'
-
 generated=$(mktemp)
 trap 'rm -f "$generated" "$generated.new"' EXIT
+stale=0
+
+describe() { env -u QUICKSAND_PLUGIN_PATH "$cli" describe "$@" --markdown; }
+
+# replace DOC: puts $generated between the markers of DOC (or checks that it is there).
+replace() {
+  local doc=$1
+  awk -v begin="$begin" -v end="$end" -v gen="$generated" '
+    $0 == begin { while ((getline line < gen) > 0) print line; skipping = 1; next }
+    $0 == end { skipping = 0; next }
+    !skipping { print }' "$doc" >"$generated.new"
+  if ((check)); then
+    if diff -u "$doc" "$generated.new"; then echo "$doc is up to date"; else echo "$doc is out of date: run scripts/gen_docs.sh"; stale=1; fi
+  else
+    mv "$generated.new" "$doc"
+  fi
+}
+
 {
   echo "$begin"
   echo
   echo "### The case file"
   echo
-  env -u QUICKSAND_PLUGIN_PATH "$cli" describe case --markdown
+  describe case
   echo
   echo "## Registered types"
   echo
   echo "Each type's parameters, from its schema (schemas/<family>/<name>.schema.json)."
   echo
-  env -u QUICKSAND_PLUGIN_PATH "$cli" describe --all --markdown
+  describe --all
   echo "$end"
 } >"$generated"
+replace docs/cases.md
 
-awk -v begin="$begin" -v end="$end" -v gen="$generated" '
-  $0 == begin { while ((getline line < gen) > 0) print line; skipping = 1; next }
-  $0 == end { skipping = 0; next }
-  !skipping { print }' "$doc" >"$generated.new"
-
-if ((check)); then
-  if ! diff -u "$doc" "$generated.new"; then
-    echo "docs/cases.md is out of date: run scripts/gen_docs.sh"
-    exit 1
-  fi
-  echo "docs/cases.md is up to date"
-else
-  mv "$generated.new" "$doc"
-fi
+{
+  echo "$begin"
+  echo
+  describe study
+  echo "$end"
+} >"$generated"
+replace docs/studies.md
+exit $stale

@@ -37,6 +37,6 @@ foreach(study IN ITEMS reduced full)
            COMMAND quicksand study "${PROJECT_SOURCE_DIR}/docs/studies/${study}/study.json" --dry-run)
 endforeach()
 
-# docs/cases.md's reference part is generated from the schemas: it must match them.
-add_test(NAME docs.cases_up_to_date
+# docs/cases.md's and docs/studies.md's reference parts are generated from the schemas: they must match them.
+add_test(NAME docs.reference_up_to_date
          COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/gen_docs.sh" --check "$<TARGET_FILE:quicksand>")

@@ -12,6 +12,10 @@
 #include "schema_table.hpp"
 #include "type_lookup.hpp"
 
+namespace quicksand::cli_schemas {
+std::string_view schema(std::string_view key);  // embedded by quicksand_embed_schemas()
+}
+
 namespace quicksand::cli {
 
 namespace po = boost::program_options;
@@ -38,8 +42,8 @@ void describe_type(const RegisteredType& t, bool markdown) {
 
 int describe_command(const std::vector<std::string>& args) {
   po::options_description opts(
-      "usage: quicksand describe FAMILY.NAME | case | --all\n\n"
-      "The parameters of a registered type (or of the case file itself): defaults, units, ranges and\n"
+      "usage: quicksand describe FAMILY.NAME | case | study | --all\n\n"
+      "The parameters of a registered type (or of the case or study file itself): defaults, units, ranges and\n"
       "descriptions, read from its JSON Schema.\n\noptions");
   opts.add_options()("help,h", "show this help")("all", "describe every registered type")(
       "markdown", "write Markdown (for docs/)");
@@ -50,6 +54,11 @@ int describe_command(const std::vector<std::string>& args) {
     const bool markdown = vm.count("markdown") > 0;
     if (vm.count("what") && vm["what"].as<std::string>() == "case") {
       std::cout << (markdown ? parameter_markdown(case_schema()) : "case file:\n" + parameter_text(case_schema()));
+      return static_cast<int>(exit_ok);
+    }
+    if (vm.count("what") && vm["what"].as<std::string>() == "study") {
+      const auto schema = nlohmann::json::parse(cli_schemas::schema("study"));
+      std::cout << (markdown ? parameter_markdown(schema) : "study file:\n" + parameter_text(schema));
       return static_cast<int>(exit_ok);
     }
     log_to_console(false);

@@ -34,6 +34,7 @@ void collect(const json& root, const json& schema_in, const std::string& prefix,
     if (prop.value("type", "") == "object") collect(root, prop, name, rows);
     if (prop.contains("additionalProperties") && prop["additionalProperties"].is_object())
       collect(root, prop["additionalProperties"], name + "/<name>", rows);
+    if (prop.contains("items") && prop["items"].is_object()) collect(root, prop["items"], name + "/<i>", rows);
   }
 }
 

@@ -152,6 +152,11 @@ std::string describe_allowed(const json& s) {
     return fmt::format("one of {}", join(values));
   }
   if (s.contains("const")) return fmt::format("exactly {}", s["const"].dump());
+  if (s.contains("oneOf") && s["oneOf"].is_array()) {  // "a string, or an object"
+    std::vector<std::string> options;
+    for (const auto& o : s["oneOf"]) options.push_back(describe_allowed(o));
+    return join(options, ", or ");
+  }
   std::string type = "a value";
   if (s.contains("type")) {
     if (s["type"].is_array()) {
