@@ -3,3 +3,6 @@ quicksand_add_plugin(contact_hertz_mindlin
   SCHEMAS ${PROJECT_SOURCE_DIR}/schemas/contact/hertz_mindlin.schema.json
           ${PROJECT_SOURCE_DIR}/schemas/contact/linear_spring_dashpot.schema.json)
 quicksand_set_warnings(quicksand_plugin_contact_hertz_mindlin)
+if(QUICKSAND_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

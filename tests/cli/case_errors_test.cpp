@@ -75,6 +75,16 @@ TEST(CaseErrors, BadEnum) {
                  "  did you mean \"log\"?\n");
 }
 
+TEST(CaseErrors, TangentialStiffnessMfixIsNoLongerAName) {
+  // 0.1 called the (16/3) G* a stiffness "mfix"; MFIX uses Mindlin's 8 G* a (physics.md 2.3).
+  json c = small_case();
+  c["contact"] = {{"type", "hertz_mindlin"}, {"tangential_stiffness", "mfix"}};
+  expect_refused(run_case(c),
+                 "config error: case.json at /contact/tangential_stiffness\n"
+                 "  value \"mfix\" is not one of the allowed values\n"
+                 "  allowed: one of \"mindlin\", \"sixteen_thirds\"\n");
+}
+
 // The built-in particle sources, from their schema files: "a, b, c".
 std::string built_in_sources() {
   std::vector<std::string> names;

@@ -35,30 +35,31 @@ inline void advance_spring(double* spring, const double* n, const double* v_t, d
 
 /// Tangential force of a spring (stiffness kt, N/m) and dashpot (ct, kg/s) with a Coulomb cap
 /// mu F_n applied to their sum; on sliding the spring is reset so that spring plus dashpot equals
-/// the capped force (conventions.md). Where that reset would leave a spring pushing along the
-/// slip (spring . v_t < 0: the dashpot alone exceeds the cap, as in the first steps of a fast
-/// sliding contact), the next step, stiffer as the overlap grows, would turn it into friction
-/// along the sliding direction: the spring is set to zero instead. `spring` is the stored
-/// tangential displacement, m. Branch-free (selects), like advance_spring().
+/// the capped force (conventions.md). The spring is discarded only when the dashpot alone exceeds
+/// the cap (ct |v_t| > mu F_n, as in the first steps of a fast sliding contact): the reset would
+/// then leave a spring pushing along the slip, which the next, stiffer step would turn into
+/// friction along the sliding direction. Elastic recoil (the spring unloading while the contact
+/// point reverses, in oblique impacts below the sliding transition) keeps its spring. `spring` is
+/// the stored tangential displacement, m; `v_t` the tangential slip velocity, m/s; `out` the force
+/// on i, N. Branch-free (selects), like advance_spring().
 inline void coulomb_tangential(double* spring, const double* v_t, double kt, double ct, double mu,
                                double normal_force, double* out) {
-  double magnitude2 = 0;
+  double magnitude2 = 0, dashpot2 = 0;
   for (int k = 0; k < 3; ++k) {
     out[k] = -kt * spring[k] - ct * v_t[k];
     magnitude2 += out[k] * out[k];
+    dashpot2 += ct * ct * v_t[k] * v_t[k];
   }
   const double cap = mu * normal_force;
   const bool slip = magnitude2 > cap * cap;  // implies magnitude2 > 0
   const double scale = slip ? cap / std::sqrt(slip ? magnitude2 : 1.0) : 1.0;
   const double inv_kt = kt > 0 ? 1.0 / (kt > 0 ? kt : 1.0) : 0.0;
-  double reset[3], along_slip = 0;
+  const double keep = dashpot2 > cap * cap ? 0.0 : 1.0;  // the dashpot alone exceeds the cap
   for (int k = 0; k < 3; ++k) {
     out[k] *= scale;
-    reset[k] = -(out[k] + ct * v_t[k]) * inv_kt;
-    along_slip += reset[k] * v_t[k];
+    const double reset = -(out[k] + ct * v_t[k]) * inv_kt;
+    spring[k] = slip ? keep * reset : spring[k];
   }
-  const double keep = along_slip < 0 ? 0.0 : 1.0;  // the spring force -kt spring would point along the slip
-  for (int k = 0; k < 3; ++k) spring[k] = slip ? keep * reset[k] : spring[k];
 }
 
 /// Splits `in.velocity` into its normal speed (positive when approaching) and tangential part.

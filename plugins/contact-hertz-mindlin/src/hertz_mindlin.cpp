@@ -14,7 +14,7 @@ DampingForm damping_form(const std::string& name) {
 
 HertzMindlin::HertzMindlin(Parameters& params)
     : damping_(damping_form(params.string("damping"))),
-      tangential_factor_(params.string("tangential_stiffness") == "mfix" ? 16.0 / 3.0 : 8.0),
+      tangential_factor_(params.string("tangential_stiffness") == "sixteen_thirds" ? 16.0 / 3.0 : 8.0),
       rolling_(params.string("rolling_resistance") == "constant_torque" ? Rolling::constant_torque : Rolling::none) {}
 
 double HertzMindlin::damping_for(double restitution) {

@@ -11,7 +11,7 @@ struct HertzMindlinCoefficients {
   double g_star;          ///< G*, 1/G* = (2 - nu_i)/G_i + (2 - nu_j)/G_j, Pa
   double friction;        ///< Coulomb coefficient mu
   double damping;         ///< alpha in F_d = alpha sqrt(m* k) delta^(1/4) v_n, k = 4/3 E* sqrt(R*)
-  double tangential_factor;  ///< k_t = factor G* sqrt(R* delta): 8 (Mindlin) or 16/3 (MFIX)
+  double tangential_factor;  ///< k_t = factor G* sqrt(R* delta): 8 (Mindlin, as in MFIX-DEM) or 16/3
 };
 
 /// Hertz normal force with a dashpot, clipped at zero, and a Mindlin tangential spring and

@@ -1,0 +1,5 @@
+add_executable(contact_kernel_tests tangential_recoil_test.cpp ../src/restitution.cpp)
+target_include_directories(contact_kernel_tests PRIVATE ../src ${PROJECT_SOURCE_DIR}/core/include)
+target_link_libraries(contact_kernel_tests PRIVATE GTest::gtest_main)
+quicksand_set_warnings(contact_kernel_tests)
+gtest_discover_tests(contact_kernel_tests DISCOVERY_MODE PRE_TEST)
