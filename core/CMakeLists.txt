@@ -19,6 +19,7 @@ add_library(quicksand_core SHARED
   src/dem/neighbour_list.cpp
   src/dem/rigid_plates.cpp
   src/dem/velocity_verlet.cpp
+  src/dem/end_of_step_velocity.cpp
   src/fluid/fluid_audit.cpp
   src/fluid/fluid_grid.cpp
   src/fluid/grid_builder.cpp

@@ -82,11 +82,8 @@ TEST(HertzImpact, ParticleWallMatchesHertzTheory) {
 }
 
 // Rebound ratio of a sphere dropped on the floor at 1 m/s with restitution e and damping `form`.
-// The dashpot acts on the half-step velocity of velocity Verlet, a lag of first order in dt that
-// lowers the rebound of strongly damped contacts: e = 0.1 rebounds at about 0.082 with 0.2
-// Rayleigh times per step (some 18 steps per elastic contact), 0.098-0.099 with 0.02 and
-// 0.0996-0.0998 with 0.005 (depending on where the first contact step falls). These checks are of
-// the damping law, so they resolve the contact: 0.005 Rayleigh times (~700 steps per contact).
+// These checks are of the damping law, so they resolve the contact: 0.005 Rayleigh times (~700
+// steps per contact).
 double rebound(const std::string& form, double e) {
   TempDir dir("analytic");
   const json particles = {{{"position", {0, 0, 0.000502}}, {"diameter", Glass::diameter}, {"material", "glass"},
@@ -114,6 +111,55 @@ TEST(Restitution, TsujiFormReboundsAsTabulated) {
 TEST(Restitution, MfixFormReboundsAsTabulated) {
   const std::pair<double, double> table[] = {{0.2, 0.358}, {0.5, 0.582}, {0.8, 0.826}, {0.9, 0.912}, {0.98, 0.982}};
   for (auto [in, out] : table) EXPECT_NEAR(rebound("mfix", in), out, 0.0005 + 1e-3 * out) << in;
+}
+
+// A damped oscillation that never leaves contact: a sphere resting on the floor under 1000 m/s^2
+// (linear spring-dashpot, k_n = 1000 N/m, e = 0.3, static overlap m g / k = 1.3 um) is given
+// 1 cm/s upwards at its equilibrium. Exactly, y = z - z_eq = (v0/w_d) exp(-g t) sin(w_d t) with
+// g = eta/(2m), w_d = sqrt(k/m - g^2): back at z_eq after two periods. The error there measures the
+// phase, which a dashpot that lags by dt/2 shifts at first order in dt. (An impact has a first-
+// order error of its own whatever the dashpot sees: the dashpot's jump to eta v_n at the start of
+// contact falls inside a step.)
+double oscillation_error(double steps_per_period, const std::string& dashpot_velocity) {
+  const double kn = 1000, m = Glass::mass(), g = 1000, v0 = 0.01, e = 0.3, pi = std::numbers::pi;
+  const double log_e = std::abs(std::log(e));
+  const double eta = 2 * std::sqrt(m * kn) * log_e / std::sqrt(pi * pi + log_e * log_e);
+  const double period = 2 * pi / std::sqrt(kn / m - eta * eta / (4 * m * m));
+  const double z_eq = Glass::radius - m * g / kn;
+  TempDir dir("analytic");
+  const json particles = {{{"position", {0, 0, z_eq}}, {"diameter", Glass::diameter}, {"material", "glass"},
+                           {"velocity", {0, 0, v0}}}};
+  json c = contact_case(particles, e, 0.0, {{"type", "linear_spring_dashpot"}, {"normal_stiffness", kn}}, 2 * period);
+  c["walls"] = floor_wall();
+  c["run"]["gravity"] = {0, 0, -g};
+  c["run"]["dem"] = {{"time_step", period / steps_per_period}, {"dashpot_velocity", dashpot_velocity}};
+  c["probes"][0]["every"] = period;
+  const Trace t = read_trace(run_case(dir, "oscillation", c) / "trace.csv", 0);
+  return std::abs(t.z.back() - z_eq) / (v0 * period / (2 * pi));  // relative to the amplitude v0/w
+}
+
+struct Convergence {
+  double coarse, middle, fine;
+  double order() const { return std::log2(coarse / fine) / 2; }
+};
+
+Convergence oscillation_errors(const std::string& dashpot_velocity) {
+  return {oscillation_error(20, dashpot_velocity), oscillation_error(40, dashpot_velocity),
+          oscillation_error(80, dashpot_velocity)};
+}
+
+TEST(DampedContact, EndOfStepDashpotIsSecondOrderInTheTimeStep) {
+  // Measured: 1.1e-3, 3.2e-4, 8.3e-5 of the amplitude at 20, 40, 80 steps per period (order 1.9).
+  const Convergence c = oscillation_errors("end_of_step");
+  EXPECT_GT(c.order(), 1.7) << c.coarse << " " << c.middle << " " << c.fine;
+}
+
+TEST(DampedContact, HalfStepDashpotIsFirstOrderInTheTimeStep) {
+  // Measured: 2.8e-3, 2.0e-3, 1.2e-3 (order 0.6 here, tending to 1 as the second-order part
+  // fades), 14 times the end-of-step error at 80 steps per period.
+  const Convergence c = oscillation_errors("half_step");
+  EXPECT_LT(c.order(), 1.2) << c.coarse << " " << c.middle << " " << c.fine;
+  EXPECT_GT(c.fine, 5 * oscillation_error(80, "end_of_step"));
 }
 
 TEST(LinearSpringDashpot, ElasticImpactLastsHalfAPeriod) {

@@ -44,7 +44,7 @@ TEST(CaseErrors, UnknownKey) {
                  "config error: case.json at /run/dem/rayleigh_fractoin\n"
                  "  unknown key \"rayleigh_fractoin\"\n"
                  "  did you mean \"rayleigh_fraction\"?\n"
-                 "  allowed keys: rayleigh_fraction, reorder_every, skin, skin_fraction, time_step\n");
+                 "  allowed keys: dashpot_velocity, rayleigh_fraction, reorder_every, skin, skin_fraction, time_step\n");
 }
 
 TEST(CaseErrors, WrongType) {

@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "quicksand/dem/rayleigh_time.hpp"
+#include "quicksand/dem/end_of_step_velocity.hpp"
 #include "quicksand/dem/rigid_plates.hpp"
 #include "quicksand/dem/velocity_verlet.hpp"
 #include "quicksand/errors.hpp"
@@ -164,16 +165,20 @@ void CoupledLoop::check_models() const {
     checked(models_.controller_pointers[k], [&] { models_.controllers[k]->check(state_); });
 }
 
-void CoupledLoop::contact_forces() {
+void CoupledLoop::update_neighbours() {
   if (!neighbours_) return;
   auto& p = state_.particles;
-  {
-    ScopedPhase timed(timer_, Phase::neighbour_update);
-    if (neighbours_->needs_rebuild(p, state_.domain)) neighbours_->build(p, state_.domain);
-    p.update_ghosts();
-  }
+  ScopedPhase timed(timer_, Phase::neighbour_update);
+  if (neighbours_->needs_rebuild(p, state_.domain)) neighbours_->build(p, state_.domain);
+  p.update_ghosts();
+}
+
+void CoupledLoop::contact_forces(const dem::EndOfStepVelocity* dashpot_velocity) {
+  if (!neighbours_) return;
+  auto& p = state_.particles;
   ScopedPhase timed(timer_, Phase::contact_forces);
-  ContactView view{p, state_.materials, state_.domain, neighbours_->pairs(), neighbours_->wall_pairs(), steps_.dem};
+  ContactView view{p, state_.materials, state_.domain, neighbours_->pairs(), neighbours_->wall_pairs(), steps_.dem,
+                   dashpot_velocity};
   models_.contact->add_forces(view);
   p.fold_ghost_forces();
   dem::gather_plate_forces(p, state_.plates);
@@ -284,9 +289,11 @@ void CoupledLoop::initialize() {
   models_.contact->initialize(state_);
   materials_version_ = state_.materials.version();
   if (!restored_) {
-    // Forces of the initial configuration, for the first half kick (a checkpoint has them).
+    // Forces of the initial configuration, for the first half kick (a checkpoint has them); the
+    // velocities are those of t = 0 itself, so the dashpots take them as they are.
+    update_neighbours();
     state_.particles.clear_forces();
-    contact_forces();
+    contact_forces(nullptr);
     if (state_.fluid.active) {
       models_.coupling->compute_fluid_forces(state_);
       dem::add_fluid_forces(state_.particles);
@@ -397,9 +404,16 @@ void CoupledLoop::dem_substep() {
     dem::drift(p, dt);
     dem::plate_drift(p, state_.plates, dt);
     dem::move_walls(state_.domain.walls, dt);
-    p.clear_forces();
   }
-  contact_forces();
+  update_neighbours();
+  const dem::EndOfStepVelocity* dashpot_velocity = nullptr;
+  if (settings_.dashpot_end_of_step && neighbours_) {
+    ScopedPhase timed(timer_, Phase::integration);
+    dem::estimate_end_of_step_velocity(p, state_.gravity, dt, end_of_step_);  // from the forces still in p
+    dashpot_velocity = &end_of_step_;
+  }
+  p.clear_forces();
+  contact_forces(dashpot_velocity);
   if (state_.fluid.active) {
     ScopedPhase timed(timer_, Phase::fluid_forces);
     follow_plates(state_.fluid, state_.plates);

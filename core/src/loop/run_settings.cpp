@@ -13,6 +13,7 @@ RunSettings RunSettings::from_json(const nlohmann::json& run) {
   if (dem.contains("skin")) s.skin = dem["skin"].get<double>();
   s.skin_fraction = dem.at("skin_fraction").get<double>();
   s.reorder_every = dem.at("reorder_every").get<std::size_t>();
+  s.dashpot_end_of_step = dem.at("dashpot_velocity").get<std::string>() == "end_of_step";
   const auto& fluid = run.at("fluid");
   if (fluid.contains("time_step")) s.fluid_time_step = fluid["time_step"].get<double>();
   s.fluid_adaptive = fluid.at("adaptive").get<bool>();

@@ -4,14 +4,18 @@
 namespace quicksand::contact {
 
 /// One contact as the kernels see it, SI units. `normal` points from particle i to j (or from
-/// the particle into the wall); `velocity` is the velocity of i's contact point relative to j's.
+/// the particle into the wall); `velocity` is the velocity of i's contact point relative to j's
+/// over the step (the half-step velocity: velocity x dt is the step's displacement, which the
+/// tangential spring takes); `dashpot_velocity` the same relative velocity as the dashpots see it
+/// (the end-of-step estimate, or `velocity` again; see ContactView::dashpot_velocity).
 struct ContactInput {
   double overlap;      ///< delta > 0, m
   double normal[3];    ///< unit vector, i -> j
-  double velocity[3];  ///< relative contact-point velocity of i with respect to j, m/s
+  double velocity[3];  ///< relative contact-point velocity of i with respect to j over the step, m/s
   double r_eff;        ///< R* = R_i R_j / (R_i + R_j) (R_i against a wall), m
   double m_eff;        ///< m* = m_i m_j / (m_i + m_j) (m_i against a wall), kg
   double dt;           ///< DEM substep, s
+  double dashpot_velocity[3];  ///< relative contact-point velocity the dashpots act on, m/s
 };
 
 /// Result on particle i (j receives the opposite): normal force magnitude (>= 0, repulsive,
@@ -62,10 +66,11 @@ inline void coulomb_tangential(double* spring, const double* v_t, double kt, dou
   }
 }
 
-/// Splits `in.velocity` into its normal speed (positive when approaching) and tangential part.
-inline double split_velocity(const ContactInput& in, double* v_t) {
-  const double vn = in.velocity[0] * in.normal[0] + in.velocity[1] * in.normal[1] + in.velocity[2] * in.normal[2];
-  for (int k = 0; k < 3; ++k) v_t[k] = in.velocity[k] - vn * in.normal[k];
+/// Splits `velocity` into its component along `normal` (positive when approaching) and the
+/// tangential part `v_t`.
+inline double split_velocity(const double* velocity, const double* normal, double* v_t) {
+  const double vn = velocity[0] * normal[0] + velocity[1] * normal[1] + velocity[2] * normal[2];
+  for (int k = 0; k < 3; ++k) v_t[k] = velocity[k] - vn * normal[k];
   return vn;
 }
 

@@ -96,6 +96,8 @@ struct PairBlock {
   // gathered: centre offset j - i, radii, masses and whether free (1/0), relative velocity, spins, spring
   double rx[lanes], ry[lanes], rz[lanes], ri[lanes], rj[lanes], mi[lanes], mj[lanes], free_i[lanes], free_j[lanes];
   double vx[lanes], vy[lanes], vz[lanes], wix[lanes], wiy[lanes], wiz[lanes], wjx[lanes], wjy[lanes], wjz[lanes];
+  // the same, as the dashpots see them (ContactView::dashpot_velocity)
+  double dvx[lanes], dvy[lanes], dvz[lanes], dwix[lanes], dwiy[lanes], dwiz[lanes], dwjx[lanes], dwjy[lanes], dwjz[lanes];
   double s0[lanes], s1[lanes], s2[lanes];
   const C* coefficients[lanes];  // of the pair's two materials
   // evaluated: normal force, |F_t|, force on i, n x F_t, lever arms, normal, R*
@@ -114,7 +116,7 @@ template <class C, class Kernel>
     const bool both = b.free_i[l] > 0 && b.free_j[l] > 0;
     const double m_eff = both ? mi * mj / (mi + mj) : (b.free_i[l] > 0 ? mi : mj);
     ContactInput in{reach - d, {b.rx[l] * inv_d, b.ry[l] * inv_d, b.rz[l] * inv_d}, {}, b.ri[l] * b.rj[l] / reach,
-                    m_eff, dt};
+                    m_eff, dt, {}};
     const double ai = b.ri[l] - 0.5 * in.overlap, aj = b.rj[l] - 0.5 * in.overlap;
     const double w_sum[3] = {ai * b.wix[l] + aj * b.wjx[l], ai * b.wiy[l] + aj * b.wjy[l], ai * b.wiz[l] + aj * b.wjz[l]};
     double spin[3];
@@ -122,6 +124,12 @@ template <class C, class Kernel>
     in.velocity[0] = b.vx[l] + spin[0];
     in.velocity[1] = b.vy[l] + spin[1];
     in.velocity[2] = b.vz[l] + spin[2];
+    const double dw_sum[3] = {ai * b.dwix[l] + aj * b.dwjx[l], ai * b.dwiy[l] + aj * b.dwjy[l],
+                              ai * b.dwiz[l] + aj * b.dwjz[l]};
+    cross(dw_sum, in.normal, spin);
+    in.dashpot_velocity[0] = b.dvx[l] + spin[0];
+    in.dashpot_velocity[1] = b.dvy[l] + spin[1];
+    in.dashpot_velocity[2] = b.dvz[l] + spin[2];
     double spring[3] = {b.s0[l], b.s1[l], b.s2[l]};
     const ContactOutput out = kernel(in, c, spring);
     b.s0[l] = spring[0], b.s1[l] = spring[1], b.s2[l] = spring[2];
@@ -167,11 +175,26 @@ inline bool use_avx2_path() {
 #endif
 }
 
+/// Where the dashpots' velocities come from: ContactView::dashpot_velocity, or the particles'.
+struct DashpotVelocities {
+  const double *vx, *vy, *vz, *wx, *wy, *wz;
+};
+
+inline DashpotVelocities dashpot_velocities(const ContactView& view) {
+  const auto& p = view.particles;
+  const dem::EndOfStepVelocity* e = view.dashpot_velocity;
+  if (!e) return {p.vx.data(), p.vy.data(), p.vz.data(), p.wx.data(), p.wy.data(), p.wz.data()};
+  return {e->vx.data(), e->vy.data(), e->vz.data(), e->wx.data(), e->wy.data(), e->wz.data()};
+}
+
 /// Copies touching pair k of `pairs` into lane l of `b`.
 template <class C>
-inline void gather_lane(PairBlock<C>& b, std::size_t l, const ParticleArrays& p, const dem::PairList& pairs,
-                        const PairTable<C>& table, std::size_t k) {
+inline void gather_lane(PairBlock<C>& b, std::size_t l, const ParticleArrays& p, const DashpotVelocities& d,
+                        const dem::PairList& pairs, const PairTable<C>& table, std::size_t k) {
   const std::size_t i = pairs.i[k], j = pairs.j[k];
+  b.dvx[l] = d.vx[i] - d.vx[j], b.dvy[l] = d.vy[i] - d.vy[j], b.dvz[l] = d.vz[i] - d.vz[j];
+  b.dwix[l] = d.wx[i], b.dwiy[l] = d.wy[i], b.dwiz[l] = d.wz[i];
+  b.dwjx[l] = d.wx[j], b.dwjy[l] = d.wy[j], b.dwjz[l] = d.wz[j];
   b.rx[l] = p.x[j] - p.x[i], b.ry[l] = p.y[j] - p.y[i], b.rz[l] = p.z[j] - p.z[i];
   b.ri[l] = p.radius[i], b.rj[l] = p.radius[j];
   b.mi[l] = p.mass[i], b.mj[l] = p.mass[j];
@@ -222,17 +245,18 @@ void add_contact_forces(ContactView& view, const PairTable<C>& table, Rolling ro
   auto& pairs = view.pairs;
   const std::size_t h = pairs.stride;
   const std::size_t touching_count = screen_pairs(p, pairs, touching);
+  const DashpotVelocities d = dashpot_velocities(view);
   PairBlock<C>& b = block;
   if (!use_avx2_path()) {
     for (std::size_t t = 0; t < touching_count; ++t) {
-      gather_lane(b, 0, p, pairs, table, touching[t]);
+      gather_lane(b, 0, p, d, pairs, table, touching[t]);
       evaluate_lane(b, 0, view.dt, *b.coefficients[0], kernel);
       scatter_lane(b, 0, p, pairs, touching[t], rolling);
     }
   }
   for (std::size_t first = 0; use_avx2_path() && first < touching_count; first += PairBlock<C>::lanes) {
     const std::size_t count = std::min(PairBlock<C>::lanes, touching_count - first);
-    for (std::size_t l = 0; l < count; ++l) gather_lane(b, l, p, pairs, table, touching[first + l]);
+    for (std::size_t l = 0; l < count; ++l) gather_lane(b, l, p, d, pairs, table, touching[first + l]);
     std::size_t run = 1;  // lanes [0, run) share the first lane's material pair
     while (run < count && b.coefficients[run] == b.coefficients[0]) ++run;
     evaluate_block(b, run, view.dt, *b.coefficients[0], kernel);  // vectorised
@@ -253,12 +277,16 @@ void add_contact_forces(ContactView& view, const PairTable<C>& table, Rolling ro
       continue;
     }
     ContactInput in{p.radius[i] - s, {-wall.normal[0], -wall.normal[1], -wall.normal[2]}, {}, p.radius[i], p.mass[i],
-                    view.dt};
+                    view.dt, {}};
     const double ai = s;  // the contact point lies on the wall plane
     const double w[3] = {ai * p.wx[i], ai * p.wy[i], ai * p.wz[i]};
     double spin[3];
     cross(w, in.normal, spin);
     for (int q = 0; q < 3; ++q) in.velocity[q] = (q == 0 ? p.vx[i] : q == 1 ? p.vy[i] : p.vz[i]) - wall.velocity[q] + spin[q];
+    const double dw[3] = {ai * d.wx[i], ai * d.wy[i], ai * d.wz[i]};
+    cross(dw, in.normal, spin);
+    for (int q = 0; q < 3; ++q)
+      in.dashpot_velocity[q] = (q == 0 ? d.vx[i] : q == 1 ? d.vy[i] : d.vz[i]) - wall.velocity[q] + spin[q];
     const C& c = table.at(p.material[i], wall.material);
     const ContactOutput out = kernel(in, c, history);
     walls.normal_force[k] = out.normal_force;

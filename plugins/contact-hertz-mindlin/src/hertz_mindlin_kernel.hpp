@@ -16,11 +16,13 @@ struct HertzMindlinCoefficients {
 
 /// Hertz normal force with a dashpot, clipped at zero, and a Mindlin tangential spring and
 /// dashpot with the same damping ratio under a Coulomb cap. `spring` (3 doubles) is the stored
-/// tangential displacement. Hertz (1882); Mindlin (1949); dashpot as in Tsuji et al. (1992).
+/// tangential displacement, grown by `in.velocity` dt; the dashpots act on `in.dashpot_velocity`.
+/// Hertz (1882); Mindlin (1949); dashpot as in Tsuji et al. (1992).
 inline ContactOutput hertz_mindlin(const ContactInput& in, const HertzMindlinCoefficients& c, double* spring) {
   ContactOutput out;
-  double v_t[3];
-  const double vn = split_velocity(in, v_t);
+  double v_t[3], slip[3];  // the dashpots' tangential velocity; the step's tangential velocity
+  const double vn = split_velocity(in.dashpot_velocity, in.normal, v_t);
+  split_velocity(in.velocity, in.normal, slip);
   const double root = std::sqrt(in.r_eff * in.overlap);  // contact radius a = sqrt(R* delta)
   // k delta^(3/2) with k = 4/3 E* sqrt(R*) is 4/3 E* a delta.
   const double elastic = 4.0 / 3.0 * c.e_star * root * in.overlap;
@@ -32,7 +34,7 @@ inline ContactOutput hertz_mindlin(const ContactInput& in, const HertzMindlinCoe
   out.normal_force = total > 0.0 ? total : 0.0;  // never attractive (an inline max: std::fmax is a libm call)
   const double kt = c.tangential_factor * c.g_star * root;
   const double ct = std::sqrt(mass_ratio * kt);
-  advance_spring(spring, in.normal, v_t, in.dt);
+  advance_spring(spring, in.normal, slip, in.dt);
   coulomb_tangential(spring, v_t, kt, ct, c.friction, out.normal_force, out.tangential);
   return out;
 }

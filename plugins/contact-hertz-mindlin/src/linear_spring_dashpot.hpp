@@ -24,12 +24,13 @@ struct LinearCoefficients {
 /// (1979); the MFIX-DEM default (Garg et al. 2012).
 inline ContactOutput linear_spring_dashpot(const ContactInput& in, const LinearCoefficients& c, double* spring) {
   ContactOutput out;
-  double v_t[3];
-  const double vn = split_velocity(in, v_t);
+  double v_t[3], slip[3];  // the dashpots' tangential velocity; the step's tangential velocity
+  const double vn = split_velocity(in.dashpot_velocity, in.normal, v_t);
+  split_velocity(in.velocity, in.normal, slip);
   const double eta_n = 2 * std::sqrt(in.m_eff * c.kn) * c.log_e / std::sqrt(std::numbers::pi * std::numbers::pi + c.log_e * c.log_e);
   const double total = c.kn * in.overlap + eta_n * vn;
   out.normal_force = total > 0.0 ? total : 0.0;  // never attractive
-  advance_spring(spring, in.normal, v_t, in.dt);
+  advance_spring(spring, in.normal, slip, in.dt);
   coulomb_tangential(spring, v_t, c.kt, c.eta_t_factor * eta_n, c.friction, out.normal_force, out.tangential);
   return out;
 }

@@ -52,7 +52,7 @@ TEST(HertzMindlinKernel, TangentialStiffnessIsMindlinsAsInMfix) {
   for (double factor : {8.0, 16.0 / 3.0}) {
     const HertzMindlinCoefficients c{5e7, g_star, 0.5, 0.0, factor};
     double spring[3] = {0, 0, 0};
-    const ContactInput in{delta, {0, 0, 1}, {step, 0, 0}, r, 1e-6, 1.0};  // v_t dt = 0.1 um along x
+    const ContactInput in{delta, {0, 0, 1}, {step, 0, 0}, r, 1e-6, 1.0, {step, 0, 0}};  // v_t dt = 0.1 um along x
     const ContactOutput f = hertz_mindlin(in, c, spring);
     EXPECT_NEAR(f.tangential[0], -factor * g_star * std::sqrt(r * delta) * step, 1e-15) << factor;
   }
@@ -107,7 +107,7 @@ Rebound production(double theta, double e, double mu, double dt) {
     if (z < r) {
       touched = true;
       // As contact_loop.hpp: normal from the particle into the wall, lever arm z, spin (z w) x n.
-      ContactInput in{r - z, {0, 0, -1}, {vx - z * w, 0, vz}, r, m, dt};
+      ContactInput in{r - z, {0, 0, -1}, {vx - z * w, 0, vz}, r, m, dt, {vx - z * w, 0, vz}};
       const double kt = 8 * c.g_star * std::sqrt(r * (r - z)), trial = spring[0] + (vx - z * w) * dt;
       const double before = spring[0];
       const ContactOutput f = hertz_mindlin(in, c, spring);

@@ -1,6 +1,7 @@
 #pragma once
 #include <cstddef>
 
+#include "quicksand/dem/end_of_step_velocity.hpp"
 #include "quicksand/dem/neighbour_list.hpp"
 #include "quicksand/family.hpp"
 #include "quicksand/interfaces/pluggable.hpp"
@@ -17,6 +18,10 @@ struct ContactView {
   dem::PairList& pairs;
   dem::WallPairList& wall_pairs;
   double dt;  ///< DEM substep, s
+  /// The velocities the dashpots see (locals and ghosts, same indices as `particles`): the
+  /// end-of-step estimate, or null for the particles' own (half-step) velocities. The tangential
+  /// spring grows by the half-step velocity times dt either way.
+  const dem::EndOfStepVelocity* dashpot_velocity = nullptr;
 };
 
 /// A contact law: adds contact forces and torques (N, N m) of the candidate pairs and the

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "quicksand/dem/end_of_step_velocity.hpp"
 #include "quicksand/dem/neighbour_list.hpp"
 #include "quicksand/io/binary_stream.hpp"
 
@@ -93,7 +94,10 @@ class CoupledLoop {
   void check_finite() const;
   bool at_rest() const;
   std::string stop_due() const;
-  void contact_forces();
+  /// Rebuilds the neighbour lists if the particles moved far enough, and refreshes the ghosts.
+  void update_neighbours();
+  /// Adds the contact forces; the dashpots see `dashpot_velocity` (null: the particles' own).
+  void contact_forces(const dem::EndOfStepVelocity* dashpot_velocity);
   void form_plates();
   void load_stage();
   void carry_stage_history();
@@ -115,6 +119,7 @@ class CoupledLoop {
   TimeSteps steps_;
   PhaseTimer timer_;
   std::unique_ptr<dem::NeighbourList> neighbours_;
+  dem::EndOfStepVelocity end_of_step_;  ///< scratch: the dashpots' velocities of the current substep
   std::vector<double> next_probe_;
   std::vector<double> next_writer_;
   double next_checkpoint_ = 0;

@@ -16,6 +16,7 @@ struct RunSettings {
   std::optional<double> skin;             ///< neighbour skin, m; else skin_fraction x mean diameter
   double skin_fraction = 0.2;             ///< skin as a fraction of the mean diameter
   std::size_t reorder_every = 20;         ///< neighbour builds between reorderings (0: never)
+  bool dashpot_end_of_step = true;        ///< dashpots see the estimated end-of-step velocity (else half-step)
   std::optional<double> fluid_time_step;  ///< fluid step, s; absent: one DEM step per fluid step
   bool fluid_adaptive = true;             ///< the solver may vary the fluid step within the limits
   double fluid_min_time_step = 1e-7;      ///< s
