@@ -159,6 +159,7 @@ void CoupledLoop::find_stop_plate() {
 }
 
 void CoupledLoop::check_models() const {
+  models_.contact->check(state_);  // its pointers start at the case's root
   if (models_.fluid->has_fluid()) checked("/fluid", [&] { models_.fluid->check(state_, *models_.drag); });
   for (const auto& w : models_.writers) checked(w.pointer, [&] { w.model->check(state_); });
   for (std::size_t k = 0; k < models_.controllers.size(); ++k)

@@ -31,6 +31,7 @@ Domain read_domain(const nlohmann::json& resolved, const MaterialTable& material
     for (int k = 0; k < 3; ++k) wall.normal[k] = n[k] / length;
     wall.material = materials.index_of(walls[w].at("material").get<std::string>()).value();
     d.walls.push_back(wall);
+    d.rigid_walls.push_back(walls[w].at("rigid").get<bool>() ? 1 : 0);
   }
   const auto& plates = resolved.at("plates");
   for (std::size_t k = 0; k < plates.size(); ++k) {

@@ -11,16 +11,20 @@
 
 namespace quicksand::contact {
 
-/// Per-material-pair coefficients of type C, symmetric, indexed by the two material indices.
+/// Per-material-pair coefficients of type C, symmetric, indexed by the two material indices; a
+/// second plane holds a particle of material a against a rigid wall of material b.
 template <class C>
 class PairTable {
  public:
   void resize(std::size_t materials) {
     n_ = materials;
-    table_.assign(n_ * n_, C{});
+    table_.assign(2 * n_ * n_, C{});
   }
   C& at(std::size_t a, std::size_t b) { return table_[a * n_ + b]; }
   const C& at(std::size_t a, std::size_t b) const { return table_[a * n_ + b]; }
+  /// A particle of material a against a rigid (infinitely stiff) wall of material b.
+  C& rigid_wall(std::size_t a, std::size_t b) { return table_[(n_ + a) * n_ + b]; }
+  const C& rigid_wall(std::size_t a, std::size_t b) const { return table_[(n_ + a) * n_ + b]; }
 
  private:
   std::size_t n_ = 0;
@@ -287,7 +291,9 @@ void add_contact_forces(ContactView& view, const PairTable<C>& table, Rolling ro
     cross(dw, in.normal, spin);
     for (int q = 0; q < 3; ++q)
       in.dashpot_velocity[q] = (q == 0 ? d.vx[i] : q == 1 ? d.vy[i] : d.vz[i]) - wall.velocity[q] + spin[q];
-    const C& c = table.at(p.material[i], wall.material);
+    const std::size_t wall_index = walls.wall[k];
+    const bool rigid = wall_index < view.domain.rigid_walls.size() && view.domain.rigid_walls[wall_index] != 0;
+    const C& c = rigid ? table.rigid_wall(p.material[i], wall.material) : table.at(p.material[i], wall.material);
     const ContactOutput out = kernel(in, c, history);
     walls.normal_force[k] = out.normal_force;
     walls.tangential_force[k] = std::sqrt(out.tangential[0] * out.tangential[0] + out.tangential[1] * out.tangential[1] +

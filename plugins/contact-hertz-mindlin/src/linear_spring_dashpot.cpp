@@ -1,5 +1,7 @@
 #include "linear_spring_dashpot.hpp"
 
+#include "restitution.hpp"
+
 #include <algorithm>
 
 namespace quicksand::contact {
@@ -8,17 +10,19 @@ LinearSpringDashpot::LinearSpringDashpot(Parameters& params)
     : kn_(params.number("normal_stiffness")),
       kt_ratio_(params.number("tangential_ratio")),
       eta_t_factor_(params.number("tangential_damping_ratio")),
-      rolling_(params.string("rolling_resistance") == "constant_torque" ? Rolling::constant_torque : Rolling::none) {}
+      rolling_(params.string("rolling_resistance") == "constant_torque" ? Rolling::constant_torque : Rolling::none),
+      pairs_(read_pair_overrides(params.raw("pairs"))) {}
 
 void LinearSpringDashpot::initialize(const SimulationState& state) {
   const auto& m = state.materials;
   table_.resize(m.size());
   for (std::size_t a = 0; a < m.size(); ++a)
     for (std::size_t b = 0; b < m.size(); ++b) {
-      const Material &ma = m[static_cast<std::int32_t>(a)], &mb = m[static_cast<std::int32_t>(b)];
-      table_.at(a, b) = LinearCoefficients{kn_, kt_ratio_ * kn_, std::abs(std::log(std::min(ma.restitution, mb.restitution))),
-                                           eta_t_factor_, std::min(ma.friction, mb.friction),
-                                           std::min(ma.rolling_friction, mb.rolling_friction)};
+      const PairProperties pair = pair_properties(m, static_cast<std::int32_t>(a), static_cast<std::int32_t>(b), pairs_);
+      const LinearCoefficients c{kn_, kt_ratio_ * kn_, damping_ratio(pair.restitution), eta_t_factor_, pair.friction,
+                                 pair.rolling_friction};
+      table_.at(a, b) = c;
+      table_.rigid_wall(a, b) = c;  // k_n is the case's, not the materials': a rigid wall changes nothing
     }
 }
 

@@ -3,6 +3,7 @@
 #include <numbers>
 
 #include "contact_loop.hpp"
+#include "material_pairs.hpp"
 #include "quicksand/interfaces/contact_model.hpp"
 #include "quicksand/parameters.hpp"
 
@@ -12,14 +13,15 @@ namespace quicksand::contact {
 struct LinearCoefficients {
   double kn;        ///< normal stiffness, N/m
   double kt;        ///< tangential stiffness, N/m
-  double log_e;     ///< |ln e| of the pair's restitution
+  double damping_ratio;  ///< |ln e| / sqrt(pi^2 + ln^2 e) of the pair's restitution (1 at e = 0)
   double eta_t_factor;  ///< tangential / normal damping coefficient
   double friction;  ///< Coulomb coefficient
   double rolling_friction = 0;
 };
 
 /// Linear spring-dashpot force of one contact: F_n = max(0, k_n delta + eta_n v_n) with
-/// eta_n = 2 sqrt(m* k_n) |ln e| / sqrt(pi^2 + ln^2 e) (exact rebound e without clipping), and a
+/// eta_n = 2 sqrt(m* k_n) |ln e| / sqrt(pi^2 + ln^2 e) (exact rebound e without clipping; critical
+/// damping at e = 0), and a
 /// tangential spring k_t with dashpot eta_t = factor eta_n under a Coulomb cap. Cundall & Strack
 /// (1979); the MFIX-DEM default (Garg et al. 2012).
 inline ContactOutput linear_spring_dashpot(const ContactInput& in, const LinearCoefficients& c, double* spring) {
@@ -27,7 +29,7 @@ inline ContactOutput linear_spring_dashpot(const ContactInput& in, const LinearC
   double v_t[3], slip[3];  // the dashpots' tangential velocity; the step's tangential velocity
   const double vn = split_velocity(in.dashpot_velocity, in.normal, v_t);
   split_velocity(in.velocity, in.normal, slip);
-  const double eta_n = 2 * std::sqrt(in.m_eff * c.kn) * c.log_e / std::sqrt(std::numbers::pi * std::numbers::pi + c.log_e * c.log_e);
+  const double eta_n = 2 * std::sqrt(in.m_eff * c.kn) * c.damping_ratio;
   const double total = c.kn * in.overlap + eta_n * vn;
   out.normal_force = total > 0.0 ? total : 0.0;  // never attractive
   advance_spring(spring, in.normal, slip, in.dt);
@@ -46,6 +48,7 @@ class LinearSpringDashpot final : public ContactModel {
  private:
   double kn_, kt_ratio_, eta_t_factor_;
   Rolling rolling_;
+  std::vector<PairOverride> pairs_;
   PairTable<LinearCoefficients> table_;
   std::vector<std::uint32_t> touching_;  ///< scratch: indices of the touching pairs
   PairBlock<LinearCoefficients> block_;  ///< scratch: one block of the force pass

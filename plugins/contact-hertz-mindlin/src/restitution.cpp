@@ -33,9 +33,14 @@ double hertz_rebound(double alpha) {
   return -v;
 }
 
-double hertz_damping(double e, DampingForm form) {
+double damping_ratio(double e) {
+  if (e <= 0) return 1.0;
   const double log_e = std::abs(std::log(e));
-  const double base = log_e / std::sqrt(std::numbers::pi * std::numbers::pi + log_e * log_e);
+  return log_e / std::sqrt(std::numbers::pi * std::numbers::pi + log_e * log_e);
+}
+
+double hertz_damping(double e, DampingForm form) {
+  const double base = damping_ratio(e);
   switch (form) {
     case DampingForm::tsuji:
       return std::sqrt(5.0) * base;
@@ -45,6 +50,7 @@ double hertz_damping(double e, DampingForm form) {
       break;
   }
   if (e >= 1.0) return 0.0;
+  e = std::max(e, min_true_restitution);  // check() refuses lower values before a run
   // hertz_rebound falls monotonically with alpha: bisect.
   double lo = 0.0, hi = 1.0;
   while (hertz_rebound(hi) > e) hi *= 2;

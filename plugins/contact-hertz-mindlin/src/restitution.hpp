@@ -14,7 +14,17 @@ enum class DampingForm {
 /// normal force clipped at zero, from the dimensionless impact equation (velocity independent).
 double hertz_rebound(double alpha);
 
-/// The dashpot coefficient alpha for restitution `e` in (0, 1] under `form`.
+/// The lowest restitution the `restitution` form accepts: alpha grows like e^(-1/2) as e falls
+/// (alpha = 35 at 0.001), and an explicit step is stable only for alpha w dt < 2.
+inline constexpr double min_true_restitution = 0.01;
+
+/// The dashpot coefficient alpha for restitution `e` under `form`: e in [0, 1] for tsuji and mfix
+/// (their |ln e| / sqrt(pi^2 + ln^2 e) tends to 1 at e = 0), [min_true_restitution, 1] for
+/// restitution.
 double hertz_damping(double e, DampingForm form);
+
+/// |ln e| / sqrt(pi^2 + ln^2 e), the damping ratio of a linear oscillator that rebounds with e
+/// (1, critical damping, at e = 0).
+double damping_ratio(double e);
 
 }  // namespace quicksand::contact

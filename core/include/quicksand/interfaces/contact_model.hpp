@@ -37,6 +37,9 @@ class ContactModel : public Pluggable {
   /// Precomputes per-material-pair coefficients, once the materials and particles are known;
   /// called again whenever the material table changes (MaterialTable::version()).
   virtual void initialize(const SimulationState& state) = 0;
+  /// Refuses, before the run, what the model cannot do with these materials and particles
+  /// (throws ParameterError with a pointer from the case's root). The default accepts all.
+  virtual void check(const SimulationState&) const {}
   /// Adds the contact forces of the current configuration.
   virtual void add_forces(ContactView& view) = 0;
 };

@@ -38,6 +38,9 @@ struct PlateSpec {
 struct Domain {
   Box box;
   std::vector<Wall> walls;
+  /// Per wall, 1 where the case makes it rigid (infinitely stiff: a contact's E* and G* come from
+  /// the particle alone), else 0. From the case, not the checkpoint (Wall's layout is saved raw).
+  std::vector<std::uint8_t> rigid_walls;
   std::vector<PlateSpec> plates;
   std::optional<GridSpec> grid;  ///< the fluid grid, when the case sets /grid
 };
