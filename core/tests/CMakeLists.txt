@@ -24,6 +24,7 @@ add_executable(core_tests
   parameters_test.cpp
   rayleigh_time_test.cpp
   schema_check_test.cpp
+  time_function_test.cpp
   velocity_verlet_test.cpp)
 target_link_libraries(core_tests PRIVATE Quicksand::core GTest::gtest_main)
 target_include_directories(core_tests PRIVATE plugins)

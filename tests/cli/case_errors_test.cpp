@@ -205,7 +205,16 @@ TEST(CaseErrors, ARampWithoutItsRate) {
   expect_refused(run_case(c),
                  "config error: case.json at /fluid/base_pressure\n"
                  "  a \"ramp\" needs \"rate\"\n"
-                 "  constant: value; ramp: rate (and initial, start); table: points [[t, v], ...]\n");
+                 "  constant: value; ramp: rate (and initial, start); step: before, after, at; table: points [[t, v], ...]\n");
+}
+
+TEST(CaseErrors, AStepWithoutItsTime) {
+  json c = fluid_case();
+  c["fluid"] = {{"type", "darcy_compressible"}, {"base_pressure", {{"type", "step"}, {"before", 0}, {"after", 1000}}}};
+  expect_refused(run_case(c),
+                 "config error: case.json at /fluid/base_pressure\n"
+                 "  a \"step\" needs \"at\"\n"
+                 "  constant: value; ramp: rate (and initial, start); step: before, after, at; table: points [[t, v], ...]\n");
 }
 
 TEST(CaseErrors, APermeabilityFromNoDragLaw) {
