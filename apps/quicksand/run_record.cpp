@@ -37,9 +37,17 @@ json models_record(const CaseSession& session, const Framework& framework, json&
   return list;
 }
 
+// The fluid grid as built (null without a fluid).
+json grid_record(const FluidGrid& g) {
+  if (!g.active) return nullptr;
+  const GridLayout& l = g.layout;
+  return {{"cells", l.cells}, {"cell_size_m", l.cell_size}, {"requested_cell_size_m", l.requested},
+          {"rounded", {l.rounded(0), l.rounded(1), l.rounded(2)}}};
+}
+
 json derived_record(const CoupledLoop& loop) {
   const auto& t = loop.time_steps();
-  return {{"dem_time_step_s", t.dem}, {"fluid_time_step_s", t.fluid}, {"dem_substeps", t.substeps},
+  return {{"grid", grid_record(loop.state().fluid)}, {"dem_time_step_s", t.dem}, {"fluid_time_step_s", t.fluid}, {"dem_substeps", t.substeps},
           {"fluid_steps", t.fluid_steps}, {"neighbour_skin_m", t.skin},
           {"neighbour_builds", loop.neighbour_builds()}, {"particles", loop.state().particles.size()},
           {"end_time_s", loop.state().step.time}, {"stopped_at_rest", loop.stopped_at_rest()},

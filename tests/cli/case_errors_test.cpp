@@ -217,6 +217,16 @@ TEST(CaseErrors, AStepWithoutItsTime) {
                  "  constant: value; ramp: rate (and initial, start); step: before, after, at; table: points [[t, v], ...]\n");
 }
 
+TEST(CaseErrors, ACellSizeOfTwoNumbers) {
+  json c = fluid_case();
+  c["fluid"] = {{"type", "darcy_compressible"}};
+  c["grid"]["cell_size"] = {0.001, 0.001};
+  const Refusal r = run_case(c);
+  EXPECT_EQ(r.outcome.exit_code, 2);
+  EXPECT_EQ(r.outcome.err.rfind("config error: case.json at /grid/cell_size\n", 0), 0u) << r.outcome.err;
+  EXPECT_FALSE(r.output_exists);
+}
+
 TEST(CaseErrors, APermeabilityFromNoDragLaw) {
   json c = fluid_case();
   c["fluid"] = {{"type", "darcy_compressible"}, {"permeability", "drag_law"}};

@@ -1,6 +1,13 @@
 #include "quicksand/fluid/fluid_grid.hpp"
 
+#include <cmath>
+
 namespace quicksand {
+
+bool GridLayout::rounded(int axis) const {
+  const auto a = static_cast<std::size_t>(axis);
+  return std::abs(cell_size[a] - requested[a]) > 1e-9 * requested[a];
+}
 
 std::vector<std::vector<double>*> FluidGrid::all_fields() {
   return {&solid_volume, &solid_vx, &solid_vy, &solid_vz, &diameter, &drag_sum, &drag_vx,  &drag_vy,

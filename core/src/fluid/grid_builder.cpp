@@ -61,10 +61,39 @@ FluidGrid make_fluid_grid(const GridSpec& spec, const SimulationState& state) {
   auto displacement = [&](std::int32_t k) { return k < 0 ? 0.0 : state.plates[static_cast<std::size_t>(k)].displacement[2]; };
   g.bottom_offset = z_bottom - displacement(bottom_plate);
   g.top_offset = z_top - displacement(top_plate);
-  g.cells = {cells_along(g.lx, spec.cell_size), cells_along(g.ly, spec.cell_size), cells_along(z_top - z_bottom, spec.cell_size)};
+  g.layout = grid_layout(spec, {g.lx, g.ly, z_top - z_bottom});
+  g.cells = g.layout.cells;
   g.allocate();
   follow_plates(g, state.plates);
   return g;
+}
+
+GridLayout grid_layout(const GridSpec& spec, const std::array<double, 3>& lengths) {
+  GridLayout l;
+  l.requested = spec.cell_size;
+  for (std::size_t a = 0; a < 3; ++a) {
+    l.cells[a] = cells_along(lengths[a], spec.cell_size[a]);
+    l.cell_size[a] = lengths[a] / static_cast<double>(l.cells[a]);
+  }
+  return l;
+}
+
+std::vector<std::string> grid_rounding_warnings(const GridLayout& l) {
+  static constexpr const char* axes[3] = {"x", "y", "z"};
+  static constexpr const char* spans[3] = {"the box's x length", "the box's y length", "the layer's height"};
+  std::vector<std::string> lines;
+  for (std::size_t a = 0; a < 3; ++a) {
+    if (!l.rounded(static_cast<int>(a))) continue;
+    const double length = l.cell_size[a] * static_cast<double>(l.cells[a]);
+    lines.push_back(fmt::format("/grid/cell_size: the {} edge {:.6g} m does not divide {} ({:.6g} m): {} cells of {:.6g} m",
+                                axes[a], l.requested[a], spans[a], length, l.cells[a], l.cell_size[a]));
+  }
+  return lines;
+}
+
+std::string describe_grid(const GridLayout& l) {
+  return fmt::format("fluid grid: {} x {} x {} cells of {:.6g} x {:.6g} x {:.6g} m", l.cells[0], l.cells[1], l.cells[2],
+                     l.cell_size[0], l.cell_size[1], l.cell_size[2]);
 }
 
 void follow_plates(FluidGrid& g, const std::vector<RigidPlate>& plates) {

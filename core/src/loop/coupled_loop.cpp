@@ -268,9 +268,18 @@ void CoupledLoop::carry_stage_history() {
   }
 }
 
+namespace {
+// The grid as built, and a warning for each requested cell edge that was rounded to fit.
+void log_fluid_grid(const FluidGrid& g) {
+  spdlog::info("{}", describe_grid(g.layout));
+  for (const auto& line : grid_rounding_warnings(g.layout)) spdlog::warn("{}", line);
+}
+}  // namespace
+
 void CoupledLoop::initialize() {
   ScopedPhase timed(timer_, Phase::setup);
   run_.restarted = restored_;
+  if (state_.fluid.active) log_fluid_grid(state_.fluid);
   if (state_.fluid.active && !restored_) {  // the solver's initial fields may depend on the solid
     follow_plates(state_.fluid, state_.plates);
     models_.coupling->particles_to_grid(state_, *models_.drag);

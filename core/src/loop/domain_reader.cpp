@@ -57,7 +57,11 @@ Domain read_domain(const nlohmann::json& resolved, const MaterialTable& material
 
 GridSpec read_grid(const nlohmann::json& grid) {
   GridSpec spec;
-  spec.cell_size = grid.at("cell_size").get<double>();
+  const auto& size = grid.at("cell_size");
+  if (size.is_number())
+    spec.cell_size.fill(size.get<double>());
+  else
+    spec.cell_size = size.get<std::array<double, 3>>();
   auto bound = [&](const char* name) {
     const auto& j = grid.at(name);
     if (j.contains("plate") == j.contains("z"))

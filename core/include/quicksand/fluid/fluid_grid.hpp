@@ -25,8 +25,21 @@ struct GridBound {
 
 /// The grid as a case sets it (/grid).
 struct GridSpec {
-  double cell_size = 0;  ///< target cell edge, m; each axis gets a whole number of cells
+  /// Target cell edges along x, y, z, m (one number in the case sets all three); each axis gets
+  /// the whole number of cells nearest to its length over its target.
+  std::array<double, 3> cell_size = {0, 0, 0};
   GridBound bottom, top;
+};
+
+/// The grid as built from a GridSpec: cell counts and edges per axis, at the bounds' heights
+/// when it was built (z edges stretch as the bounds move afterwards).
+struct GridLayout {
+  std::array<std::size_t, 3> cells = {0, 0, 0};   ///< nx, ny, nz
+  std::array<double, 3> cell_size = {0, 0, 0};    ///< built edges: length / count per axis, m
+  std::array<double, 3> requested = {0, 0, 0};    ///< the case's targets, m
+  /// Whether the built edge differs from the requested one by more than 1e-9 relative (the
+  /// target did not divide the box's length or the layer's height).
+  bool rounded(int axis) const;
 };
 
 /// Condition at the top of the fluid domain (conventions.md).
@@ -57,6 +70,7 @@ struct FluidGrid {
   double base_inflow = 0;                    ///< fluid volume flux into the domain through the base, m^3/s (set by the solver)
   double base_volume = 0;                    ///< its time integral since the start, m^3
   bool carries_velocity = false;             ///< the solver has a fluid velocity (else Darcy: no u_f)
+  GridLayout layout;                         ///< as built at the start (not in checkpoints: prepare rebuilds it)
 
   // Solid fields, deposited by the coupling once per fluid step.
   std::vector<double> solid_volume;          ///< m^3 of particle volume in the cell

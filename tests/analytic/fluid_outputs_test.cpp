@@ -1,0 +1,81 @@
+// The fluid grid as built, each case run through the CLI. The bed is
+// the frozen simple-cubic lattice of fluid_test.cpp: 1 mm spheres, one per 1 mm cell, porosity
+// 1 - pi/6 everywhere, so the Kozeny-Carman permeability is uniform.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "analytic_cases.hpp"
+
+namespace quicksand::test {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using std::numbers::pi;
+
+constexpr double d = 1e-3, height = 0.02, width = 0.004;
+constexpr double eta = 1e-3, beta = 1e-7;  // a stiff fluid: the drainage time H^2/c_v is 8.7 us
+constexpr double porosity = 1 - pi / 6;
+constexpr double p_base = 1000;  // Pa
+
+// The lattice bed between z = 0 and the drained top at H, loaded at the base by a step to
+// p_base at t = 0 (Terzaghi's sudden load, here from below).
+json seepage_case(double duration, double every) {
+  return {{"run",
+           {{"duration", duration},
+            {"dem", {{"time_step", 1e-6}}},
+            {"fluid", {{"time_step", 1e-6}, {"adaptive", false}, {"audit_every", every}}},
+            {"gravity", {0, 0, 0}},
+            {"output", {{"progress", "none"}}}}},
+          {"domain", {{"lower", {0, 0, 0}}, {"upper", {width, width, height}}, {"periodic", {true, true, false}}}},
+          {"materials", {{"glass", {{"density", 2500}, {"youngs_modulus", 1e8}, {"poisson_ratio", 0.23}}}}},
+          {"sources", {{{"type", "lattice"}, {"material", "glass"}, {"diameter", d}, {"counts", {4, 4, 20}}, {"frozen", true}}}},
+          {"grid", {{"cell_size", d}, {"bottom", {{"z", 0}}}, {"top", {{"z", height}}}}},
+          {"fluid",
+           {{"type", "darcy_compressible"},
+            {"compressibility", beta},
+            {"viscosity", eta},
+            {"base_pressure", {{"type", "step"}, {"before", 0}, {"after", p_base}, {"at", 0}}}}},
+          {"coupling", {{"type", "centroid"}}},
+          {"writers", {{{"type", "fluid_profiles"}, {"every", every}}}}};
+}
+
+TEST(FluidGrid, CellSizesPerAxisAreRoundedToFitAndRecorded) {
+  // Box 4 mm x 4 mm, layer 20 mm; targets [1.5, 2, 1.5] mm: x 4/1.5 = 2.67 -> 3 cells of
+  // 1.33333 mm, y 4/2 = 2 cells of exactly 2 mm, z 20/1.5 = 13.3 -> 13 cells of 1.53846 mm.
+  json c = seepage_case(1e-6, 1e-6);
+  c["grid"]["cell_size"] = {0.0015, 0.002, 0.0015};
+  TempDir dir("fluid_outputs");
+  const auto out = run_case(dir, "grid", c);
+  const json resolved = json::parse(read_file(out / "resolved.json"));
+  const json& grid = resolved["provenance"]["derived"]["grid"];
+  EXPECT_EQ(grid["cells"], json({3, 2, 13}));
+  // Length / count in double precision, written by nlohmann with 17 digits: 1e-15 relative.
+  const double expected[3] = {0.004 / 3, 0.002, 0.02 / 13};
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(grid["cell_size_m"][a].get<double>(), expected[a], 1e-15 * expected[a]) << a;
+  EXPECT_EQ(grid["requested_cell_size_m"], json({0.0015, 0.002, 0.0015}));
+  EXPECT_EQ(grid["rounded"], json({true, false, true}));
+  EXPECT_EQ(resolved["grid"]["cell_size"], json({0.0015, 0.002, 0.0015}));  // the case as given
+  const std::string log = read_file(out / "run.log");
+  EXPECT_NE(log.find("fluid grid: 3 x 2 x 13 cells of 0.00133333 x 0.002 x 0.00153846 m"), std::string::npos) << log;
+  EXPECT_NE(log.find("the x edge 0.0015 m does not divide the box's x length (0.004 m): 3 cells of 0.00133333 m"),
+            std::string::npos) << log;
+  EXPECT_NE(log.find("the z edge 0.0015 m does not divide the layer's height (0.02 m): 13 cells of 0.00153846 m"),
+            std::string::npos) << log;
+  EXPECT_EQ(log.find("the y edge"), std::string::npos) << "2 mm divides 4 mm: no warning\n" << log;
+}
+
+TEST(FluidGrid, OneNumberSetsAllThreeAxesWithoutAWarning) {
+  TempDir dir("fluid_outputs");
+  const auto out = run_case(dir, "cube", seepage_case(1e-6, 1e-6));
+  const json grid = json::parse(read_file(out / "resolved.json"))["provenance"]["derived"]["grid"];
+  EXPECT_EQ(grid["cells"], json({4, 4, 20}));
+  EXPECT_EQ(grid["rounded"], json({false, false, false}));
+  EXPECT_EQ(read_file(out / "run.log").find("does not divide"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace quicksand::test
