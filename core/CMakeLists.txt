@@ -21,6 +21,7 @@ add_library(quicksand_core SHARED
   src/dem/velocity_verlet.cpp
   src/fluid/fluid_audit.cpp
   src/fluid/fluid_grid.cpp
+  src/fluid/fluid_measures.cpp
   src/fluid/grid_builder.cpp
   src/loop/case_models.cpp
   src/loop/checkpoint.cpp

@@ -1,4 +1,5 @@
-// The fluid grid as built, each case run through the CLI. The bed is
+// The fluid grid as built and the fluid outputs (writer.fluid_monitor, the profiles' Darcy
+// velocity), each case run through the CLI. The bed is
 // the frozen simple-cubic lattice of fluid_test.cpp: 1 mm spheres, one per 1 mm cell, porosity
 // 1 - pi/6 everywhere, so the Kozeny-Carman permeability is uniform.
 #include <gtest/gtest.h>
@@ -6,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include "analytic_cases.hpp"
 
@@ -20,6 +22,8 @@ constexpr double d = 1e-3, height = 0.02, width = 0.004;
 constexpr double eta = 1e-3, beta = 1e-7;  // a stiff fluid: the drainage time H^2/c_v is 8.7 us
 constexpr double porosity = 1 - pi / 6;
 constexpr double p_base = 1000;  // Pa
+
+double permeability() { return d * d * std::pow(porosity, 3) / (180 * std::pow(1 - porosity, 2)); }  // C = 180
 
 // The lattice bed between z = 0 and the drained top at H, loaded at the base by a step to
 // p_base at t = 0 (Terzaghi's sudden load, here from below).
@@ -40,7 +44,10 @@ json seepage_case(double duration, double every) {
             {"viscosity", eta},
             {"base_pressure", {{"type", "step"}, {"before", 0}, {"after", p_base}, {"at", 0}}}}},
           {"coupling", {{"type", "centroid"}}},
-          {"writers", {{{"type", "fluid_profiles"}, {"every", every}}}}};
+          {"writers",
+           {{{"type", "fluid_profiles"}, {"every", every}},
+            {{"type", "fluid_monitor"}, {"every", every}, {"pressure_heights", {0.0002, 0.005, 0.0121, 0.0199}},
+             {"flux_heights", {0.01}}}}}};
 }
 
 TEST(FluidGrid, CellSizesPerAxisAreRoundedToFitAndRecorded) {
@@ -75,6 +82,57 @@ TEST(FluidGrid, OneNumberSetsAllThreeAxesWithoutAWarning) {
   EXPECT_EQ(grid["cells"], json({4, 4, 20}));
   EXPECT_EQ(grid["rounded"], json({false, false, false}));
   EXPECT_EQ(read_file(out / "run.log").find("does not divide"), std::string::npos);
+}
+
+// Steady seepage: 100 steps of 0.115 drainage times each leave the slowest mode at ~1e-33 of
+// p_base, so the profile is the steady one, p = p_base (1 - z/H). The two-point finite volumes
+// reproduce a linear profile exactly (interior distance dz, boundary distance dz/2), so what
+// differs is the conjugate-gradient residual (1e-10) and the 10 digits of the CSV: 1e-6 p_base.
+class Seepage : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir("fluid_outputs");
+    out_ = run_case(*dir_, "seepage", seepage_case(1e-4, 2.5e-5));
+  }
+  static void TearDownTestSuite() { delete dir_; }
+  static inline TempDir* dir_ = nullptr;
+  static inline fs::path out_;
+};
+
+TEST_F(Seepage, SurfacePressuresAndPressuresAtHeightsAreTheLinearProfile) {
+  const Csv m(out_ / "fluid_monitor.csv");
+  ASSERT_EQ(m.rows(), 5u);
+  EXPECT_EQ(m.column("base_pressure_Pa").front(), p_base) << "the step is at p_base at t = 0 itself";
+  EXPECT_EQ(m.column("base_pressure_Pa").back(), p_base);
+  EXPECT_EQ(m.column("top_pressure_Pa").back(), 0.0) << "drained top";
+  const double z[4] = {0.0002, 0.005, 0.0121, 0.0199};
+  for (int k = 0; k < 4; ++k)
+    EXPECT_NEAR(m.column("pressure_" + std::to_string(k) + "_Pa").back(), p_base * (1 - z[k] / height), 1e-6 * p_base)
+        << "z = " << z[k];
+}
+
+TEST_F(Seepage, DarcyVelocityAndFluxesAreDarcysLaw) {
+  const double q = permeability() * p_base / (eta * height), area = width * width;  // 0.110 m/s
+  const Csv profiles(out_ / "fluid_profiles.csv");
+  const auto t = profiles.column("time_s"), vz = profiles.column("darcy_vz_m_s");
+  int layers = 0;
+  for (std::size_t r = 0; r < profiles.rows(); ++r) {
+    if (t[r] < 1e-4 - 1e-12) continue;
+    EXPECT_NEAR(vz[r], q, 1e-6 * q) << "row " << r;  // as the pressures: 1e-6 relative
+    ++layers;
+  }
+  EXPECT_EQ(layers, 20);
+  const Csv m(out_ / "fluid_monitor.csv");
+  const std::pair<const char*, const char*> faces[3] = {{"base_flux_m3_s", "base_darcy_velocity_m_s"},
+                                                       {"top_flux_m3_s", "top_darcy_velocity_m_s"},
+                                                       {"flux_0_m3_s", "darcy_velocity_0_m_s"}};  // z = H/2
+  for (const auto& [flux, velocity] : faces) {
+    EXPECT_NEAR(m.column(flux).back(), q * area, 1e-6 * q * area) << flux;
+    EXPECT_NEAR(m.column(velocity).back(), q, 1e-6 * q) << velocity;
+  }
+  // The top's outflow is the base inflow the solver reports in the audit (the same steady flux).
+  const Csv audit(out_ / "fluid_audit.csv");
+  EXPECT_NEAR(m.column("top_flux_m3_s").back(), audit.column("base_inflow_m3_s").back(), 1e-6 * q * area);
 }
 
 }  // namespace

@@ -8,8 +8,8 @@
 namespace quicksand::io {
 
 /// Per-height profiles of the fluid grid as CSV, one row per cell layer and sample: layer means
-/// of the excess pressure, porosity, permeability and solid and fluid vertical velocity
-/// (schemas/writer/fluid_profiles.schema.json). Kozeny-Carman profiles of the paper's kind.
+/// of the excess pressure, porosity, permeability, solid and fluid vertical velocity and the
+/// superficial (Darcy) velocity relative to the solid, darcy_velocity_z() (schemas/writer/fluid_profiles.schema.json). Kozeny-Carman profiles of the paper's kind.
 class FluidProfilesWriter final : public Writer {
  public:
   explicit FluidProfilesWriter(Parameters& params);
