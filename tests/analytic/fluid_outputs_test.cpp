@@ -1,5 +1,5 @@
 // The fluid grid as built and the fluid outputs (writer.fluid_monitor, the profiles' Darcy
-// velocity), each case run through the CLI. The bed is
+// velocity, the Darcy solver's logged diffusivity), each case run through the CLI. The bed is
 // the frozen simple-cubic lattice of fluid_test.cpp: 1 mm spheres, one per 1 mm cell, porosity
 // 1 - pi/6 everywhere, so the Kozeny-Carman permeability is uniform.
 #include <gtest/gtest.h>
@@ -133,6 +133,18 @@ TEST_F(Seepage, DarcyVelocityAndFluxesAreDarcysLaw) {
   // The top's outflow is the base inflow the solver reports in the audit (the same steady flux).
   const Csv audit(out_ / "fluid_audit.csv");
   EXPECT_NEAR(m.column("top_flux_m3_s").back(), audit.column("base_inflow_m3_s").back(), 1e-6 * q * area);
+}
+
+TEST_F(Seepage, TheLoggedDiffusivityIsGorens) {
+  // c_v = k / (eta phi beta_f) with the lattice's phi and Kozeny-Carman k; logged to 6 digits.
+  const std::string log = read_file(out_ / "run.log");
+  const std::string key = "c_v = k / (eta phi beta_f) = ";
+  const auto at = log.find(key);
+  ASSERT_NE(at, std::string::npos) << log;
+  const double logged = std::stod(log.substr(at + key.size()));
+  const double expected = permeability() / (eta * porosity * beta);  // 46.0 m^2/s
+  EXPECT_NEAR(logged, expected, 1e-5 * expected);
+  EXPECT_NE(log.find("layer mean porosity 0.476401,"), std::string::npos) << log;  // 1 - pi/6 to 6 digits
 }
 
 }  // namespace

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
 #include "permeability.hpp"
 #include "quicksand/errors.hpp"
 
@@ -28,6 +31,25 @@ DarcyCompressible::DarcyCompressible(Parameters& params)
     throw ParameterError({"/max_porosity", "max_porosity must exceed min_porosity", {"e.g. min 0.2, max 0.9"}});
 }
 
+namespace {
+// The initial layer in a log line: its mean (clamped) porosity phi and mean permeability k, and
+// Goren's hydraulic diffusivity c_v = k / (eta phi beta_f) of those means, m^2/s (infinite for
+// an incompressible fluid, beta_f = 0: pressure diffuses at once).
+void log_diffusivity(const FluidGrid& g, const FluidProperties& f, double min_porosity, double max_porosity) {
+  double n = 0, k = 0;
+  for (std::size_t c = 0; c < g.count(); ++c) {
+    n += std::clamp(g.porosity(c), min_porosity, max_porosity);
+    k += g.permeability[c];
+  }
+  n /= static_cast<double>(g.count()), k /= static_cast<double>(g.count());
+  const double cv = k / (f.viscosity * n * f.compressibility);
+  const double height = g.z_top - g.z_bottom;
+  spdlog::info("darcy_compressible: layer mean porosity {:.6g}, permeability {:.6g} m^2; diffusivity c_v = k / (eta phi beta_f) = {:.6g} m^2/s, "
+               "drainage time H^2 / c_v = {:.6g} s over H = {:.6g} m",
+               n, k, cv, height * height / cv, height);
+}
+}  // namespace
+
 void DarcyCompressible::initialize(SimulationState& state, const RunContext& run, const DragLaw& drag) {
   drag_ = &drag;
   FluidGrid& g = state.fluid;
@@ -39,6 +61,7 @@ void DarcyCompressible::initialize(SimulationState& state, const RunContext& run
   std::fill(g.pressure.begin(), g.pressure.end(), initial_pressure_);
   g.top_pressure = top_ == TopCondition::undrained ? initial_pressure_ : 0.0;
   update_permeability(g);  // of the initial deposit
+  log_diffusivity(g, fluid_, min_porosity_, max_porosity_);
 }
 
 void DarcyCompressible::check(const SimulationState&, const DragLaw& drag) const {
