@@ -147,5 +147,41 @@ TEST_F(Seepage, TheLoggedDiffusivityIsGorens) {
   EXPECT_NE(log.find("layer mean porosity 0.476401,"), std::string::npos) << log;  // 1 - pi/6 to 6 digits
 }
 
+// vans_incompressible carries a fluid velocity: its Darcy velocity is eps (u_f - u_s), here
+// eps u_f (a frozen bed). Ergun flow through the lattice bed (ErgunBed in vans_test.cpp: Gidaspow
+// drag, 1000 Pa over 20 mm, 50 ms, relaxed): in steady incompressible flow through a uniform bed
+// the superficial velocity is the same through every face, the solver's own base inflow over A
+// (0.0576 m/s). The cell-centred velocities of the collocated projection oscillate odd-even
+// about it near the bounds (measured: +-1.1 % in the first and last layers, 1e-4 mid-bed), and
+// their mean over the layers is the flux (measured 6e-10): 1.5 % per layer, 1e-6 on the mean.
+TEST(VansBed, DarcyVelocityIsEpsTimesTheSlipVelocity) {
+  json c = seepage_case(0.05, 0.005);
+  c["run"]["dem"]["time_step"] = 1e-4;
+  c["run"]["fluid"] = {{"time_step", 1e-4}, {"adaptive", false}, {"audit_every", 0.0025}};
+  c["fluid"] = {{"type", "vans_incompressible"}, {"viscosity", eta}, {"base_pressure", {{"type", "constant"}, {"value", p_base}}}};
+  c["drag"] = {{"type", "gidaspow"}};
+  TempDir dir("fluid_outputs");
+  const auto out = run_case(dir, "vans", c);
+  const Csv audit(out / "fluid_audit.csv");
+  const double superficial = audit.column("base_inflow_m3_s").back() / (width * width);
+  const Csv profiles(out / "fluid_profiles.csv");
+  const auto t = profiles.column("time_s"), vz = profiles.column("darcy_vz_m_s");
+  int layers = 0;
+  double mean = 0;
+  for (std::size_t r = 0; r < profiles.rows(); ++r) {
+    if (t[r] < 0.05 - 1e-12) continue;
+    EXPECT_NEAR(vz[r], superficial, 0.015 * superficial) << "row " << r;
+    mean += vz[r] / 20;
+    ++layers;
+  }
+  EXPECT_EQ(layers, 20);
+  EXPECT_NEAR(mean, superficial, 1e-6 * superficial);
+  const Csv m(out / "fluid_monitor.csv");
+  // The base face is the solver's base inflow (10 digits in both CSVs); the top face is the top
+  // cell's (measured 0.7 % high); the face at H/2 the mean of its two cells (measured 1.5e-5).
+  EXPECT_NEAR(m.column("base_darcy_velocity_m_s").back(), superficial, 1e-8 * superficial);
+  EXPECT_NEAR(m.column("top_darcy_velocity_m_s").back(), superficial, 0.01 * superficial);
+  EXPECT_NEAR(m.column("darcy_velocity_0_m_s").back(), superficial, 1e-3 * superficial);
+}
 }  // namespace
 }  // namespace quicksand::test

@@ -64,6 +64,11 @@ double vertical_flux(const FluidGrid& g, std::size_t face) {
   const std::size_t nz = g.cells[2];
   const double area = g.dx() * g.dy();
   double q = 0;
+  if (g.carries_velocity && face == 0) {  // the solver's own base flux, less the solid's part
+    q = g.base_inflow;
+    for (std::size_t c = 0; c < layer_size(g); ++c) q -= g.porosity(c) * g.solid_vz[c] * area;
+    return q;
+  }
   for (std::size_t iy = 0; iy < g.cells[1]; ++iy)
     for (std::size_t ix = 0; ix < g.cells[0]; ++ix) {
       if (g.carries_velocity) {

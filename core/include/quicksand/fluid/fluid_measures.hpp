@@ -31,8 +31,9 @@ double darcy_velocity_z(const FluidGrid& g, std::size_t c);
 /// k between layers k-1 and k) over the whole domain, m^3/s, relative to the solid. Darcy solver:
 /// its two-point flux k_cell (p_cell - p_face) / (eta dz/2) per unit area from the cell below
 /// (above, for the base), which equals the harmonic-mean flux of darcy_compressible and its
-/// base_inflow at face 0; 0 through an undrained top. With a fluid velocity: eps (u_f - u_s)
-/// times the area, the mean of the two cells beside the face (the adjacent one at the bounds).
+/// base_inflow at face 0; 0 through an undrained top. With a fluid velocity: at the base the
+/// solver's base_inflow less eps u_s A of the base layer; elsewhere eps (u_f - u_s) times the
+/// area, the mean of the two cells beside the face (the top cell at the top).
 double vertical_flux(const FluidGrid& g, std::size_t face);
 
 /// The horizontal face nearest to height z (clamped to 0..nz).
