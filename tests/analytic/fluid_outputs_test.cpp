@@ -4,6 +4,7 @@
 // 1 - pi/6 everywhere, so the Kozeny-Carman permeability is uniform.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -145,6 +146,42 @@ TEST_F(Seepage, TheLoggedDiffusivityIsGorens) {
   const double expected = permeability() / (eta * porosity * beta);  // 46.0 m^2/s
   EXPECT_NEAR(logged, expected, 1e-5 * expected);
   EXPECT_NE(log.find("layer mean porosity 0.476401,"), std::string::npos) << log;  // 1 - pi/6 to 6 digits
+}
+
+// A step of the base pressure from 0 to p_base at t = 0 under a drained top, the bed at p = 0:
+// p_t = c_v p_zz, p(0, t) = p_base, p(H, t) = 0, so with T = c_v t / H^2
+// p / p_base = 1 - z/H - sum 2 / (n pi) sin(n pi z/H) exp(-n^2 pi^2 T) (Terzaghi's problem with the
+// load at the base; the sine series of 1 - z/H has the coefficients 2 / (n pi)).
+double step_load(double z_over_h, double tv) {
+  double p = 1 - z_over_h;
+  for (int n = 1; n <= 400; ++n) p -= 2 / (n * pi) * std::sin(n * pi * z_over_h) * std::exp(-n * n * pi * pi * tv);
+  return p;
+}
+
+TEST(StepLoad, ABasePressureStepAtTZeroDiffusesAsTheSeries) {
+  // beta_f = 1e-5 as in fluid_test.cpp's Terzaghi: H^2/c_v = 0.87 ms, steps of 0.00115 of it.
+  const double slow_beta = 1e-5, cv = permeability() / (eta * porosity * slow_beta), drainage = height * height / cv;
+  json c = seepage_case(0.5 * drainage, 0.05 * drainage);
+  c["fluid"]["compressibility"] = slow_beta;
+  TempDir dir("fluid_outputs");
+  const auto out = run_case(dir, "step", c);
+  const Csv profiles(out / "fluid_profiles.csv");
+  const auto t = profiles.column("time_s"), layer = profiles.column("layer"), p = profiles.column("pressure_Pa");
+  int checked = 0;
+  double worst = 0;
+  for (std::size_t r = 0; r < profiles.rows(); ++r) {
+    const double tv = t[r] / drainage;
+    if (tv < 0.04) continue;  // the jump at the base is not resolved by 20 cells before (as Terzaghi)
+    const double z = (layer[r] + 0.5) / 20;
+    worst = std::max(worst, std::abs(p[r] / p_base - step_load(z, tv)));
+    ++checked;
+  }
+  // Backward Euler (first order) on 20 cells, as Terzaghi.IsochronesAndDegreeOfConsolidation:
+  // 0.6 % of the step from T = 0.04 on. Measured: 0.0048 at T = 0.05, 0.0025 at 0.1, 0.0002 at 0.5.
+  EXPECT_LT(worst, 6e-3);
+  EXPECT_GE(checked, 9 * 20);
+  const Csv m(out / "fluid_monitor.csv");
+  EXPECT_EQ(m.column("base_pressure_Pa").front(), p_base);  // the load is there at t = 0 itself
 }
 
 // vans_incompressible carries a fluid velocity: its Darcy velocity is eps (u_f - u_s), here
