@@ -13,7 +13,8 @@ using nlohmann::json;
 
 TEST(TimeFunction, StepIsBeforeUntilAtAndAfterFromAtOn) {
   // Exact values: a step holds two constants, no arithmetic.
-  const auto f = TimeFunction::from_json(json{{"type", "step"}, {"before", 100.0}, {"after", 1000.0}, {"at", 0.5}}, "/p");
+  const auto f = TimeFunction::from_json(
+      json{{"type", "step"}, {"before", 100.0}, {"after", 1000.0}, {"at", 0.5}}, "/p");
   EXPECT_EQ(f(0.0), 100.0);
   EXPECT_EQ(f(0.5 - 1e-12), 100.0);
   EXPECT_EQ(f(0.5), 1000.0);  // at `at` itself: after (a load applied at t = 0 is there at t = 0)
@@ -39,7 +40,8 @@ TEST(TimeFunction, OtherFormsKeepTheirValuesAtTheirPoints) {
 
 TEST(TimeFunction, StepWithoutAfterIsAnErrorAtItsPointer) {
   try {
-    (void)TimeFunction::from_json(json{{"type", "step"}, {"before", 0.0}, {"at", 1.0}}, "/base_pressure");
+    (void)TimeFunction::from_json(json{{"type", "step"}, {"before", 0.0}, {"at", 1.0}},
+                                  "/base_pressure");
     FAIL() << "no error";
   } catch (const ParameterError& e) {
     EXPECT_EQ(e.diagnostic().pointer, "/base_pressure");

@@ -24,7 +24,9 @@ constexpr double eta = 1e-3, beta = 1e-7;  // a stiff fluid: the drainage time H
 constexpr double porosity = 1 - pi / 6;
 constexpr double p_base = 1000;  // Pa
 
-double permeability() { return d * d * std::pow(porosity, 3) / (180 * std::pow(1 - porosity, 2)); }  // C = 180
+double permeability() {
+  return d * d * std::pow(porosity, 3) / (180 * std::pow(1 - porosity, 2));
+}  // C = 180
 
 // The lattice bed between z = 0 and the drained top at H, loaded at the base by a step to
 // p_base at t = 0 (Terzaghi's sudden load, here from below).
@@ -35,9 +37,18 @@ json seepage_case(double duration, double every) {
             {"fluid", {{"time_step", 1e-6}, {"adaptive", false}, {"audit_every", every}}},
             {"gravity", {0, 0, 0}},
             {"output", {{"progress", "none"}}}}},
-          {"domain", {{"lower", {0, 0, 0}}, {"upper", {width, width, height}}, {"periodic", {true, true, false}}}},
-          {"materials", {{"glass", {{"density", 2500}, {"youngs_modulus", 1e8}, {"poisson_ratio", 0.23}}}}},
-          {"sources", {{{"type", "lattice"}, {"material", "glass"}, {"diameter", d}, {"counts", {4, 4, 20}}, {"frozen", true}}}},
+          {"domain",
+           {{"lower", {0, 0, 0}},
+            {"upper", {width, width, height}},
+            {"periodic", {true, true, false}}}},
+          {"materials",
+           {{"glass", {{"density", 2500}, {"youngs_modulus", 1e8}, {"poisson_ratio", 0.23}}}}},
+          {"sources",
+           {{{"type", "lattice"},
+             {"material", "glass"},
+             {"diameter", d},
+             {"counts", {4, 4, 20}},
+             {"frozen", true}}}},
           {"grid", {{"cell_size", d}, {"bottom", {{"z", 0}}}, {"top", {{"z", height}}}}},
           {"fluid",
            {{"type", "darcy_compressible"},
@@ -47,7 +58,9 @@ json seepage_case(double duration, double every) {
           {"coupling", {{"type", "centroid"}}},
           {"writers",
            {{{"type", "fluid_profiles"}, {"every", every}},
-            {{"type", "fluid_monitor"}, {"every", every}, {"pressure_heights", {0.0002, 0.005, 0.0121, 0.0199}},
+            {{"type", "fluid_monitor"},
+             {"every", every},
+             {"pressure_heights", {0.0002, 0.005, 0.0121, 0.0199}},
              {"flux_heights", {0.01}}}}}};
 }
 
@@ -63,16 +76,23 @@ TEST(FluidGrid, CellSizesPerAxisAreRoundedToFitAndRecorded) {
   EXPECT_EQ(grid["cells"], json({3, 2, 13}));
   // Length / count in double precision, written by nlohmann with 17 digits: 1e-15 relative.
   const double expected[3] = {0.004 / 3, 0.002, 0.02 / 13};
-  for (int a = 0; a < 3; ++a) EXPECT_NEAR(grid["cell_size_m"][a].get<double>(), expected[a], 1e-15 * expected[a]) << a;
+  for (int a = 0; a < 3; ++a)
+    EXPECT_NEAR(grid["cell_size_m"][a].get<double>(), expected[a], 1e-15 * expected[a]) << a;
   EXPECT_EQ(grid["requested_cell_size_m"], json({0.0015, 0.002, 0.0015}));
   EXPECT_EQ(grid["rounded"], json({true, false, true}));
   EXPECT_EQ(resolved["grid"]["cell_size"], json({0.0015, 0.002, 0.0015}));  // the case as given
   const std::string log = read_file(out / "run.log");
-  EXPECT_NE(log.find("fluid grid: 3 x 2 x 13 cells of 0.00133333 x 0.002 x 0.00153846 m"), std::string::npos) << log;
-  EXPECT_NE(log.find("the x edge 0.0015 m does not divide the box's x length (0.004 m): 3 cells of 0.00133333 m"),
-            std::string::npos) << log;
-  EXPECT_NE(log.find("the z edge 0.0015 m does not divide the layer's height (0.02 m): 13 cells of 0.00153846 m"),
-            std::string::npos) << log;
+  EXPECT_NE(log.find("fluid grid: 3 x 2 x 13 cells of 0.00133333 x 0.002 x 0.00153846 m"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("the x edge 0.0015 m does not divide the box's x length (0.004 m): 3 cells of "
+                     "0.00133333 m"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("the z edge 0.0015 m does not divide the layer's height (0.02 m): 13 cells of "
+                     "0.00153846 m"),
+            std::string::npos)
+      << log;
   EXPECT_EQ(log.find("the y edge"), std::string::npos) << "2 mm divides 4 mm: no warning\n" << log;
 }
 
@@ -103,12 +123,14 @@ class Seepage : public ::testing::Test {
 TEST_F(Seepage, SurfacePressuresAndPressuresAtHeightsAreTheLinearProfile) {
   const Csv m(out_ / "fluid_monitor.csv");
   ASSERT_EQ(m.rows(), 5u);
-  EXPECT_EQ(m.column("base_pressure_Pa").front(), p_base) << "the step is at p_base at t = 0 itself";
+  EXPECT_EQ(m.column("base_pressure_Pa").front(), p_base)
+      << "the step is at p_base at t = 0 itself";
   EXPECT_EQ(m.column("base_pressure_Pa").back(), p_base);
   EXPECT_EQ(m.column("top_pressure_Pa").back(), 0.0) << "drained top";
   const double z[4] = {0.0002, 0.005, 0.0121, 0.0199};
   for (int k = 0; k < 4; ++k)
-    EXPECT_NEAR(m.column("pressure_" + std::to_string(k) + "_Pa").back(), p_base * (1 - z[k] / height), 1e-6 * p_base)
+    EXPECT_NEAR(m.column("pressure_" + std::to_string(k) + "_Pa").back(),
+                p_base * (1 - z[k] / height), 1e-6 * p_base)
         << "z = " << z[k];
 }
 
@@ -124,16 +146,18 @@ TEST_F(Seepage, DarcyVelocityAndFluxesAreDarcysLaw) {
   }
   EXPECT_EQ(layers, 20);
   const Csv m(out_ / "fluid_monitor.csv");
-  const std::pair<const char*, const char*> faces[3] = {{"base_flux_m3_s", "base_darcy_velocity_m_s"},
-                                                       {"top_flux_m3_s", "top_darcy_velocity_m_s"},
-                                                       {"flux_0_m3_s", "darcy_velocity_0_m_s"}};  // z = H/2
+  const std::pair<const char*, const char*> faces[3] = {
+      {"base_flux_m3_s", "base_darcy_velocity_m_s"},
+      {"top_flux_m3_s", "top_darcy_velocity_m_s"},
+      {"flux_0_m3_s", "darcy_velocity_0_m_s"}};  // z = H/2
   for (const auto& [flux, velocity] : faces) {
     EXPECT_NEAR(m.column(flux).back(), q * area, 1e-6 * q * area) << flux;
     EXPECT_NEAR(m.column(velocity).back(), q, 1e-6 * q) << velocity;
   }
   // The top's outflow is the base inflow the solver reports in the audit (the same steady flux).
   const Csv audit(out_ / "fluid_audit.csv");
-  EXPECT_NEAR(m.column("top_flux_m3_s").back(), audit.column("base_inflow_m3_s").back(), 1e-6 * q * area);
+  EXPECT_NEAR(m.column("top_flux_m3_s").back(), audit.column("base_inflow_m3_s").back(),
+              1e-6 * q * area);
 }
 
 TEST_F(Seepage, TheLoggedDiffusivityIsGorens) {
@@ -145,7 +169,8 @@ TEST_F(Seepage, TheLoggedDiffusivityIsGorens) {
   const double logged = std::stod(log.substr(at + key.size()));
   const double expected = permeability() / (eta * porosity * beta);  // 46.0 m^2/s
   EXPECT_NEAR(logged, expected, 1e-5 * expected);
-  EXPECT_NE(log.find("layer mean porosity 0.476401,"), std::string::npos) << log;  // 1 - pi/6 to 6 digits
+  EXPECT_NE(log.find("layer mean porosity 0.476401,"), std::string::npos)
+      << log;  // 1 - pi/6 to 6 digits
 }
 
 // A step of the base pressure from 0 to p_base at t = 0 under a drained top, the bed at p = 0:
@@ -154,24 +179,28 @@ TEST_F(Seepage, TheLoggedDiffusivityIsGorens) {
 // load at the base; the sine series of 1 - z/H has the coefficients 2 / (n pi)).
 double step_load(double z_over_h, double tv) {
   double p = 1 - z_over_h;
-  for (int n = 1; n <= 400; ++n) p -= 2 / (n * pi) * std::sin(n * pi * z_over_h) * std::exp(-n * n * pi * pi * tv);
+  for (int n = 1; n <= 400; ++n)
+    p -= 2 / (n * pi) * std::sin(n * pi * z_over_h) * std::exp(-n * n * pi * pi * tv);
   return p;
 }
 
 TEST(StepLoad, ABasePressureStepAtTZeroDiffusesAsTheSeries) {
   // beta_f = 1e-5 as in fluid_test.cpp's Terzaghi: H^2/c_v = 0.87 ms, steps of 0.00115 of it.
-  const double slow_beta = 1e-5, cv = permeability() / (eta * porosity * slow_beta), drainage = height * height / cv;
+  const double slow_beta = 1e-5, cv = permeability() / (eta * porosity * slow_beta),
+               drainage = height * height / cv;
   json c = seepage_case(0.5 * drainage, 0.05 * drainage);
   c["fluid"]["compressibility"] = slow_beta;
   TempDir dir("fluid_outputs");
   const auto out = run_case(dir, "step", c);
   const Csv profiles(out / "fluid_profiles.csv");
-  const auto t = profiles.column("time_s"), layer = profiles.column("layer"), p = profiles.column("pressure_Pa");
+  const auto t = profiles.column("time_s"), layer = profiles.column("layer"),
+             p = profiles.column("pressure_Pa");
   int checked = 0;
   double worst = 0;
   for (std::size_t r = 0; r < profiles.rows(); ++r) {
     const double tv = t[r] / drainage;
-    if (tv < 0.04) continue;  // the jump at the base is not resolved by 20 cells before (as Terzaghi)
+    if (tv < 0.04)
+      continue;  // the jump at the base is not resolved by 20 cells before (as Terzaghi)
     const double z = (layer[r] + 0.5) / 20;
     worst = std::max(worst, std::abs(p[r] / p_base - step_load(z, tv)));
     ++checked;
@@ -195,7 +224,9 @@ TEST(VansBed, DarcyVelocityIsEpsTimesTheSlipVelocity) {
   json c = seepage_case(0.05, 0.005);
   c["run"]["dem"]["time_step"] = 1e-4;
   c["run"]["fluid"] = {{"time_step", 1e-4}, {"adaptive", false}, {"audit_every", 0.0025}};
-  c["fluid"] = {{"type", "vans_incompressible"}, {"viscosity", eta}, {"base_pressure", {{"type", "constant"}, {"value", p_base}}}};
+  c["fluid"] = {{"type", "vans_incompressible"},
+                {"viscosity", eta},
+                {"base_pressure", {{"type", "constant"}, {"value", p_base}}}};
   c["drag"] = {{"type", "gidaspow"}};
   TempDir dir("fluid_outputs");
   const auto out = run_case(dir, "vans", c);
