@@ -215,7 +215,26 @@ TEST(CaseErrors, ARampWithoutItsRate) {
   expect_refused(run_case(c),
                  "config error: case.json at /fluid/base_pressure\n"
                  "  a \"ramp\" needs \"rate\"\n"
-                 "  constant: value; ramp: rate (and initial, start); table: points [[t, v], ...]\n");
+                 "  constant: value; ramp: rate (and initial, start); step: before, after, at; table: points [[t, v], ...]\n");
+}
+
+TEST(CaseErrors, AStepWithoutItsTime) {
+  json c = fluid_case();
+  c["fluid"] = {{"type", "darcy_compressible"}, {"base_pressure", {{"type", "step"}, {"before", 0}, {"after", 1000}}}};
+  expect_refused(run_case(c),
+                 "config error: case.json at /fluid/base_pressure\n"
+                 "  a \"step\" needs \"at\"\n"
+                 "  constant: value; ramp: rate (and initial, start); step: before, after, at; table: points [[t, v], ...]\n");
+}
+
+TEST(CaseErrors, ACellSizeOfTwoNumbers) {
+  json c = fluid_case();
+  c["fluid"] = {{"type", "darcy_compressible"}};
+  c["grid"]["cell_size"] = {0.001, 0.001};
+  const Refusal r = run_case(c);
+  EXPECT_EQ(r.outcome.exit_code, 2);
+  EXPECT_EQ(r.outcome.err.rfind("config error: case.json at /grid/cell_size\n", 0), 0u) << r.outcome.err;
+  EXPECT_FALSE(r.output_exists);
 }
 
 TEST(CaseErrors, APermeabilityFromNoDragLaw) {
