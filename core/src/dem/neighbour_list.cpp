@@ -261,6 +261,7 @@ void NeighbourList::carry_history(const ParticleArrays& p) {
   pairs_.tangential_force.assign(pairs_.size(), 0.0);
   wall_pairs_.normal_force.assign(wall_pairs_.size(), 0.0);
   wall_pairs_.tangential_force.assign(wall_pairs_.size(), 0.0);
+  clear_sliding_state();
   if (h == 0 || old_keys_a_.empty()) return;
   const HistoryIndex index(old_keys_a_, old_keys_b_);
   auto copy = [&](std::size_t entry, std::vector<double>& to, std::size_t k) {
@@ -323,7 +324,15 @@ void NeighbourList::restore(io::BinaryReader& in) {
     in.vector(*v);
   in.vector(wall0_);
   in.value(builds_);
+  clear_sliding_state();
   ++pairs_.generation;
+}
+
+void NeighbourList::clear_sliding_state() {
+  pairs_.tangential_vector.assign(3 * pairs_.size(), 0.0);
+  pairs_.sliding.assign(pairs_.size(), 0);
+  wall_pairs_.tangential_vector.assign(3 * wall_pairs_.size(), 0.0);
+  wall_pairs_.sliding.assign(wall_pairs_.size(), 0);
 }
 
 }  // namespace quicksand::dem

@@ -17,6 +17,11 @@ struct PairList {
   std::vector<double> history;      ///< stride doubles per pair
   std::vector<double> normal_force;      ///< |F_n| of the last force evaluation, N (0: not touching)
   std::vector<double> tangential_force;  ///< |F_t| of the last force evaluation, N
+  /// F_t on i of the last force evaluation, 3 per pair (x, y, z), N (j receives the opposite)
+  std::vector<double> tangential_vector;
+  /// 1 when the last force evaluation found the pair sliding: F_n > 0 and |F_t| at the Coulomb
+  /// cap, |F_t| >= (1 - 1e-12) mu F_n; else 0
+  std::vector<std::uint8_t> sliding;
   std::size_t stride = 0;
   std::uint64_t generation = 0;  ///< changes whenever i and j do (a build, a restore): for caches of pair indices
   std::size_t size() const { return i.size(); }
@@ -27,6 +32,8 @@ struct WallPairList {
   std::vector<std::uint32_t> particle, wall;
   std::vector<double> history;
   std::vector<double> normal_force, tangential_force;  ///< as in PairList, N
+  std::vector<double> tangential_vector;  ///< as in PairList: F_t on the particle, N
+  std::vector<std::uint8_t> sliding;      ///< as in PairList
   std::size_t stride = 0;
   std::size_t size() const { return particle.size(); }
 };
@@ -60,7 +67,9 @@ class NeighbourList {
 
   /// Writes the lists, their history and forces, and the reference positions (a checkpoint).
   void save(io::BinaryWriter& out) const;
-  /// Reads what save() wrote: the next rebuild happens exactly when it would have.
+  /// Reads what save() wrote: the next rebuild happens exactly when it would have. The tangential
+  /// force vectors and sliding flags are not saved (every force evaluation sets them before
+  /// anything reads them): they restart at zero.
   void restore(io::BinaryReader& in);
   /// Writes, in save()'s format, only the contacts that carry history or force, with ghosts
   /// replaced by their owners: enough for a later build to carry the history over by tags
@@ -76,6 +85,7 @@ class NeighbourList {
   void make_pairs(const ParticleArrays& p);
   void pair_walls(const ParticleArrays& p, const Domain& domain);
   void carry_history(const ParticleArrays& p);
+  void clear_sliding_state();  // tangential vectors and sliding flags sized to the lists, zero
 
   NeighbourSettings settings_;
   PairList pairs_;
