@@ -26,6 +26,7 @@ add_library(quicksand_core SHARED
   src/loop/checkpoint.cpp
   src/loop/coupled_loop.cpp
   src/loop/domain_reader.cpp
+  src/loop/particle_stop_events.cpp
   src/loop/phase_timer.cpp
   src/loop/run_settings.cpp
   src/state/material_table.cpp

@@ -1,11 +1,21 @@
 #include "quicksand/loop/case_models.hpp"
 
+#include <algorithm>
+
 #include "quicksand/config/json_pointer.hpp"
 #include "quicksand/errors.hpp"
 
 namespace quicksand {
 
 namespace {
+template <class I>
+Scheduled<I> scheduled(std::shared_ptr<I> model, const ModelSelection& m) {
+  Scheduled<I> s{std::move(model), m.common.at("every").get<double>(), {}, m.pointer, m.type};
+  if (m.common.contains("at")) s.at = m.common["at"].get<std::vector<double>>();
+  std::sort(s.at.begin(), s.at.end());
+  return s;
+}
+
 template <class I>
 std::shared_ptr<I> build(const ModelSelection& m, const Registry& registry, const std::string& source) {
   Parameters params(m.params, m.pointer);
@@ -45,10 +55,10 @@ CaseModels build_models(const ValidatedCase& validated, const Registry& registry
         models.controller_pointers.push_back(m.pointer);
         break;
       case Family::analysis_probe:
-        models.probes.push_back({build<AnalysisProbe>(m, registry, source), m.common.at("every").get<double>(), m.pointer, m.type});
+        models.probes.push_back(scheduled(build<AnalysisProbe>(m, registry, source), m));
         break;
       case Family::writer:
-        models.writers.push_back({build<Writer>(m, registry, source), m.common.at("every").get<double>(), m.pointer, m.type});
+        models.writers.push_back(scheduled(build<Writer>(m, registry, source), m));
         break;
     }
   }

@@ -28,7 +28,11 @@ constexpr double time_epsilon = 1e-9;
 }  // namespace
 
 CoupledLoop::CoupledLoop(RunSettings settings, CaseModels models, SimulationState state, RunContext run)
-    : settings_(std::move(settings)), models_(std::move(models)), state_(std::move(state)), run_(std::move(run)) {
+    : settings_(std::move(settings)),
+      models_(std::move(models)),
+      state_(std::move(state)),
+      run_(std::move(run)),
+      stop_events_(settings_) {
   state_.gravity = settings_.gravity;
 }
 
@@ -112,6 +116,7 @@ void CoupledLoop::prepare() {
   }
   check_models();
   find_stop_plate();
+  stop_events_.check(state_.particles);
   steps_ = choose_time_steps();
   steps_.skin = choose_skin();
   state_.step.dem_dt = steps_.dem;
@@ -291,8 +296,10 @@ void CoupledLoop::initialize() {
       models_.coupling->compute_fluid_forces(state_);
       dem::add_fluid_forces(state_.particles);
     }
-    next_probe_.assign(models_.probes.size(), 0.0);
-    next_writer_.assign(models_.writers.size(), 0.0);
+    next_probe_.clear(), next_writer_.clear();
+    for (const auto& p : models_.probes) next_probe_.push_back(p.at.empty() ? 0.0 : p.at.front());
+    for (const auto& w : models_.writers) next_writer_.push_back(w.at.empty() ? 0.0 : w.at.front());
+    stop_events_.observe(state_);  // a contact of the initial configuration counts as touching
     next_checkpoint_ = settings_.checkpoint_every.value_or(0.0);
     if (stop_plate_) stop_plate_x0_ = state_.plates[*stop_plate_].displacement[0];
   }
@@ -420,6 +427,7 @@ void CoupledLoop::dem_substep() {
       stopped_ = !stop_reason_.empty();
     }
   }
+  event_stop_due();
   sample_due();
 }
 
@@ -491,6 +499,7 @@ void CoupledLoop::save_checkpoint(std::ostream& stream) const {
   if (neighbours_) neighbours_->save(out);
   save_fluid_tail(out);
   save_probe_states(out);
+  stop_events_.save(out);
 }
 
 void CoupledLoop::save_stage_checkpoint(std::ostream& stream) const {
@@ -510,6 +519,7 @@ void CoupledLoop::save_stage_checkpoint(std::ostream& stream) const {
   if (neighbours_) neighbours_->save_contacts(out, state_.particles);
   save_fluid_tail(out);
   out.value<std::uint64_t>(0);  // no probe states: a new stage's probes start afresh
+  out.value<std::uint8_t>(0), out.value<std::uint8_t>(0);  // nor its stop events
 }
 
 void CoupledLoop::restore_checkpoint(std::istream& stream) {
@@ -550,11 +560,28 @@ void CoupledLoop::restore_checkpoint(std::istream& stream) {
   in.value(stop_plate_x0_);
   probe_states_.resize(in.value<std::uint64_t>());
   for (auto& [type, bytes] : probe_states_) in.string(type), in.string(bytes);
+  stop_events_.restore(in);
   // The run may be longer than the one that wrote the checkpoint; the steps themselves are equal.
   saved.fluid_steps = steps_.fluid_steps;
   steps_ = saved;
   restored_ = true;
 }
+
+namespace {
+// The time a scheduled model is next due after sampling at time t (s) with DEM step dt (s): the
+// next listed time after this step (infinity when none is left), the next step (every = 0), or
+// the next multiple of `every` (kept on the grid from t = 0). Only times are kept, no index, so
+// that a checkpoint's next times resume any schedule.
+template <class I>
+double next_due(const Scheduled<I>& s, double next, double t, double dt) {
+  if (!s.at.empty()) {
+    const auto later = std::upper_bound(s.at.begin(), s.at.end(), t + time_epsilon * dt);
+    return later == s.at.end() ? std::numeric_limits<double>::infinity() : *later;
+  }
+  if (s.every == 0) return t + 0.5 * dt;  // due at the next step, not again at this one after a restart
+  return next + s.every;
+}
+}  // namespace
 
 void CoupledLoop::sample_due() {
   const double t = state_.step.time;
@@ -562,13 +589,13 @@ void CoupledLoop::sample_due() {
     if (t + time_epsilon * steps_.dem < next_probe_[i]) continue;
     ScopedPhase timed(timer_, Phase::probes);
     models_.probes[i].model->sample(state_);
-    next_probe_[i] += models_.probes[i].every;
+    next_probe_[i] = next_due(models_.probes[i], next_probe_[i], t, steps_.dem);
   }
   for (std::size_t i = 0; i < models_.writers.size(); ++i) {
     if (t + time_epsilon * steps_.dem < next_writer_[i]) continue;
     ScopedPhase timed(timer_, Phase::writers);
     models_.writers[i].model->write(state_);
-    next_writer_[i] += models_.writers[i].every;
+    next_writer_[i] = next_due(models_.writers[i], next_writer_[i], t, steps_.dem);
   }
 }
 
@@ -584,6 +611,14 @@ std::string CoupledLoop::stop_due() const {
     if (settings_.stop_plate_creep && std::abs(plate.velocity[0]) < *settings_.stop_plate_creep) return "creep settled";
   }
   return "";
+}
+
+void CoupledLoop::event_stop_due() {
+  if (!stop_events_.active()) return;
+  stop_events_.observe(state_);
+  if (stopped_ || state_.step.time < settings_.stop_after) return;
+  stop_reason_ = stop_events_.reason(state_);
+  stopped_ = !stop_reason_.empty();
 }
 
 bool CoupledLoop::at_rest() const {

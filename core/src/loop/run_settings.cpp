@@ -34,6 +34,13 @@ RunSettings RunSettings::from_json(const nlohmann::json& run) {
   if (stop.contains("slip")) s.stop_slip = stop["slip"].get<double>();
   if (stop.contains("plate_speed")) s.stop_plate_speed = stop["plate_speed"].get<double>();
   if (stop.contains("plate_speed_below")) s.stop_plate_creep = stop["plate_speed_below"].get<double>();
+  if (stop.contains("contacts_ended")) s.stop_contacts_ended_tag = stop["contacts_ended"].at("tag").get<std::uint64_t>();
+  if (stop.contains("particle_speed")) {
+    const auto& speed = stop["particle_speed"];
+    s.stop_speed_tag = speed.at("tag").get<std::uint64_t>();
+    if (speed.contains("below")) s.stop_speed_below = speed["below"].get<double>();
+    if (speed.contains("above")) s.stop_speed_above = speed["above"].get<double>();
+  }
   const auto& checkpoint = run.at("checkpoint");
   if (checkpoint.contains("every")) s.checkpoint_every = checkpoint["every"].get<double>();
   s.checkpoint_at_end = checkpoint.at("at_end").get<bool>();

@@ -1,5 +1,6 @@
 #pragma once
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "quicksand/config/case_validator.hpp"
@@ -15,11 +16,13 @@
 
 namespace quicksand {
 
-/// A model sampled at a fixed interval of simulated time.
+/// A model sampled at a fixed interval of simulated time, at every DEM step (every = 0), or at
+/// listed times only (`at` not empty).
 template <class I>
 struct Scheduled {
   std::shared_ptr<I> model;
-  double every = 0;  ///< s
+  double every = 0;  ///< s; 0: every DEM step
+  std::vector<double> at;  ///< listed sampling times, s, ascending (replaces `every` when not empty)
   std::string pointer;  ///< where it sits in the case, for messages
   std::string type;     ///< its registered type name
 };

@@ -13,6 +13,7 @@
 
 #include "quicksand/interfaces/run_context.hpp"
 #include "quicksand/loop/case_models.hpp"
+#include "quicksand/loop/particle_stop_events.hpp"
 #include "quicksand/loop/phase_timer.hpp"
 #include "quicksand/loop/run_settings.hpp"
 #include "quicksand/state/simulation_state.hpp"
@@ -75,7 +76,8 @@ class CoupledLoop {
   /// Whether the run ended early because the particles came to rest (run/stop).
   bool stopped_at_rest() const { return stop_reason_ == "at rest"; }
   /// Why the run ended before its duration ("" when it did not): "at rest", "base pressure",
-  /// "slip", "plate speed", "creep settled".
+  /// "slip", "plate speed", "creep settled", "contacts ended", "particle speed below",
+  /// "particle speed above".
   const std::string& stop_reason() const { return stop_reason_; }
   /// Neighbour-list builds so far (0 when the contact model needs no pairs).
   std::uint64_t neighbour_builds() const { return neighbours_ ? neighbours_->builds() : 0; }
@@ -93,6 +95,7 @@ class CoupledLoop {
   void check_finite() const;
   bool at_rest() const;
   std::string stop_due() const;
+  void event_stop_due();  // the particle events of /run/stop, after every DEM step
   void contact_forces();
   void form_plates();
   void load_stage();
@@ -129,6 +132,7 @@ class CoupledLoop {
   bool stage_has_neighbours_ = false;
   std::optional<std::size_t> stop_plate_;  // index of /run/stop/plate
   double stop_plate_x0_ = 0;               // its x displacement at the start
+  ParticleStopEvents stop_events_;         // /run/stop/contacts_ended and particle_speed
   std::uint64_t materials_version_ = 0;  // of the table the contact model was initialized with
   bool finalized_ = false;
 };

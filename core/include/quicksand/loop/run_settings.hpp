@@ -34,6 +34,11 @@ struct RunSettings {
   std::optional<double> stop_slip;        ///< stop once that plate moved this far along x, m
   std::optional<double> stop_plate_speed; ///< stop once it moves faster than this along x, m/s
   std::optional<double> stop_plate_creep; ///< stop once it moves slower than this along x, m/s
+  /// Stop once the particle of this tag, having touched a particle or a wall, touches nothing.
+  std::optional<std::uint64_t> stop_contacts_ended_tag;
+  std::optional<std::uint64_t> stop_speed_tag;  ///< the particle the next two criteria watch
+  std::optional<double> stop_speed_below;       ///< stop once its speed |v| is below this, m/s
+  std::optional<double> stop_speed_above;       ///< stop once its speed |v| is above this, m/s
   std::optional<double> checkpoint_every; ///< simulated time between checkpoints, s
   bool checkpoint_at_end = false;         ///< write a checkpoint when the run ends
   bool stage_at_end = false;              ///< write checkpoints/stage.qsc (for --from) when the run ends
