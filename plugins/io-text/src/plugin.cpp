@@ -1,4 +1,5 @@
-// Plugin "io_text": text outputs (LAMMPS data files, CSV time series, fluid profiles).
+// Plugin "io_text": text outputs (LAMMPS data files, CSV time series, fluid profiles, contacts).
+#include "contacts_writer.hpp"
 #include "fluid_profiles_writer.hpp"
 #include "lammps_data_writer.hpp"
 #include "quicksand/plugin_descriptor.hpp"
@@ -16,6 +17,8 @@ void register_into(Registrar& r) {
                                    plugin_schemas::schema("writer/time_series"), {}});
   r.add<Writer, FluidProfilesWriter>({"fluid_profiles", "per-height profiles of the fluid grid (CSV)",
                                       plugin_schemas::schema("writer/fluid_profiles"), {}});
+  r.add<Writer, ContactsWriter>({"contacts", "one row per touching contact: forces, spring, sliding (CSV)",
+                                 plugin_schemas::schema("writer/contacts"), {}});
 }
 
 const PluginDescriptor descriptor = make_plugin_descriptor("io_text", QUICKSAND_PLUGIN_VERSION, &register_into);
