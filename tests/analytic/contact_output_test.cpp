@@ -1,7 +1,8 @@
-// The per-contact writer (writer.contacts) through the CLI, against the Hertz force of physics.md
-// 2.2 and the Coulomb cap of 2.3.
+// The per-contact writer (writer.contacts) and frozen (pinned) particles through the CLI, against
+// the Hertz force and impact of physics.md 2.2 and the Coulomb cap of 2.3.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "analytic_cases.hpp"
@@ -99,6 +100,65 @@ TEST(ContactsWriter, AnObliqueSlidingContactIsFlaggedAtTheCoulombCap) {
   EXPECT_LT(tx[last], 0.0);  // against the sliding direction
   EXPECT_EQ(tz[last], 0.0);  // in the tangent plane
   EXPECT_GT(csv.column("spring_x_m")[last], 0.0);  // reset on sliding so that -k_t s = F_t
+}
+
+// A free sphere at 1 m/s onto a frozen one, elastic: the contact lasts 2.94328 delta_max / v with
+// m* = m of the free sphere (the frozen one counts as infinitely heavy; two free spheres would
+// give m* = m/2 and a duration 24 % shorter) and R* = R/2. DEM step 0.01 Rayleigh times: some
+// 400 steps per contact, so the duration counted in steps is within 1 step (0.25 %) of it: 1 %.
+TEST(Frozen, AFreeSphereReboundsFromAFrozenOneAsFromInfiniteMass) {
+  TempDir dir("contacts");
+  json free = sphere(-(Glass::diameter + 1e-6), 0), pinned = sphere(0, 0);
+  free["velocity"] = {1.0, 0, 0};
+  pinned["frozen"] = true;
+  json c = contact_case({free, pinned}, 1.0, 0.0, {{"type", "hertz_mindlin"}}, 1.2e-4);
+  c["run"]["dem"] = {{"rayleigh_fraction", 0.01}};
+  const auto out = run_case(dir, "frozen", c);
+  const Trace a = read_trace(out / "trace.csv", 0), b = read_trace(out / "trace.csv", 1);
+  const double dt = dem_time_step(out);
+  double duration = 0;
+  for (double f : a.fx) duration += f != 0 ? dt : 0.0;
+  const double m = Glass::mass(), r_eff = Glass::radius / 2, v = 1.0;
+  const double delta_max = std::pow(15 * m * v * v / (16 * Glass::e_star() * std::sqrt(r_eff)), 0.4);
+  EXPECT_NEAR(duration, 2.94328 * delta_max / v, 0.01 * 2.94328 * delta_max / v);
+  EXPECT_NEAR(a.vx.back(), -1.0, 1e-4);  // elastic: the free sphere returns with its speed
+  ASSERT_FALSE(b.t.empty());
+  for (std::size_t k = 0; k < b.t.size(); ++k) {  // the frozen sphere never moved
+    EXPECT_EQ(b.x[k], 0.0);
+    EXPECT_EQ(b.z[k], 0.0);
+    EXPECT_EQ(b.vx[k], 0.0);
+  }
+  EXPECT_NE(*std::max_element(b.fx.begin(), b.fx.end()), 0.0);  // though it felt the impact
+}
+
+// "freeze" on a source: of two spheres 3 d apart under gravity, the one in the box stays where
+// it is; the other falls g t^2 / 2 (velocity Verlet is exact under constant gravity).
+TEST(Frozen, ASourceFreezesTheParticlesInItsBox) {
+  TempDir dir("contacts");
+  json c = contact_case(json::array(), 0.9, 0.5, {{"type", "hertz_mindlin"}}, 1e-3);
+  c["run"]["gravity"] = {0, 0, -9.81};
+  c["sources"] = {{{"type", "lattice"}, {"material", "glass"}, {"diameter", Glass::diameter}, {"counts", {1, 1, 2}},
+                   {"spacing", 3e-3}, {"freeze", {{"upper", {1, 1, 2e-3}}}}}};
+  c["probes"][0]["every"] = 5e-4;
+  const auto out = run_case(dir, "box", c);
+  const Trace low = read_trace(out / "trace.csv", 0), high = read_trace(out / "trace.csv", 1);
+  ASSERT_EQ(low.t.size(), 3u);
+  EXPECT_EQ(low.z.back(), low.z.front());
+  EXPECT_EQ(low.z.front(), 1.5e-3);
+  EXPECT_EQ(low.vz.back(), 0.0);
+  const double t = high.t.back();
+  EXPECT_NEAR(high.z.front() - high.z.back(), 0.5 * 9.81 * t * t, 1e-12);
+}
+
+TEST(Frozen, AFrozenListParticleWithAVelocityIsRefused) {
+  TempDir dir("contacts");
+  json s = sphere(0, 0);
+  s["frozen"] = true;
+  s["velocity"] = {1.0, 0, 0};
+  dir.write("c.json", contact_case(json::array({s}), 0.9, 0.5, {{"type", "hertz_mindlin"}}, 1e-6));
+  const auto o = run_shell(cli() + " run c.json --output c", dir.path());
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("/sources/0/particles/0"), std::string::npos) << o.err;
 }
 
 }  // namespace

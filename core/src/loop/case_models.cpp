@@ -16,6 +16,15 @@ Scheduled<I> scheduled(std::shared_ptr<I> model, const ModelSelection& m) {
   return s;
 }
 
+std::optional<FreezeBox> freeze_box(const ModelSelection& m) {
+  if (!m.common.contains("freeze")) return std::nullopt;
+  const auto& f = m.common["freeze"];
+  FreezeBox box;
+  if (f.contains("lower")) box.lower = f["lower"].get<std::array<double, 3>>();
+  if (f.contains("upper")) box.upper = f["upper"].get<std::array<double, 3>>();
+  return box;
+}
+
 template <class I>
 std::shared_ptr<I> build(const ModelSelection& m, const Registry& registry, const std::string& source) {
   Parameters params(m.params, m.pointer);
@@ -37,6 +46,7 @@ CaseModels build_models(const ValidatedCase& validated, const Registry& registry
       case Family::particle_source:
         models.sources.push_back(build<ParticleSource>(m, registry, source));
         models.source_pointers.push_back(m.pointer);
+        models.source_freezes.push_back(freeze_box(m));
         break;
       case Family::contact_model:
         models.contact = build<ContactModel>(m, registry, source);

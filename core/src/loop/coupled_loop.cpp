@@ -97,7 +97,9 @@ void CoupledLoop::prepare() {
                           {"remove /sources, or run without --from"}});
   for (std::size_t k = 0; k < models_.sources.size(); ++k) {
     try {
+      const std::size_t first = state_.particles.size();
       models_.sources[k]->insert(state_);
+      if (k < models_.source_freezes.size() && models_.source_freezes[k]) freeze(first, *models_.source_freezes[k]);
     } catch (const ParameterError& e) {  // a source refusing its parameters: say where it sits
       Diagnostic d = e.diagnostic();
       d.pointer = (k < models_.source_pointers.size() ? models_.source_pointers[k] : "") + d.pointer;
@@ -182,6 +184,15 @@ void CoupledLoop::contact_forces() {
   models_.contact->add_forces(view);
   p.fold_ghost_forces();
   dem::gather_plate_forces(p, state_.plates);
+}
+
+void CoupledLoop::freeze(std::size_t first, const FreezeBox& box) {
+  auto& p = state_.particles;
+  for (std::size_t i = first; i < p.size(); ++i) {
+    if (p.motion[i] != ParticleMotion::free || !centre_inside(p, i, box.lower, box.upper)) continue;
+    p.motion[i] = ParticleMotion::frozen;
+    p.vx[i] = p.vy[i] = p.vz[i] = p.wx[i] = p.wy[i] = p.wz[i] = 0.0;
+  }
 }
 
 void CoupledLoop::form_plates() {

@@ -17,6 +17,7 @@ class ParticleList final : public ParticleSource {
   struct Entry {
     ParticleSeed seed;
     std::string material;
+    bool frozen = false;  // held fixed
   };
   std::vector<Entry> entries_;
 };

@@ -1,5 +1,8 @@
 #pragma once
+#include <array>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,10 +30,20 @@ struct Scheduled {
   std::string type;     ///< its registered type name
 };
 
+/// The box whose particles a source inserts frozen (its "freeze" key), m; unbounded where the
+/// case gives no corner.
+struct FreezeBox {
+  std::array<double, 3> lower = {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                                 -std::numeric_limits<double>::infinity()};
+  std::array<double, 3> upper = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                                 std::numeric_limits<double>::infinity()};
+};
+
 /// The models a case selects, built from their validated parameters.
 struct CaseModels {
   std::vector<std::shared_ptr<ParticleSource>> sources;
   std::vector<std::string> source_pointers;  ///< where each source sits in the case, for messages
+  std::vector<std::optional<FreezeBox>> source_freezes;  ///< each source's "freeze" box, if any
   std::shared_ptr<ContactModel> contact;
   std::shared_ptr<DragLaw> drag;
   std::shared_ptr<FluidSolver> fluid;

@@ -97,6 +97,8 @@ class CoupledLoop {
   std::string stop_due() const;
   void event_stop_due();  // the particle events of /run/stop, after every DEM step
   void contact_forces();
+  /// Freezes the particles from index `first` on whose centres lie in `box` (a source's "freeze").
+  void freeze(std::size_t first, const FreezeBox& box);
   void form_plates();
   void load_stage();
   void carry_stage_history();
