@@ -53,7 +53,7 @@ TEST(CaseErrors, WrongType) {
   expect_refused(run_case(c),
                  "config error: case.json at /run/output/every\n"
                  "  wrong type: got string \"often\"\n"
-                 "  allowed: a number > 0 [s]\n");
+                 "  allowed: a number >= 0 [s]\n");
 }
 
 TEST(CaseErrors, OutOfRange) {
