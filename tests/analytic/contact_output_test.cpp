@@ -67,7 +67,8 @@ TEST(ContactsWriter, ASphereOnAWallHasItsOverlapAndTheHertzForce) {
   const double overlap = csv.column("overlap_m")[0];
   EXPECT_NEAR(overlap, delta, 1e-12 * delta);
   // Sphere on a plane of the same glass: R* = R.
-  EXPECT_NEAR(csv.column("normal_force_N")[0], hertz_force(Glass::radius, overlap), 1e-12 * hertz_force(Glass::radius, overlap));
+  EXPECT_NEAR(csv.column("normal_force_N")[0], hertz_force(Glass::radius, overlap),
+              1e-12 * hertz_force(Glass::radius, overlap));
   EXPECT_EQ(csv.column("normal_z")[0], -1.0);  // into the wall
   EXPECT_EQ(csv.column("contact_z_m")[0], 0.0);
 }
@@ -89,16 +90,18 @@ TEST(ContactsWriter, AnObliqueSlidingContactIsFlaggedAtTheCoulombCap) {
   const auto out = run_case(dir, "slide", c);
   const Csv csv(out / "contacts.csv");
   ASSERT_GE(csv.rows(), 15u);
-  const auto sliding = csv.column("sliding"), fn = csv.column("normal_force_N"), ft = csv.column("tangential_force_N");
+  const auto sliding = csv.column("sliding"), fn = csv.column("normal_force_N"),
+             ft = csv.column("tangential_force_N");
   const auto tx = csv.column("ft_x_N"), ty = csv.column("ft_y_N"), tz = csv.column("ft_z_N");
   EXPECT_EQ(sliding.front(), 0.0);  // t = 0: one step of spring (k_t v dt), below the cap
   const std::size_t last = csv.rows() - 1;
   EXPECT_EQ(sliding[last], 1.0);
   // The capped force is scaled to mu F_n: equal to a few roundings.
   EXPECT_NEAR(ft[last], mu * fn[last], 1e-12 * mu * fn[last]);
-  EXPECT_NEAR(std::sqrt(tx[last] * tx[last] + ty[last] * ty[last] + tz[last] * tz[last]), ft[last], 1e-12 * ft[last]);
-  EXPECT_LT(tx[last], 0.0);  // against the sliding direction
-  EXPECT_EQ(tz[last], 0.0);  // in the tangent plane
+  EXPECT_NEAR(std::sqrt(tx[last] * tx[last] + ty[last] * ty[last] + tz[last] * tz[last]), ft[last],
+              1e-12 * ft[last]);
+  EXPECT_LT(tx[last], 0.0);                        // against the sliding direction
+  EXPECT_EQ(tz[last], 0.0);                        // in the tangent plane
   EXPECT_GT(csv.column("spring_x_m")[last], 0.0);  // reset on sliding so that -k_t s = F_t
 }
 
@@ -119,7 +122,8 @@ TEST(Frozen, AFreeSphereReboundsFromAFrozenOneAsFromInfiniteMass) {
   double duration = 0;
   for (double f : a.fx) duration += f != 0 ? dt : 0.0;
   const double m = Glass::mass(), r_eff = Glass::radius / 2, v = 1.0;
-  const double delta_max = std::pow(15 * m * v * v / (16 * Glass::e_star() * std::sqrt(r_eff)), 0.4);
+  const double delta_max =
+      std::pow(15 * m * v * v / (16 * Glass::e_star() * std::sqrt(r_eff)), 0.4);
   EXPECT_NEAR(duration, 2.94328 * delta_max / v, 0.01 * 2.94328 * delta_max / v);
   EXPECT_NEAR(a.vx.back(), -1.0, 1e-4);  // elastic: the free sphere returns with its speed
   ASSERT_FALSE(b.t.empty());
@@ -137,8 +141,12 @@ TEST(Frozen, ASourceFreezesTheParticlesInItsBox) {
   TempDir dir("contacts");
   json c = contact_case(json::array(), 0.9, 0.5, {{"type", "hertz_mindlin"}}, 1e-3);
   c["run"]["gravity"] = {0, 0, -9.81};
-  c["sources"] = {{{"type", "lattice"}, {"material", "glass"}, {"diameter", Glass::diameter}, {"counts", {1, 1, 2}},
-                   {"spacing", 3e-3}, {"freeze", {{"upper", {1, 1, 2e-3}}}}}};
+  c["sources"] = {{{"type", "lattice"},
+                   {"material", "glass"},
+                   {"diameter", Glass::diameter},
+                   {"counts", {1, 1, 2}},
+                   {"spacing", 3e-3},
+                   {"freeze", {{"upper", {1, 1, 2e-3}}}}}};
   c["probes"][0]["every"] = 5e-4;
   const auto out = run_case(dir, "box", c);
   const Trace low = read_trace(out / "trace.csv", 0), high = read_trace(out / "trace.csv", 1);

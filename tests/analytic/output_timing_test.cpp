@@ -13,14 +13,16 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-constexpr double g = 9.81;      // m/s^2
-constexpr double gap = 1e-4;    // m, between the sphere's bottom and the floor at t = 0
-constexpr double v0 = 1.0;      // m/s, downwards at t = 0
+constexpr double g = 9.81;    // m/s^2
+constexpr double gap = 1e-4;  // m, between the sphere's bottom and the floor at t = 0
+constexpr double v0 = 1.0;    // m/s, downwards at t = 0
 
 // A glass sphere falling onto a glass floor under gravity, elastic (e = 1), frictionless.
 json falling_sphere(double duration) {
-  const json particles = {{{"position", {0, 0, Glass::radius + gap}}, {"diameter", Glass::diameter},
-                           {"material", "glass"}, {"velocity", {0, 0, -v0}}}};
+  const json particles = {{{"position", {0, 0, Glass::radius + gap}},
+                           {"diameter", Glass::diameter},
+                           {"material", "glass"},
+                           {"velocity", {0, 0, -v0}}}};
   json c = contact_case(particles, 1.0, 0.0, {{"type", "hertz_mindlin"}}, duration);
   c["walls"] = floor_wall();
   c["run"]["gravity"] = {0, 0, -g};
@@ -95,7 +97,8 @@ TEST(StopOnEvents, ARestartKeepsTheEventStateAndTheListedTimes) {
   for (const auto& e : fs::directory_iterator(whole / "checkpoints")) files.push_back(e.path());
   ASSERT_EQ(files.size(), 1u);
   dir.write("resume.json", c);
-  const auto o = run_shell(cli() + " run resume.json --output resumed --restart " + files[0].string(), dir.path());
+  const auto o = run_shell(
+      cli() + " run resume.json --output resumed --restart " + files[0].string(), dir.path());
   ASSERT_EQ(o.exit_code, 0) << o.err;
   const json a = derived(whole), b = derived(dir.path() / "resumed");
   EXPECT_EQ(a["stop_reason"], "contacts ended");
@@ -121,13 +124,15 @@ TEST(OutputTiming, EveryZeroWritesOneRowPerDemStep) {
   const auto steps = static_cast<std::size_t>(std::llround(d["end_time_s"].get<double>() / dt));
   ASSERT_EQ(t.size(), steps + 1);  // the initial state, then every step
   // time_s has 10 significant digits: a relative 1e-9 of the time.
-  for (std::size_t k = 0; k < t.size(); ++k) EXPECT_NEAR(t[k], static_cast<double>(k) * dt, 1e-9 * t.back()) << k;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    EXPECT_NEAR(t[k], static_cast<double>(k) * dt, 1e-9 * t.back()) << k;
 }
 
 TEST(OutputTiming, AtListedTimesWritesAtThoseTimes) {
   TempDir dir("timing");
   json c = falling_sphere(2e-4);
-  const std::vector<double> at = {1.234e-4, 0.0, 2e-5, 5e-5, 5e-5 + 1e-9};  // any order; the last two share a step
+  const std::vector<double> at = {1.234e-4, 0.0, 2e-5, 5e-5,
+                                  5e-5 + 1e-9};  // any order; the last two share a step
   c["writers"] = {{{"type", "time_series"}, {"at", at}}};
   c["probes"] = {{{"type", "particle_trace"}, {"at", {3e-5}}}};
   const auto out = run_case(dir, "at", c);

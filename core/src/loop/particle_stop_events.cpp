@@ -19,13 +19,17 @@ void ParticleStopEvents::check(const ParticleArrays& p) const {
     if (!tag) return;
     for (std::size_t i = 0; i < p.size(); ++i)
       if (p.tag[i] == *tag) return;
-    throw ParameterError({pointer, fmt::format("no particle has tag {}", *tag),
-                          {fmt::format("tags run from 0 to {} in the order of insertion", p.size() ? p.size() - 1 : 0)}});
+    throw ParameterError({pointer,
+                          fmt::format("no particle has tag {}", *tag),
+                          {fmt::format("tags run from 0 to {} in the order of insertion",
+                                       p.size() ? p.size() - 1 : 0)}});
   };
   refuse_missing(contacts_tag_, "/run/stop/contacts_ended/tag");
   refuse_missing(speed_tag_, "/run/stop/particle_speed/tag");
   if (speed_tag_ && !below_ && !above_)
-    throw ParameterError({"/run/stop/particle_speed", "neither 'below' nor 'above' is set", {"set one of them, in m/s"}});
+    throw ParameterError({"/run/stop/particle_speed",
+                          "neither 'below' nor 'above' is set",
+                          {"set one of them, in m/s"}});
 }
 
 std::size_t ParticleStopEvents::index_of(const ParticleArrays& p, std::uint64_t tag) {
@@ -37,7 +41,9 @@ std::size_t ParticleStopEvents::index_of(const ParticleArrays& p, std::uint64_t 
 
 bool ParticleStopEvents::touches(const SimulationState& state, std::size_t i) const {
   const auto& p = state.particles;
-  auto local = [&](std::size_t k) { return k < p.size() ? k : static_cast<std::size_t>(p.owner[k - p.size()]); };
+  auto local = [&](std::size_t k) {
+    return k < p.size() ? k : static_cast<std::size_t>(p.owner[k - p.size()]);
+  };
   if (state.pairs) {
     const auto& pairs = *state.pairs;
     for (std::size_t k = 0; k < pairs.size(); ++k)
@@ -48,7 +54,8 @@ bool ParticleStopEvents::touches(const SimulationState& state, std::size_t i) co
   if (state.wall_pairs) {
     const auto& walls = *state.wall_pairs;
     for (std::size_t k = 0; k < walls.size(); ++k)
-      if (walls.particle[k] == i && (walls.normal_force[k] > 0 || walls.tangential_force[k] > 0)) return true;
+      if (walls.particle[k] == i && (walls.normal_force[k] > 0 || walls.tangential_force[k] > 0))
+        return true;
   }
   return false;
 }

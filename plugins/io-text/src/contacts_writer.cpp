@@ -4,12 +4,12 @@
 
 #include <cmath>
 
-
 namespace quicksand::io {
 
 namespace {
 // The columns after the time and the two ids: overlap (m), |F_n| and |F_t| (N), F_t (N), the first
-// three history doubles (the tangential spring, m), the unit normal, the contact point (m), sliding.
+// three history doubles (the tangential spring, m), the unit normal, the contact point (m),
+// sliding.
 struct Row {
   double overlap = 0, fn = 0, ft = 0;
   const double* tangential = nullptr;  // 3
@@ -18,23 +18,29 @@ struct Row {
   int sliding = 0;
 };
 
-void copy_spring(const std::vector<double>& history, std::size_t stride, std::size_t k, double* spring) {
+void copy_spring(const std::vector<double>& history, std::size_t stride, std::size_t k,
+                 double* spring) {
   for (std::size_t q = 0; q < 3 && q < stride; ++q) spring[q] = history[k * stride + q];
 }
 
 std::string format_row(const Row& r) {
-  return fmt::format("{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
-                     "{:.17g},{:.17g},{:.17g},{}\n",
-                     r.overlap, r.fn, r.ft, r.tangential[0], r.tangential[1], r.tangential[2], r.spring[0], r.spring[1],
-                     r.spring[2], r.normal[0], r.normal[1], r.normal[2], r.point[0], r.point[1], r.point[2], r.sliding);
+  return fmt::format(
+      "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:."
+      "17g},"
+      "{:.17g},{:.17g},{:.17g},{}\n",
+      r.overlap, r.fn, r.ft, r.tangential[0], r.tangential[1], r.tangential[2], r.spring[0],
+      r.spring[1], r.spring[2], r.normal[0], r.normal[1], r.normal[2], r.point[0], r.point[1],
+      r.point[2], r.sliding);
 }
 }  // namespace
 
-ContactsWriter::ContactsWriter(Parameters& params) : file_(params.string("file")), walls_(params.boolean("walls")) {}
+ContactsWriter::ContactsWriter(Parameters& params)
+    : file_(params.string("file")), walls_(params.boolean("walls")) {}
 
 void ContactsWriter::initialize(const SimulationState&, const RunContext& run) {
   out_.open(run.output_dir / file_);
-  out_ << "time_s,tag_i,tag_j,wall,overlap_m,normal_force_N,tangential_force_N,ft_x_N,ft_y_N,ft_z_N,spring_x_m,spring_y_m,"
+  out_ << "time_s,tag_i,tag_j,wall,overlap_m,normal_force_N,tangential_force_N,ft_x_N,ft_y_N,ft_z_"
+          "N,spring_x_m,spring_y_m,"
           "spring_z_m,normal_x,normal_y,normal_z,contact_x_m,contact_y_m,contact_z_m,sliding\n";
 }
 
@@ -64,7 +70,8 @@ void ContactsWriter::write_pairs(const SimulationState& state) {
       row.point[q] = centre[q] + lever * row.normal[q];
     }
     row.sliding = pairs.sliding[k];
-    out_ << fmt::format("{:.13g},{},{},-1,", state.step.time, p.tag[i], p.tag[j]) << format_row(row);
+    out_ << fmt::format("{:.13g},{},{},-1,", state.step.time, p.tag[i], p.tag[j])
+         << format_row(row);
   }
 }
 
@@ -89,7 +96,8 @@ void ContactsWriter::write_walls(const SimulationState& state) {
       row.point[q] = centre[q] - s * wall.normal[q];
     }
     row.sliding = walls.sliding[k];
-    out_ << fmt::format("{:.13g},{},-1,{},", state.step.time, p.tag[i], walls.wall[k]) << format_row(row);
+    out_ << fmt::format("{:.13g},{},-1,{},", state.step.time, p.tag[i], walls.wall[k])
+         << format_row(row);
   }
 }
 
