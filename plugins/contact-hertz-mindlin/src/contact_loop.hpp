@@ -51,14 +51,15 @@ inline void cross(const double* a, const double* b, double* out) {
   out[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-/// Stores contact k's tangential force (tx, ty, tz) on i, N, and whether it slides: F_n > 0 and
-/// |F_t| >= (1 - 1e-12) mu F_n, from the normal and tangential forces already stored.
+/// Stores contact k's tangential force (tx, ty, tz) on i, N, and whether it slides: fn > 0 and
+/// |F_t| = ft >= (1 - 1e-12) mu fn (N). Called last where the contact is written back: the byte
+/// store may alias anything, so nothing is read after it.
 template <class Pairs>
-inline void record_tangential(Pairs& pairs, std::size_t k, double tx, double ty, double tz, double mu) {
+inline void record_tangential(Pairs& pairs, std::size_t k, double fn, double ft, double tx, double ty, double tz,
+                              double mu) {
   double* t = pairs.tangential_vector.data() + 3 * k;
   t[0] = tx, t[1] = ty, t[2] = tz;
-  const double fn = pairs.normal_force[k];
-  pairs.sliding[k] = fn > 0 && pairs.tangential_force[k] >= (1 - 1e-12) * mu * fn;
+  pairs.sliding[k] = static_cast<std::uint32_t>((fn > 0) & (ft >= (1 - 1e-12) * mu * fn));
 }
 
 /// Indices of the candidate pairs of `pairs` that touch (centre distance below r_i + r_j),
@@ -92,7 +93,7 @@ inline std::size_t screen_pairs(const ParticleArrays& p, dem::PairList& pairs, s
     if (stale) {
       for (std::size_t q = 0; q < h; ++q) history[q] = 0.0;
       pairs.normal_force[k] = pairs.tangential_force[k] = 0.0;
-      record_tangential(pairs, k, 0.0, 0.0, 0.0, 0.0);
+      record_tangential(pairs, k, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
     }
   }
   return count;
@@ -206,8 +207,6 @@ inline void scatter_lane(const PairBlock<C>& b, std::size_t l, ParticleArrays& p
   history[0] = b.s0[l], history[1] = b.s1[l], history[2] = b.s2[l];
   pairs.normal_force[k] = b.fn[l];
   pairs.tangential_force[k] = b.ft[l];
-  record_tangential(pairs, k, b.fx[l] + b.fn[l] * b.n0[l], b.fy[l] + b.fn[l] * b.n1[l], b.fz[l] + b.fn[l] * b.n2[l],
-                    b.coefficients[l]->friction);
   double roll[3] = {0, 0, 0};
   if (rolling == Rolling::constant_torque) {
     const double w_rel[3] = {b.wix[l] - b.wjx[l], b.wiy[l] - b.wjy[l], b.wiz[l] - b.wjz[l]};
@@ -218,6 +217,8 @@ inline void scatter_lane(const PairBlock<C>& b, std::size_t l, ParticleArrays& p
   p.fx[j] -= b.fx[l], p.fy[j] -= b.fy[l], p.fz[j] -= b.fz[l];
   p.tx[i] += b.ai[l] * b.nt0[l] + roll[0], p.ty[i] += b.ai[l] * b.nt1[l] + roll[1], p.tz[i] += b.ai[l] * b.nt2[l] + roll[2];
   p.tx[j] += b.aj[l] * b.nt0[l] - roll[0], p.ty[j] += b.aj[l] * b.nt1[l] - roll[1], p.tz[j] += b.aj[l] * b.nt2[l] - roll[2];
+  record_tangential(pairs, k, b.fn[l], b.ft[l], b.fx[l] + b.fn[l] * b.n0[l], b.fy[l] + b.fn[l] * b.n1[l],
+                    b.fz[l] + b.fn[l] * b.n2[l], b.coefficients[l]->friction);
 }
 
 /// Runs `kernel(input, coefficients, history) -> ContactOutput` over every touching pair and
@@ -263,7 +264,7 @@ void add_contact_forces(ContactView& view, const PairTable<C>& table, Rolling ro
     if (s >= p.radius[i]) {
       for (std::size_t q = 0; q < h; ++q) history[q] = 0.0;
       walls.normal_force[k] = walls.tangential_force[k] = 0.0;
-      record_tangential(walls, k, 0.0, 0.0, 0.0, 0.0);
+      record_tangential(walls, k, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
       continue;
     }
     ContactInput in{p.radius[i] - s, {-wall.normal[0], -wall.normal[1], -wall.normal[2]}, {}, p.radius[i], p.mass[i],
@@ -278,7 +279,6 @@ void add_contact_forces(ContactView& view, const PairTable<C>& table, Rolling ro
     walls.normal_force[k] = out.normal_force;
     walls.tangential_force[k] = std::sqrt(out.tangential[0] * out.tangential[0] + out.tangential[1] * out.tangential[1] +
                                           out.tangential[2] * out.tangential[2]);
-    record_tangential(walls, k, out.tangential[0], out.tangential[1], out.tangential[2], c.friction);
     double nt[3];
     cross(in.normal, out.tangential, nt);
     double roll[3] = {0, 0, 0};
@@ -290,6 +290,8 @@ void add_contact_forces(ContactView& view, const PairTable<C>& table, Rolling ro
     p.fy[i] += -out.normal_force * in.normal[1] + out.tangential[1];
     p.fz[i] += -out.normal_force * in.normal[2] + out.tangential[2];
     p.tx[i] += ai * nt[0] + roll[0], p.ty[i] += ai * nt[1] + roll[1], p.tz[i] += ai * nt[2] + roll[2];
+    record_tangential(walls, k, out.normal_force, walls.tangential_force[k], out.tangential[0], out.tangential[1],
+                      out.tangential[2], c.friction);
   }
 }
 

@@ -21,7 +21,7 @@ struct PairList {
   std::vector<double> tangential_vector;
   /// 1 when the last force evaluation found the pair sliding: F_n > 0 and |F_t| at the Coulomb
   /// cap, |F_t| >= (1 - 1e-12) mu F_n; else 0
-  std::vector<std::uint8_t> sliding;
+  std::vector<std::uint32_t> sliding;
   std::size_t stride = 0;
   std::uint64_t generation = 0;  ///< changes whenever i and j do (a build, a restore): for caches of pair indices
   std::size_t size() const { return i.size(); }
@@ -33,7 +33,7 @@ struct WallPairList {
   std::vector<double> history;
   std::vector<double> normal_force, tangential_force;  ///< as in PairList, N
   std::vector<double> tangential_vector;  ///< as in PairList: F_t on the particle, N
-  std::vector<std::uint8_t> sliding;      ///< as in PairList
+  std::vector<std::uint32_t> sliding;     ///< as in PairList
   std::size_t stride = 0;
   std::size_t size() const { return particle.size(); }
 };
