@@ -3,6 +3,7 @@
 // /run/stop/particle_speed against a free fall and Hertz rebound (physics.md 2.2).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "analytic_cases.hpp"
@@ -111,6 +112,33 @@ TEST(StopOnEvents, ARestartKeepsTheEventStateAndTheListedTimes) {
   ASSERT_EQ(t_resumed.size(), 2u);  // the rows after the checkpoint, none twice
   EXPECT_EQ(t_resumed[0], t_whole[1]);
   EXPECT_EQ(t_resumed[1], t_whole[2]);
+}
+
+// A case may resume with other outputs than the checkpoint's: a writer and a probe added at the
+// restart start there (before, their due times were read past the end of the checkpoint's).
+TEST(OutputTiming, ARestartWithAddedOutputsStartsThem) {
+  TempDir dir("timing");
+  json c = falling_sphere(2e-4);
+  c["run"]["checkpoint"] = {{"every", 1e-4}};
+  const auto first = run_case(dir, "first", c);
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(first / "checkpoints")) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  ASSERT_FALSE(files.empty());
+  c["writers"] = {{{"type", "time_series"}, {"every", 5e-5}}};
+  c["probes"] = {{{"type", "particle_trace"}, {"at", {5e-5, 1.5e-4}}}};
+  dir.write("more.json", c);
+  const auto o =
+      run_shell(cli() + " run more.json --output more --restart " + files[0].string(), dir.path());
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const double dt = derived(first)["dem_time_step_s"].get<double>();
+  const auto t = Csv(dir.path() / "more" / "time_series.csv").column("time_s");
+  ASSERT_EQ(t.size(), 2u);  // on its grid from t = 0 after the restart (~1e-4 s): 1.5e-4, 2e-4 s
+  EXPECT_NEAR(t[0], 1.5e-4, dt);
+  EXPECT_NEAR(t[1], 2e-4, dt);
+  const auto trace = Csv(dir.path() / "more" / "trace.csv").column("time_s");
+  ASSERT_EQ(trace.size(), 1u);  // the listed time after the restart only
+  EXPECT_NEAR(trace[0], 1.5e-4, dt);
 }
 
 TEST(OutputTiming, EveryZeroWritesOneRowPerDemStep) {

@@ -557,6 +557,7 @@ void CoupledLoop::restore_checkpoint(std::istream& stream) {
   in.vector(state_.domain.walls);
   in.vector(next_probe_);
   in.vector(next_writer_);
+  resume_schedules(state_.step.time, saved.dem);
   in.value(next_checkpoint_);
   const bool had_neighbours = in.value<std::uint8_t>() != 0;
   if (had_neighbours != (neighbours_ != nullptr))
@@ -579,6 +580,16 @@ void CoupledLoop::restore_checkpoint(std::istream& stream) {
 }
 
 namespace {
+// The first time at or after t (s) at which a scheduled model that has not sampled yet is due:
+// as if it had run from t = 0 (its grid of multiples of `every`, or its listed times), or now
+// when every = 0.
+template <class I>
+double first_due(const Scheduled<I>& s, double t, double dt) {
+  if (s.at.empty()) return s.every > 0 ? std::ceil((t - time_epsilon * dt) / s.every) * s.every : t;
+  const auto next = std::lower_bound(s.at.begin(), s.at.end(), t - time_epsilon * dt);
+  return next == s.at.end() ? std::numeric_limits<double>::infinity() : *next;
+}
+
 // The time a scheduled model is next due after sampling at time t (s) with DEM step dt (s): the
 // next listed time after this step (infinity when none is left), the next step (every = 0), or
 // the next multiple of `every` (kept on the grid from t = 0). Only times are kept, no index, so
@@ -593,6 +604,18 @@ double next_due(const Scheduled<I>& s, double next, double t, double dt) {
   return next + s.every;
 }
 }  // namespace
+
+// A case resumed with other probes or writers than the checkpoint's (allowed: the outputs may
+// differ): the checkpoint's due times go to the models at their places, models beyond them
+// start at their first due time from now (first_due()).
+void CoupledLoop::resume_schedules(double t, double dt) {
+  for (std::size_t i = next_probe_.size(); i < models_.probes.size(); ++i)
+    next_probe_.push_back(first_due(models_.probes[i], t, dt));
+  for (std::size_t i = next_writer_.size(); i < models_.writers.size(); ++i)
+    next_writer_.push_back(first_due(models_.writers[i], t, dt));
+  next_probe_.resize(models_.probes.size());
+  next_writer_.resize(models_.writers.size());
+}
 
 void CoupledLoop::sample_due() {
   const double t = state_.step.time;

@@ -92,6 +92,7 @@ class CoupledLoop {
   void fluid_audit_due();
   void dem_substep();
   void sample_due();
+  void resume_schedules(double t, double dt);  // due times (s) for the probes and writers a checkpoint lacks
   void check_finite() const;
   bool at_rest() const;
   std::string stop_due() const;
