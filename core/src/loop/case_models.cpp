@@ -1,11 +1,30 @@
 #include "quicksand/loop/case_models.hpp"
 
+#include <algorithm>
+
 #include "quicksand/config/json_pointer.hpp"
 #include "quicksand/errors.hpp"
 
 namespace quicksand {
 
 namespace {
+template <class I>
+Scheduled<I> scheduled(std::shared_ptr<I> model, const ModelSelection& m) {
+  Scheduled<I> s{std::move(model), m.common.at("every").get<double>(), {}, m.pointer, m.type};
+  if (m.common.contains("at")) s.at = m.common["at"].get<std::vector<double>>();
+  std::sort(s.at.begin(), s.at.end());
+  return s;
+}
+
+std::optional<FreezeBox> freeze_box(const ModelSelection& m) {
+  if (!m.common.contains("freeze")) return std::nullopt;
+  const auto& f = m.common["freeze"];
+  FreezeBox box;
+  if (f.contains("lower")) box.lower = f["lower"].get<std::array<double, 3>>();
+  if (f.contains("upper")) box.upper = f["upper"].get<std::array<double, 3>>();
+  return box;
+}
+
 template <class I>
 std::shared_ptr<I> build(const ModelSelection& m, const Registry& registry, const std::string& source) {
   Parameters params(m.params, m.pointer);
@@ -27,6 +46,7 @@ CaseModels build_models(const ValidatedCase& validated, const Registry& registry
       case Family::particle_source:
         models.sources.push_back(build<ParticleSource>(m, registry, source));
         models.source_pointers.push_back(m.pointer);
+        models.source_freezes.push_back(freeze_box(m));
         break;
       case Family::contact_model:
         models.contact = build<ContactModel>(m, registry, source);
@@ -45,10 +65,10 @@ CaseModels build_models(const ValidatedCase& validated, const Registry& registry
         models.controller_pointers.push_back(m.pointer);
         break;
       case Family::analysis_probe:
-        models.probes.push_back({build<AnalysisProbe>(m, registry, source), m.common.at("every").get<double>(), m.pointer, m.type});
+        models.probes.push_back(scheduled(build<AnalysisProbe>(m, registry, source), m));
         break;
       case Family::writer:
-        models.writers.push_back({build<Writer>(m, registry, source), m.common.at("every").get<double>(), m.pointer, m.type});
+        models.writers.push_back(scheduled(build<Writer>(m, registry, source), m));
         break;
     }
   }

@@ -29,7 +29,11 @@ constexpr double time_epsilon = 1e-9;
 }  // namespace
 
 CoupledLoop::CoupledLoop(RunSettings settings, CaseModels models, SimulationState state, RunContext run)
-    : settings_(std::move(settings)), models_(std::move(models)), state_(std::move(state)), run_(std::move(run)) {
+    : settings_(std::move(settings)),
+      models_(std::move(models)),
+      state_(std::move(state)),
+      run_(std::move(run)),
+      stop_events_(settings_) {
   state_.gravity = settings_.gravity;
 }
 
@@ -94,7 +98,9 @@ void CoupledLoop::prepare() {
                           {"remove /sources, or run without --from"}});
   for (std::size_t k = 0; k < models_.sources.size(); ++k) {
     try {
+      const std::size_t first = state_.particles.size();
       models_.sources[k]->insert(state_);
+      if (k < models_.source_freezes.size() && models_.source_freezes[k]) freeze(first, *models_.source_freezes[k]);
     } catch (const ParameterError& e) {  // a source refusing its parameters: say where it sits
       Diagnostic d = e.diagnostic();
       d.pointer = (k < models_.source_pointers.size() ? models_.source_pointers[k] : "") + d.pointer;
@@ -113,6 +119,7 @@ void CoupledLoop::prepare() {
   }
   check_models();
   find_stop_plate();
+  stop_events_.check(state_.particles);
   steps_ = choose_time_steps();
   steps_.skin = choose_skin();
   state_.step.dem_dt = steps_.dem;
@@ -183,6 +190,15 @@ void CoupledLoop::contact_forces(const dem::EndOfStepVelocity* dashpot_velocity)
   models_.contact->add_forces(view);
   p.fold_ghost_forces();
   dem::gather_plate_forces(p, state_.plates);
+}
+
+void CoupledLoop::freeze(std::size_t first, const FreezeBox& box) {
+  auto& p = state_.particles;
+  for (std::size_t i = first; i < p.size(); ++i) {
+    if (p.motion[i] != ParticleMotion::free || !centre_inside(p, i, box.lower, box.upper)) continue;
+    p.motion[i] = ParticleMotion::frozen;
+    p.vx[i] = p.vy[i] = p.vz[i] = p.wx[i] = p.wy[i] = p.wz[i] = 0.0;
+  }
 }
 
 void CoupledLoop::form_plates() {
@@ -308,8 +324,10 @@ void CoupledLoop::initialize() {
       models_.coupling->compute_fluid_forces(state_);
       dem::add_fluid_forces(state_.particles);
     }
-    next_probe_.assign(models_.probes.size(), 0.0);
-    next_writer_.assign(models_.writers.size(), 0.0);
+    next_probe_.clear(), next_writer_.clear();
+    for (const auto& p : models_.probes) next_probe_.push_back(p.at.empty() ? 0.0 : p.at.front());
+    for (const auto& w : models_.writers) next_writer_.push_back(w.at.empty() ? 0.0 : w.at.front());
+    stop_events_.observe(state_);  // a contact of the initial configuration counts as touching
     next_checkpoint_ = settings_.checkpoint_every.value_or(0.0);
     if (stop_plate_) stop_plate_x0_ = state_.plates[*stop_plate_].displacement[0];
   }
@@ -444,6 +462,7 @@ void CoupledLoop::dem_substep() {
       stopped_ = !stop_reason_.empty();
     }
   }
+  event_stop_due();
   sample_due();
 }
 
@@ -515,6 +534,7 @@ void CoupledLoop::save_checkpoint(std::ostream& stream) const {
   if (neighbours_) neighbours_->save(out);
   save_fluid_tail(out);
   save_probe_states(out);
+  stop_events_.save(out);
 }
 
 void CoupledLoop::save_stage_checkpoint(std::ostream& stream) const {
@@ -534,6 +554,7 @@ void CoupledLoop::save_stage_checkpoint(std::ostream& stream) const {
   if (neighbours_) neighbours_->save_contacts(out, state_.particles);
   save_fluid_tail(out);
   out.value<std::uint64_t>(0);  // no probe states: a new stage's probes start afresh
+  out.value<std::uint8_t>(0), out.value<std::uint8_t>(0);  // nor its stop events
 }
 
 void CoupledLoop::restore_checkpoint(std::istream& stream) {
@@ -560,6 +581,7 @@ void CoupledLoop::restore_checkpoint(std::istream& stream) {
   in.vector(state_.domain.walls);
   in.vector(next_probe_);
   in.vector(next_writer_);
+  resume_schedules(state_.step.time, saved.dem);
   in.value(next_checkpoint_);
   const bool had_neighbours = in.value<std::uint8_t>() != 0;
   if (had_neighbours != (neighbours_ != nullptr))
@@ -574,10 +596,49 @@ void CoupledLoop::restore_checkpoint(std::istream& stream) {
   in.value(stop_plate_x0_);
   probe_states_.resize(in.value<std::uint64_t>());
   for (auto& [type, bytes] : probe_states_) in.string(type), in.string(bytes);
+  stop_events_.restore(in);
   // The run may be longer than the one that wrote the checkpoint; the steps themselves are equal.
   saved.fluid_steps = steps_.fluid_steps;
   steps_ = saved;
   restored_ = true;
+}
+
+namespace {
+// The first time at or after t (s) at which a scheduled model that has not sampled yet is due:
+// as if it had run from t = 0 (its grid of multiples of `every`, or its listed times), or now
+// when every = 0.
+template <class I>
+double first_due(const Scheduled<I>& s, double t, double dt) {
+  if (s.at.empty()) return s.every > 0 ? std::ceil((t - time_epsilon * dt) / s.every) * s.every : t;
+  const auto next = std::lower_bound(s.at.begin(), s.at.end(), t - time_epsilon * dt);
+  return next == s.at.end() ? std::numeric_limits<double>::infinity() : *next;
+}
+
+// The time a scheduled model is next due after sampling at time t (s) with DEM step dt (s): the
+// next listed time after this step (infinity when none is left), the next step (every = 0), or
+// the next multiple of `every` (kept on the grid from t = 0). Only times are kept, no index, so
+// that a checkpoint's next times resume any schedule.
+template <class I>
+double next_due(const Scheduled<I>& s, double next, double t, double dt) {
+  if (!s.at.empty()) {
+    const auto later = std::upper_bound(s.at.begin(), s.at.end(), t + time_epsilon * dt);
+    return later == s.at.end() ? std::numeric_limits<double>::infinity() : *later;
+  }
+  if (s.every == 0) return t + 0.5 * dt;  // due at the next step, not again at this one after a restart
+  return next + s.every;
+}
+}  // namespace
+
+// A case resumed with other probes or writers than the checkpoint's (allowed: the outputs may
+// differ): the checkpoint's due times go to the models at their places, models beyond them
+// start at their first due time from now (first_due()).
+void CoupledLoop::resume_schedules(double t, double dt) {
+  for (std::size_t i = next_probe_.size(); i < models_.probes.size(); ++i)
+    next_probe_.push_back(first_due(models_.probes[i], t, dt));
+  for (std::size_t i = next_writer_.size(); i < models_.writers.size(); ++i)
+    next_writer_.push_back(first_due(models_.writers[i], t, dt));
+  next_probe_.resize(models_.probes.size());
+  next_writer_.resize(models_.writers.size());
 }
 
 void CoupledLoop::sample_due() {
@@ -586,13 +647,13 @@ void CoupledLoop::sample_due() {
     if (t + time_epsilon * steps_.dem < next_probe_[i]) continue;
     ScopedPhase timed(timer_, Phase::probes);
     models_.probes[i].model->sample(state_);
-    next_probe_[i] += models_.probes[i].every;
+    next_probe_[i] = next_due(models_.probes[i], next_probe_[i], t, steps_.dem);
   }
   for (std::size_t i = 0; i < models_.writers.size(); ++i) {
     if (t + time_epsilon * steps_.dem < next_writer_[i]) continue;
     ScopedPhase timed(timer_, Phase::writers);
     models_.writers[i].model->write(state_);
-    next_writer_[i] += models_.writers[i].every;
+    next_writer_[i] = next_due(models_.writers[i], next_writer_[i], t, steps_.dem);
   }
 }
 
@@ -608,6 +669,14 @@ std::string CoupledLoop::stop_due() const {
     if (settings_.stop_plate_creep && std::abs(plate.velocity[0]) < *settings_.stop_plate_creep) return "creep settled";
   }
   return "";
+}
+
+void CoupledLoop::event_stop_due() {
+  if (!stop_events_.active()) return;
+  stop_events_.observe(state_);
+  if (stopped_ || state_.step.time < settings_.stop_after) return;
+  stop_reason_ = stop_events_.reason(state_);
+  stopped_ = !stop_reason_.empty();
 }
 
 bool CoupledLoop::at_rest() const {

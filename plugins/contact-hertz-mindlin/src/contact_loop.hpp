@@ -55,6 +55,17 @@ inline void cross(const double* a, const double* b, double* out) {
   out[2] = a[0] * b[1] - a[1] * b[0];
 }
 
+/// Stores contact k's tangential force (tx, ty, tz) on i, N, and whether it slides: fn > 0 and
+/// |F_t| = ft >= (1 - 1e-12) mu fn (N). Called last where the contact is written back: the byte
+/// store may alias anything, so nothing is read after it.
+template <class Pairs>
+inline void record_tangential(Pairs& pairs, std::size_t k, double fn, double ft, double tx, double ty, double tz,
+                              double mu) {
+  double* t = pairs.tangential_vector.data() + 3 * k;
+  t[0] = tx, t[1] = ty, t[2] = tz;
+  pairs.sliding[k] = static_cast<std::uint32_t>((fn > 0) & (ft >= (1 - 1e-12) * mu * fn));
+}
+
 /// Indices of the candidate pairs of `pairs` that touch (centre distance below r_i + r_j),
 /// written without a branch per pair into the first (returned) count entries of `touching`; the history and forces of the pairs that
 /// do not touch are reset to zero (written only where they are not zero already).
@@ -86,6 +97,7 @@ inline std::size_t screen_pairs(const ParticleArrays& p, dem::PairList& pairs, s
     if (stale) {
       for (std::size_t q = 0; q < h; ++q) history[q] = 0.0;
       pairs.normal_force[k] = pairs.tangential_force[k] = 0.0;
+      record_tangential(pairs, k, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
     }
   }
   return count;
@@ -232,6 +244,8 @@ inline void scatter_lane(const PairBlock<C>& b, std::size_t l, ParticleArrays& p
   p.fx[j] -= b.fx[l], p.fy[j] -= b.fy[l], p.fz[j] -= b.fz[l];
   p.tx[i] += b.ai[l] * b.nt0[l] + roll[0], p.ty[i] += b.ai[l] * b.nt1[l] + roll[1], p.tz[i] += b.ai[l] * b.nt2[l] + roll[2];
   p.tx[j] += b.aj[l] * b.nt0[l] - roll[0], p.ty[j] += b.aj[l] * b.nt1[l] - roll[1], p.tz[j] += b.aj[l] * b.nt2[l] - roll[2];
+  record_tangential(pairs, k, b.fn[l], b.ft[l], b.fx[l] + b.fn[l] * b.n0[l], b.fy[l] + b.fn[l] * b.n1[l],
+                    b.fz[l] + b.fn[l] * b.n2[l], b.coefficients[l]->friction);
 }
 
 /// Runs `kernel(input, coefficients, history) -> ContactOutput` over every touching pair and
@@ -278,6 +292,7 @@ void add_contact_forces(ContactView& view, const PairTable<C>& table, Rolling ro
     if (s >= p.radius[i]) {
       for (std::size_t q = 0; q < h; ++q) history[q] = 0.0;
       walls.normal_force[k] = walls.tangential_force[k] = 0.0;
+      record_tangential(walls, k, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
       continue;
     }
     ContactInput in{p.radius[i] - s, {-wall.normal[0], -wall.normal[1], -wall.normal[2]}, {}, p.radius[i], p.mass[i],
@@ -309,6 +324,8 @@ void add_contact_forces(ContactView& view, const PairTable<C>& table, Rolling ro
     p.fy[i] += -out.normal_force * in.normal[1] + out.tangential[1];
     p.fz[i] += -out.normal_force * in.normal[2] + out.tangential[2];
     p.tx[i] += ai * nt[0] + roll[0], p.ty[i] += ai * nt[1] + roll[1], p.tz[i] += ai * nt[2] + roll[2];
+    record_tangential(walls, k, out.normal_force, walls.tangential_force[k], out.tangential[0], out.tangential[1],
+                      out.tangential[2], c.friction);
   }
 }
 

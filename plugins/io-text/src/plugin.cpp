@@ -1,4 +1,6 @@
-// Plugin "io_text": text outputs (LAMMPS data files, CSV time series, fluid profiles and monitors).
+// Plugin "io_text": text outputs (LAMMPS data files, CSV time series, fluid profiles and monitors,
+// contacts).
+#include "contacts_writer.hpp"
 #include "fluid_monitor_writer.hpp"
 #include "fluid_profiles_writer.hpp"
 #include "lammps_data_writer.hpp"
@@ -19,6 +21,8 @@ void register_into(Registrar& r) {
                                       plugin_schemas::schema("writer/fluid_profiles"), {}});
   r.add<Writer, FluidMonitorWriter>({"fluid_monitor", "surface pressures, pressures at heights and fluxes over time (CSV)",
                                      plugin_schemas::schema("writer/fluid_monitor"), {}});
+  r.add<Writer, ContactsWriter>({"contacts", "one row per touching contact: forces, spring, sliding (CSV)",
+                                 plugin_schemas::schema("writer/contacts"), {}});
 }
 
 const PluginDescriptor descriptor = make_plugin_descriptor("io_text", QUICKSAND_PLUGIN_VERSION, &register_into);

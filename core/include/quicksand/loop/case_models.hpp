@@ -1,5 +1,9 @@
 #pragma once
+#include <array>
+#include <limits>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "quicksand/config/case_validator.hpp"
@@ -15,19 +19,31 @@
 
 namespace quicksand {
 
-/// A model sampled at a fixed interval of simulated time.
+/// A model sampled at a fixed interval of simulated time, at every DEM step (every = 0), or at
+/// listed times only (`at` not empty).
 template <class I>
 struct Scheduled {
   std::shared_ptr<I> model;
-  double every = 0;  ///< s
+  double every = 0;  ///< s; 0: every DEM step
+  std::vector<double> at;  ///< listed sampling times, s, ascending (replaces `every` when not empty)
   std::string pointer;  ///< where it sits in the case, for messages
   std::string type;     ///< its registered type name
+};
+
+/// The box whose particles a source inserts frozen (its "freeze" key), m; unbounded where the
+/// case gives no corner.
+struct FreezeBox {
+  std::array<double, 3> lower = {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                                 -std::numeric_limits<double>::infinity()};
+  std::array<double, 3> upper = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                                 std::numeric_limits<double>::infinity()};
 };
 
 /// The models a case selects, built from their validated parameters.
 struct CaseModels {
   std::vector<std::shared_ptr<ParticleSource>> sources;
   std::vector<std::string> source_pointers;  ///< where each source sits in the case, for messages
+  std::vector<std::optional<FreezeBox>> source_freezes;  ///< each source's "freeze" box, if any
   std::shared_ptr<ContactModel> contact;
   std::shared_ptr<DragLaw> drag;
   std::shared_ptr<FluidSolver> fluid;

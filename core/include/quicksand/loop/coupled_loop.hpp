@@ -14,6 +14,7 @@
 
 #include "quicksand/interfaces/run_context.hpp"
 #include "quicksand/loop/case_models.hpp"
+#include "quicksand/loop/particle_stop_events.hpp"
 #include "quicksand/loop/phase_timer.hpp"
 #include "quicksand/loop/run_settings.hpp"
 #include "quicksand/state/simulation_state.hpp"
@@ -76,7 +77,8 @@ class CoupledLoop {
   /// Whether the run ended early because the particles came to rest (run/stop).
   bool stopped_at_rest() const { return stop_reason_ == "at rest"; }
   /// Why the run ended before its duration ("" when it did not): "at rest", "base pressure",
-  /// "slip", "plate speed", "creep settled".
+  /// "slip", "plate speed", "creep settled", "contacts ended", "particle speed below",
+  /// "particle speed above".
   const std::string& stop_reason() const { return stop_reason_; }
   /// Neighbour-list builds so far (0 when the contact model needs no pairs).
   std::uint64_t neighbour_builds() const { return neighbours_ ? neighbours_->builds() : 0; }
@@ -91,6 +93,7 @@ class CoupledLoop {
   void fluid_audit_due();
   void dem_substep();
   void sample_due();
+  void resume_schedules(double t, double dt);  // due times (s) for the probes and writers a checkpoint lacks
   void check_finite() const;
   bool at_rest() const;
   std::string stop_due() const;
@@ -98,6 +101,9 @@ class CoupledLoop {
   void update_neighbours();
   /// Adds the contact forces; the dashpots see `dashpot_velocity` (null: the particles' own).
   void contact_forces(const dem::EndOfStepVelocity* dashpot_velocity);
+  void event_stop_due();  // the particle events of /run/stop, after every DEM step
+  /// Freezes the particles from index `first` on whose centres lie in `box` (a source's "freeze").
+  void freeze(std::size_t first, const FreezeBox& box);
   void form_plates();
   void load_stage();
   void carry_stage_history();
@@ -134,6 +140,7 @@ class CoupledLoop {
   bool stage_has_neighbours_ = false;
   std::optional<std::size_t> stop_plate_;  // index of /run/stop/plate
   double stop_plate_x0_ = 0;               // its x displacement at the start
+  ParticleStopEvents stop_events_;         // /run/stop/contacts_ended and particle_speed
   std::uint64_t materials_version_ = 0;  // of the table the contact model was initialized with
   bool finalized_ = false;
 };
