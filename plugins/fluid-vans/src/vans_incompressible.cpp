@@ -29,6 +29,8 @@ VansIncompressible::VansIncompressible(Parameters& params)
       tolerance_(params.number("tolerance")),
       courant_(params.number("courant")),
       advection_(params.boolean("advection")) {
+  const auto u0 = params.numbers("initial_velocity", 3);
+  initial_velocity_ = {u0[0], u0[1], u0[2]};
   fluid_.density = params.number("density");
   fluid_.viscosity = params.number("viscosity");
   fluid_.compressibility = 0;
@@ -41,6 +43,9 @@ void VansIncompressible::initialize(SimulationState& state, const RunContext& ru
   g.carries_velocity = true;
   if (run.restarted) return;
   if (!g.base_pressure_controlled) g.base_pressure = base_pressure_(state.step.time);
+  std::fill(g.fluid_vx.begin(), g.fluid_vx.end(), initial_velocity_[0]);
+  std::fill(g.fluid_vy.begin(), g.fluid_vy.end(), initial_velocity_[1]);
+  std::fill(g.fluid_vz.begin(), g.fluid_vz.end(), initial_velocity_[2]);
 }
 
 double VansIncompressible::next_time_step() const {

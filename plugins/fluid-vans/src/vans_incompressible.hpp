@@ -48,6 +48,7 @@ class VansIncompressible final : public FluidSolver {
   TimeFunction base_pressure_;
   double min_porosity_, tolerance_, courant_;
   bool advection_;
+  std::array<double, 3> initial_velocity_;  // m/s, the fluid velocity everywhere at the start
   double proposal_ = 0;
 };
 
