@@ -89,9 +89,10 @@ TEST(ErgunBed, SteadyFlowMatchesErgunForGidaspow) {
                             bed_case(0.05, {{"type", "vans_incompressible"}, {"base_pressure", {{"type", "constant"}, {"value", 1000}}}}, mu));
   const Csv audit(out / "fluid_audit.csv");
   const double superficial = audit.column("base_inflow_m3_s").back() / (0.004 * 0.004);
-  // 5 figures of the closed form; the flow has relaxed (rho eps / beta ~ 3 ms, 50 ms run)
-  // and the drag uses the slip of the previous step (steady: the same): 1e-3 (measured 3.2e-4).
-  EXPECT_NEAR(superficial, expected, 1e-3 * expected);
+  // The flow has relaxed (rho eps / beta ~ 3 ms, 50 ms run: e^-16), the drag uses the slip of
+  // the previous step (steady: the same) and no shear acts at the open bounds: 1e-8 (measured
+  // 2e-11; 3.2e-4 when the bounds were no-slip for w).
+  EXPECT_NEAR(superficial, expected, 1e-8 * expected);
   const auto given = audit.column("drag_on_particles_z_N"), lost = audit.column("drag_lost_by_fluid_z_N");
   for (std::size_t r = 0; r < audit.rows(); ++r) EXPECT_NEAR(given[r], lost[r], 1e-9 * std::abs(given.back())) << "row " << r;
   // The particles carry the pressure drop: drag plus -V grad p over the bed is 1000 Pa x A.

@@ -53,7 +53,7 @@ double VansIncompressible::next_time_step() const {
 }
 
 // Advection (first-order upwind) and viscous stress of the fluid, explicit, per unit volume, N/m^3.
-// The bounds are no-slip walls at rest tangentially and move with their plates vertically.
+// Interior faces: the means of the two cells; the z bounds: bound_terms.
 std::array<double, 3> VansIncompressible::explicit_terms(const FluidGrid& g, std::size_t ix, std::size_t iy,
                                                          std::size_t iz, const std::vector<double>& eps) const {
   const std::size_t c = g.index(ix, iy, iz);
@@ -65,17 +65,13 @@ std::array<double, 3> VansIncompressible::explicit_terms(const FluidGrid& g, std
     const int axis = f / 2;
     const double sign = f % 2 == 0 ? -1.0 : 1.0;  // outward normal along the axis
     const std::size_t o = nb[static_cast<std::size_t>(f)];
-    double value[3], eps_face;
-    if (o == none) {  // a z bound: the wall's velocity (vertical: the bound's own)
-      const double wall = f == 4 ? g.v_bottom : g.v_top;
-      for (int k = 0; k < 3; ++k) value[k] = k == 2 ? wall : 0.0;
-      eps_face = eps[c];
-      // viscous: the wall at half a cell
-      for (int k = 0; k < 3; ++k) e[static_cast<std::size_t>(k)] += fluid_.viscosity * eps_face * (value[k] - (*u[k])[c]) / (0.5 * h[2] * h[2]);
+    if (o == none) {
+      add_bound_terms(g, c, f == 4, eps[c], e);
       continue;
     }
+    double value[3];
     for (int k = 0; k < 3; ++k) value[k] = (*u[k])[o];
-    eps_face = 0.5 * (eps[c] + eps[o]);
+    const double eps_face = 0.5 * (eps[c] + eps[o]);
     for (int k = 0; k < 3; ++k)
       e[static_cast<std::size_t>(k)] += fluid_.viscosity * eps_face * (value[k] - (*u[k])[c]) / (h[axis] * h[axis]);
     if (advection_) {
@@ -86,6 +82,27 @@ std::array<double, 3> VansIncompressible::explicit_terms(const FluidGrid& g, std
     }
   }
   return e;
+}
+
+// The face of cell c on the base (base) or the top, porosity eps there. An open bound (the base,
+// a drained top) lets the fluid through with zero normal gradient of every velocity component:
+// no viscous stress, and the advective flux eps (w - v_bound) through the moving bound carries
+// the upwind value, which zero gradient makes the cell's own velocity whether the fluid leaves
+// or enters. An undrained top is an impermeable plate: no-slip at half a cell (at rest
+// tangentially, the plate's velocity vertically) and no flux through it.
+void VansIncompressible::add_bound_terms(const FluidGrid& g, std::size_t c, bool base, double eps,
+                                         std::array<double, 3>& e) const {
+  const double u[3] = {g.fluid_vx[c], g.fluid_vy[c], g.fluid_vz[c]};
+  const double h = g.dz();
+  if (!base && top_ == TopCondition::undrained) {
+    const double wall[3] = {0.0, 0.0, g.v_top};
+    for (std::size_t k = 0; k < 3; ++k) e[k] += fluid_.viscosity * eps * (wall[k] - u[k]) / (0.5 * h * h);
+    return;
+  }
+  if (!advection_) return;
+  const double outward = base ? g.v_bottom - u[2] : u[2] - g.v_top;  // relative to the bound, m/s
+  const double flux = eps * outward / h;                              // per unit volume, 1/s
+  for (std::size_t k = 0; k < 3; ++k) e[k] -= fluid_.density * flux * u[k];
 }
 
 VansIncompressible::Predictor VansIncompressible::predict(const FluidGrid& g, double dt) const {

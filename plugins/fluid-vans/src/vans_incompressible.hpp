@@ -20,7 +20,9 @@ namespace quicksand::vans {
 /// (Eigen conjugate gradients) whose face fluxes conserve volume exactly. In the Darcy limit
 /// (B large, steady) eps (u - u_s) = -(eps^2 / B) grad p: Darcy with k = mu eps^2 / beta, the
 /// incompressible limit of darcy_compressible with its drag-law permeability. Advection first
-/// order upwind and viscosity explicit. Parameters: schemas/fluid/vans_incompressible.schema.json.
+/// order upwind and viscosity explicit. Bounds: the base and a drained top are open (fluid
+/// passes through with zero normal gradient of the velocity), an undrained top is a no-slip
+/// impermeable plate. Parameters: schemas/fluid/vans_incompressible.schema.json.
 class VansIncompressible final : public FluidSolver {
  public:
   explicit VansIncompressible(Parameters& params);
@@ -40,6 +42,7 @@ class VansIncompressible final : public FluidSolver {
   Predictor predict(const FluidGrid& g, double dt) const;
   std::array<double, 3> explicit_terms(const FluidGrid& g, std::size_t ix, std::size_t iy, std::size_t iz,
                                        const std::vector<double>& eps) const;
+  void add_bound_terms(const FluidGrid& g, std::size_t c, bool base, double eps, std::array<double, 3>& e) const;
   void solve_pressure(FluidGrid& g, const Predictor& pr, double now) const;
   void correct(FluidGrid& g, const Predictor& pr);
 
