@@ -78,5 +78,48 @@ TEST(VansOpenBounds, FrozenBedParticlesCarryThePressureDrop) {
   }
 }
 
+// Ergun's pressure gradient for the superficial velocity U through the simple-cubic bed,
+// Pa/m: 150 mu (1-n)^2 U / (n^3 d^2) + 1.75 rho (1-n) U^2 / (n^3 d) (physics.md §5).
+double ergun_gradient(double superficial, double viscosity) {
+  const double n = 1 - pi / 6, d = 1e-3;
+  return 150 * viscosity * (1 - n) * (1 - n) * superficial / (n * n * n * d * d) +
+         1.75 * rho * (1 - n) * superficial * superficial / (n * n * n * d);
+}
+
+TEST(VansInlet, EmptyColumnCarriesTheInletFluxToTheDrainedTop) {
+  // The base velocity ramped at 1 m/s^2 from rest: continuity makes every layer's w = U(t) up
+  // to the drained top, the base flux is U A, and accelerating the column takes p_b = rho L
+  // dU/dt = 20 Pa (the pressure linear, nothing else acting). Round-off: 1e-12 of U, 1e-9 of
+  // p_b (the pressure solve's tolerance is 1e-10).
+  const double rate = 1.0, duration = 0.05;
+  TempDir dir("vans_bounds");
+  const json fluid = {{"base", "inflow"}, {"base_velocity", {{"type", "ramp"}, {"rate", rate}}}};
+  const auto out = run_case(dir, "inlet", column_case(duration, fluid, false));
+  const Csv profiles(out / "fluid_profiles.csv");
+  const auto t = profiles.column("time_s"), w = profiles.column("fluid_vz_m_s");
+  for (std::size_t r = 0; r < profiles.rows(); ++r) EXPECT_NEAR(w[r], rate * t[r], 1e-12 * rate * duration) << "row " << r;
+  const Csv audit(out / "fluid_audit.csv");
+  const auto ta = audit.column("time_s"), q = audit.column("base_inflow_m3_s"), pb = audit.column("base_pressure_Pa");
+  for (std::size_t r = 0; r < audit.rows(); ++r) {
+    EXPECT_NEAR(q[r], rate * ta[r] * area, 1e-12 * rate * duration * area) << "t = " << ta[r];
+    EXPECT_NEAR(pb[r], rho * height * rate, 1e-9 * rho * height * rate) << "t = " << ta[r];
+  }
+}
+
+TEST(VansInlet, FrozenBedTakesErgunsPressureDropForTheInletFlux) {
+  // 0.05 m/s of water into the frozen bed (Re_p = 50, Ergun's inertial term 53 % of the
+  // pressure drop): the solved base pressure is Ergun's L dp/dz for it, 804 Pa, and the
+  // particles carry p_b A. Gidaspow's dense branch is Ergun's law, the bed uniform and the flow
+  // steady after 0.1 s (relaxation 3 ms): 1e-8, the 9 digits fluid_audit.csv writes.
+  const double superficial = 0.05, expected = ergun_gradient(superficial, 1e-3) * height;
+  TempDir dir("vans_bounds");
+  const json fluid = {{"base", "inflow"}, {"base_velocity", {{"type", "constant"}, {"value", superficial}}}};
+  const auto out = run_case(dir, "bed", column_case(0.1, fluid, true));
+  const Csv audit(out / "fluid_audit.csv");
+  EXPECT_NEAR(audit.column("base_pressure_Pa").back(), expected, 1e-8 * expected);
+  EXPECT_NEAR(audit.column("base_inflow_m3_s").back(), superficial * area, 1e-12 * superficial * area);
+  EXPECT_NEAR(audit.column("particle_force_z_N").back(), expected * area, 1e-8 * expected * area);
+}
+
 }  // namespace
 }  // namespace quicksand::test

@@ -25,6 +25,8 @@ std::array<std::size_t, 6> neighbours(const FluidGrid& g, std::size_t ix, std::s
 VansIncompressible::VansIncompressible(Parameters& params)
     : top_(params.string("top") == "undrained" ? TopCondition::undrained : TopCondition::drained),
       base_pressure_(TimeFunction::from_json(params.raw("base_pressure"), "/base_pressure")),
+      inflow_(params.string("base") == "inflow"),
+      base_velocity_(TimeFunction::from_json(params.raw("base_velocity"), "/base_velocity")),
       min_porosity_(params.number("min_porosity")),
       tolerance_(params.number("tolerance")),
       courant_(params.number("courant")),
@@ -34,6 +36,9 @@ VansIncompressible::VansIncompressible(Parameters& params)
   fluid_.density = params.number("density");
   fluid_.viscosity = params.number("viscosity");
   fluid_.compressibility = 0;
+  if (inflow_ && top_ == TopCondition::undrained)
+    throw ParameterError({"/base", "base \"inflow\" needs a drained top: an incompressible fluid cannot enter a closed box",
+                          {"set /fluid/top to \"drained\", or prescribe the base pressure (base \"pressure\")"}});
 }
 
 void VansIncompressible::initialize(SimulationState& state, const RunContext& run, const DragLaw&) {
@@ -42,7 +47,7 @@ void VansIncompressible::initialize(SimulationState& state, const RunContext& ru
   g.top = top_;
   g.carries_velocity = true;
   if (run.restarted) return;
-  if (!g.base_pressure_controlled) g.base_pressure = base_pressure_(state.step.time);
+  if (!g.base_pressure_controlled && !inflow_) g.base_pressure = base_pressure_(state.step.time);
   std::fill(g.fluid_vx.begin(), g.fluid_vx.end(), initial_velocity_[0]);
   std::fill(g.fluid_vy.begin(), g.fluid_vy.end(), initial_velocity_[1]);
   std::fill(g.fluid_vz.begin(), g.fluid_vz.end(), initial_velocity_[2]);
@@ -130,15 +135,17 @@ VansIncompressible::Predictor VansIncompressible::predict(const FluidGrid& g, do
 
 // Mixture continuity per cell, sum over faces of A [(1 - eps) u_s + eps (u^ - a dp/dn)] = 0,
 // with p_base on the base face and p = 0 (drained) or the plate's velocity (undrained) on top.
+// With an inflow base p_base is one more unknown (index count()), uniform over the base, and its
+// row prescribes the total flux (add_plenum_row).
 void VansIncompressible::solve_pressure(FluidGrid& g, const Predictor& pr, double now) const {
-  const std::size_t n = g.count();
+  const std::size_t n = g.count(), unknowns = n + (inflow_ ? 1 : 0);
   const double h[3] = {g.dx(), g.dy(), g.dz()};
   const double area[3] = {g.dy() * g.dz(), g.dx() * g.dz(), g.dx() * g.dy()};
   const std::vector<double>* us[3] = {&g.solid_vx, &g.solid_vy, &g.solid_vz};
   const auto& vs = g.solid_volume;
   std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(7 * n);
-  Eigen::VectorXd b(static_cast<Eigen::Index>(n));
+  entries.reserve(7 * unknowns);
+  Eigen::VectorXd b(static_cast<Eigen::Index>(unknowns));
   for (std::size_t iz = 0; iz < g.cells[2]; ++iz)
     for (std::size_t iy = 0; iy < g.cells[1]; ++iy)
       for (std::size_t ix = 0; ix < g.cells[0]; ++ix) {
@@ -158,7 +165,10 @@ void VansIncompressible::solve_pressure(FluidGrid& g, const Predictor& pr, doubl
             }
             const double t = area[2] * pr.eps[c] * pr.a[c] / (0.5 * h[2]);
             diagonal += t;
-            rhs += t * (bottom ? g.base_pressure : 0.0);
+            if (bottom && inflow_)
+              entries.emplace_back(static_cast<int>(c), static_cast<int>(n), -t);
+            else
+              rhs += t * (bottom ? g.base_pressure : 0.0);
             rhs -= sign * area[2] * ((1 - pr.eps[c]) * wall + pr.eps[c] * pr.u[2][c]);
             continue;
           }
@@ -174,18 +184,42 @@ void VansIncompressible::solve_pressure(FluidGrid& g, const Predictor& pr, doubl
         entries.emplace_back(static_cast<int>(c), static_cast<int>(c), diagonal);
         b[static_cast<Eigen::Index>(c)] = rhs;
       }
-  Eigen::SparseMatrix<double> a(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  if (inflow_) add_plenum_row(g, pr, now, entries, b);
+  const auto size = static_cast<Eigen::Index>(unknowns);
+  Eigen::SparseMatrix<double> a(size, size);
   a.setFromTriplets(entries.begin(), entries.end());
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> cg;
   cg.setTolerance(tolerance_);
-  cg.setMaxIterations(10 * static_cast<Eigen::Index>(n) + 100);
+  cg.setMaxIterations(10 * size + 100);
   cg.compute(a);
-  const Eigen::Map<Eigen::VectorXd> guess(g.pressure.data(), static_cast<Eigen::Index>(n));
-  const Eigen::VectorXd p = cg.solveWithGuess(b, Eigen::VectorXd(guess));
+  Eigen::VectorXd guess(size);
+  std::copy(g.pressure.begin(), g.pressure.end(), guess.data());
+  if (inflow_) guess[static_cast<Eigen::Index>(n)] = g.base_pressure;
+  const Eigen::VectorXd p = cg.solveWithGuess(b, guess);
   if (cg.info() != Eigen::Success || !p.allFinite())
     throw RunDiverged("vans_incompressible: the pressure solve did not converge at t = " + std::to_string(now) + " s (" +
                       std::to_string(cg.iterations()) + " iterations)\n  check /grid, min_porosity and the fluid step");
-  std::copy(p.data(), p.data() + p.size(), g.pressure.begin());
+  std::copy(p.data(), p.data() + static_cast<Eigen::Index>(n), g.pressure.begin());
+  if (inflow_) g.base_pressure = p[static_cast<Eigen::Index>(n)];
+}
+
+// The base as a plenum under a distributor (the inlet of a fluidised bed): its pressure p_b is
+// uniform and such that the mixture flux through the base, A (v_bottom + U(t)) with U the
+// superficial fluid velocity relative to the base, enters: sum over the base faces of
+// A_f [(1 - eps) v_bottom + eps (u^ - a (p - p_b) / (dz/2))] = A (v_bottom + U).
+void VansIncompressible::add_plenum_row(const FluidGrid& g, const Predictor& pr, double now,
+                                        std::vector<Eigen::Triplet<double>>& entries, Eigen::VectorXd& b) const {
+  const std::size_t n = g.count(), layer = g.cells[0] * g.cells[1];
+  const double face = g.dx() * g.dy();
+  double diagonal = 0, rhs = g.area() * (g.v_bottom + base_velocity_(now));
+  for (std::size_t c = 0; c < layer; ++c) {
+    const double t = face * pr.eps[c] * pr.a[c] / (0.5 * g.dz());
+    diagonal += t;
+    entries.emplace_back(static_cast<int>(n), static_cast<int>(c), -t);
+    rhs -= face * ((1 - pr.eps[c]) * g.v_bottom + pr.eps[c] * pr.u[2][c]);
+  }
+  entries.emplace_back(static_cast<int>(n), static_cast<int>(n), diagonal);
+  b[static_cast<Eigen::Index>(n)] = rhs;
 }
 
 // u = u^ - a grad p at the cells; the face pressures weighted by the mobility eps a, which the
@@ -212,7 +246,10 @@ void VansIncompressible::correct(FluidGrid& g, const Predictor& pr) {
 void VansIncompressible::advance(SimulationState& state, double dt) {
   FluidGrid& g = state.fluid;
   const double now = state.step.time + dt;
-  if (!g.base_pressure_controlled) g.base_pressure = base_pressure_(now);
+  if (inflow_ && g.base_pressure_controlled)
+    throw ParameterError({"/base", "base \"inflow\" solves for the base pressure, and a controller also drives it",
+                          {"remove the pore_pressure controller or prescribe the base pressure (base \"pressure\")"}});
+  if (!g.base_pressure_controlled && !inflow_) g.base_pressure = base_pressure_(now);
   const Predictor pr = predict(g, dt);
   solve_pressure(g, pr, now);
   correct(g, pr);

@@ -1,4 +1,5 @@
 #pragma once
+#include <Eigen/Sparse>
 #include <array>
 #include <vector>
 
@@ -22,7 +23,8 @@ namespace quicksand::vans {
 /// incompressible limit of darcy_compressible with its drag-law permeability. Advection first
 /// order upwind and viscosity explicit. Bounds: the base and a drained top are open (fluid
 /// passes through with zero normal gradient of the velocity), an undrained top is a no-slip
-/// impermeable plate. Parameters: schemas/fluid/vans_incompressible.schema.json.
+/// impermeable plate. The base is held at p_base(t) or, with an inflow, takes the superficial
+/// velocity U(t) with a uniform base pressure solved for (a plenum). Parameters: schemas/fluid/vans_incompressible.schema.json.
 class VansIncompressible final : public FluidSolver {
  public:
   explicit VansIncompressible(Parameters& params);
@@ -44,11 +46,17 @@ class VansIncompressible final : public FluidSolver {
                                        const std::vector<double>& eps) const;
   void add_bound_terms(const FluidGrid& g, std::size_t c, bool base, double eps, std::array<double, 3>& e) const;
   void solve_pressure(FluidGrid& g, const Predictor& pr, double now) const;
+  /// The base pressure unknown's row with an inflow base: sum over the base faces of t (p_b - p)
+  /// = the prescribed mixture flux less the predicted one, m^3/s.
+  void add_plenum_row(const FluidGrid& g, const Predictor& pr, double now, std::vector<Eigen::Triplet<double>>& entries,
+                      Eigen::VectorXd& b) const;
   void correct(FluidGrid& g, const Predictor& pr);
 
   FluidProperties fluid_;
   TopCondition top_;
   TimeFunction base_pressure_;
+  bool inflow_;                // the base prescribes the flux (base_velocity), else the pressure
+  TimeFunction base_velocity_;  // superficial fluid velocity through the base, upward, m/s
   double min_porosity_, tolerance_, courant_;
   bool advection_;
   std::array<double, 3> initial_velocity_;  // m/s, the fluid velocity everywhere at the start
