@@ -1,7 +1,8 @@
 // The open bounds of fluid.vans_incompressible, run through the CLI: the base and a drained top
 // pass fluid through (zero normal gradient of the velocity, advective flux with the upwind
 // value), so an empty periodic column's uniform flow coasts and a frozen bed's particles carry
-// the whole pressure drop. Column and bed: 4 x 4 x 20 cells of 1 mm between fixed bounds.
+// the whole pressure drop; and the flux inlet at the base of both fluid solvers. Column and bed:
+// 4 x 4 x 20 cells of 1 mm between fixed bounds.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -119,6 +120,22 @@ TEST(VansInlet, FrozenBedTakesErgunsPressureDropForTheInletFlux) {
   EXPECT_NEAR(audit.column("base_pressure_Pa").back(), expected, 1e-8 * expected);
   EXPECT_NEAR(audit.column("base_inflow_m3_s").back(), superficial * area, 1e-12 * superficial * area);
   EXPECT_NEAR(audit.column("particle_force_z_N").back(), expected * area, 1e-8 * expected * area);
+}
+
+TEST(DarcyInlet, FrozenBedTakesDarcysPressureDropForTheInletFlux) {
+  // darcy_compressible, incompressible, with 1 mm/s entering the bed: p_b = eta U L / k with
+  // Kozeny-Carman's k = d^2 n^3 / (180 (1 - n)^2) (the bed is uniform, the pressure linear):
+  // 1e-9, the pressure solve's tolerance being 1e-10.
+  const double superficial = 1e-3, n = 1 - pi / 6, d = 1e-3;
+  const double k = d * d * n * n * n / (180 * (1 - n) * (1 - n)), expected = 1e-3 * superficial * height / k;
+  TempDir dir("vans_bounds");
+  const json fluid = {{"type", "darcy_compressible"}, {"compressibility", 0}, {"base", "inflow"},
+                      {"base_velocity", {{"type", "constant"}, {"value", superficial}}}};
+  const auto out = run_case(dir, "darcy", column_case(0.01, fluid, true));
+  const Csv audit(out / "fluid_audit.csv");
+  EXPECT_NEAR(audit.column("base_pressure_Pa").back(), expected, 1e-9 * expected);
+  EXPECT_NEAR(audit.column("base_inflow_m3_s").back(), superficial * area, 1e-12 * superficial * area);
+  EXPECT_NEAR(audit.column("particle_force_z_N").back(), expected * area, 1e-9 * expected * area);
 }
 
 }  // namespace

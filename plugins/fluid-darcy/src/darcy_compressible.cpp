@@ -12,6 +12,8 @@ namespace quicksand::darcy {
 DarcyCompressible::DarcyCompressible(Parameters& params)
     : top_(params.string("top") == "undrained" ? TopCondition::undrained : TopCondition::drained),
       base_pressure_(TimeFunction::from_json(params.raw("base_pressure"), "/base_pressure")),
+      inflow_(params.string("base") == "inflow"),
+      base_velocity_(TimeFunction::from_json(params.raw("base_velocity"), "/base_velocity")),
       from_drag_law_(params.string("permeability") == "drag_law"),
       kozeny_constant_(params.number("kozeny_constant")),
       min_porosity_(params.number("min_porosity")),
@@ -26,6 +28,9 @@ DarcyCompressible::DarcyCompressible(Parameters& params)
   fluid_.compressibility = params.number("compressibility");
   if (!(max_porosity_ > min_porosity_))
     throw ParameterError({"/max_porosity", "max_porosity must exceed min_porosity", {"e.g. min 0.2, max 0.9"}});
+  if (inflow_ && top_ == TopCondition::undrained && !(fluid_.compressibility > 0))
+    throw ParameterError({"/base", "base \"inflow\" into an undrained layer needs a compressible fluid",
+                          {"set /fluid/compressibility > 0, drain the top, or prescribe the base pressure"}});
 }
 
 void DarcyCompressible::initialize(SimulationState& state, const RunContext& run, const DragLaw& drag) {
@@ -35,7 +40,7 @@ void DarcyCompressible::initialize(SimulationState& state, const RunContext& run
   g.top = top_;
   g.carries_velocity = false;
   if (run.restarted) return;  // the checkpoint has the fields
-  if (!g.base_pressure_controlled) g.base_pressure = base_pressure_(state.step.time);
+  if (!g.base_pressure_controlled) g.base_pressure = inflow_ ? initial_pressure_ : base_pressure_(state.step.time);
   std::fill(g.pressure.begin(), g.pressure.end(), initial_pressure_);
   g.top_pressure = top_ == TopCondition::undrained ? initial_pressure_ : 0.0;
   update_permeability(g);  // of the initial deposit
@@ -86,14 +91,19 @@ double DarcyCompressible::solid_divergence(const FluidGrid& g, std::size_t ix, s
 }
 
 // Backward Euler: (S/dt) p + sum_f T_f (p - p_f) = (S/dt) p_old - div, S = phi beta V (m^3/Pa),
-// T = (k_face / eta) A / distance (m^3/(Pa s)), harmonic-mean face permeabilities.
-void DarcyCompressible::assemble(const FluidGrid& g, double dt, Eigen::SparseMatrix<double>& a, Eigen::VectorXd& b) const {
+// T = (k_face / eta) A / distance (m^3/(Pa s)), harmonic-mean face permeabilities. With an
+// inflow base, p_b is unknown number count(), uniform over the base (a plenum), and its row is
+// sum over the base faces of T (p_b - p) = base_flux (A U(t + dt), m^3/s).
+void DarcyCompressible::assemble(const FluidGrid& g, double dt, double base_flux, Eigen::SparseMatrix<double>& a,
+                                 Eigen::VectorXd& b) const {
   const auto [nx, ny, nz] = g.cells;
   const double dx = g.dx(), dy = g.dy(), dz = g.dz(), volume = g.cell_volume();
   const double eta = fluid_.viscosity;
+  const std::size_t unknowns = g.count() + (inflow_ ? 1 : 0), plenum = g.count();
   std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(7 * g.count());
-  b.resize(static_cast<Eigen::Index>(g.count()));
+  entries.reserve(7 * unknowns);
+  b.resize(static_cast<Eigen::Index>(unknowns));
+  double plenum_diagonal = 0;
   for (std::size_t iz = 0; iz < nz; ++iz)
     for (std::size_t iy = 0; iy < ny; ++iy)
       for (std::size_t ix = 0; ix < nx; ++ix) {
@@ -118,35 +128,55 @@ void DarcyCompressible::assemble(const FluidGrid& g, double dt, Eigen::SparseMat
         if (iz + 1 < nz) link(g.index(ix, iy, iz + 1), dx * dy, dz);
         if (iz > 0) link(g.index(ix, iy, iz - 1), dx * dy, dz);
         const double boundary = k / eta * dx * dy / (0.5 * dz);  // centre to the bottom or top face
-        if (iz == 0) diagonal += boundary, rhs += boundary * g.base_pressure;
+        if (iz == 0 && inflow_) {
+          diagonal += boundary, plenum_diagonal += boundary;
+          entries.emplace_back(static_cast<int>(c), static_cast<int>(plenum), -boundary);
+          entries.emplace_back(static_cast<int>(plenum), static_cast<int>(c), -boundary);
+        } else if (iz == 0) {
+          diagonal += boundary, rhs += boundary * g.base_pressure;
+        }
         if (iz + 1 == nz && top_ == TopCondition::drained) diagonal += boundary;  // p = 0 on the top face
         entries.emplace_back(static_cast<int>(c), static_cast<int>(c), diagonal);
         b[static_cast<Eigen::Index>(c)] = rhs;
       }
-  a.resize(static_cast<Eigen::Index>(g.count()), static_cast<Eigen::Index>(g.count()));
+  if (inflow_) {
+    if (!(plenum_diagonal > 0))
+      throw RunDiverged("darcy_compressible: base \"inflow\", and no cell of the base layer has a permeability\n"
+                        "  the base layer holds no particles: nothing carries the flux");
+    entries.emplace_back(static_cast<int>(plenum), static_cast<int>(plenum), plenum_diagonal);
+    b[static_cast<Eigen::Index>(plenum)] = base_flux;
+  }
+  a.resize(static_cast<Eigen::Index>(unknowns), static_cast<Eigen::Index>(unknowns));
   a.setFromTriplets(entries.begin(), entries.end());  // duplicates (nx or ny = 2) are summed
 }
 
 void DarcyCompressible::advance(SimulationState& state, double dt) {
   FluidGrid& g = state.fluid;
-  if (!g.base_pressure_controlled) g.base_pressure = base_pressure_(state.step.time + dt);
+  if (inflow_ && g.base_pressure_controlled)
+    throw ParameterError({"/base", "base \"inflow\" solves for the base pressure, and a controller also drives it",
+                          {"remove the pore_pressure controller or prescribe the base pressure (base \"pressure\")"}});
+  if (!g.base_pressure_controlled && !inflow_) g.base_pressure = base_pressure_(state.step.time + dt);
   update_permeability(g);
   Eigen::SparseMatrix<double> a;
   Eigen::VectorXd b;
-  assemble(g, dt, a, b);
+  assemble(g, dt, g.area() * base_velocity_(state.step.time + dt), a, b);
   const Eigen::Map<Eigen::VectorXd> p(g.pressure.data(), static_cast<Eigen::Index>(g.count()));
   const Eigen::VectorXd before = p;
+  Eigen::VectorXd guess(b.size());
+  guess.head(p.size()) = p;
+  if (inflow_) guess[p.size()] = g.base_pressure;
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> cg;
   cg.setTolerance(tolerance_);
   cg.setMaxIterations(10 * static_cast<Eigen::Index>(g.count()) + 100);
   cg.compute(a);
-  const Eigen::VectorXd solution = cg.solveWithGuess(b, before);
+  const Eigen::VectorXd solution = cg.solveWithGuess(b, guess);
   if (cg.info() != Eigen::Success || !solution.allFinite())
     throw RunDiverged("darcy_compressible: the pressure solve did not converge at t = " + std::to_string(state.step.time) +
                       " s (" + std::to_string(cg.iterations()) + " iterations, error " + std::to_string(cg.error()) +
                       ")\n  check the permeability range (min_porosity, max_porosity) and the fluid step limits");
   iterations_ = static_cast<std::size_t>(cg.iterations());
-  std::copy(solution.data(), solution.data() + solution.size(), g.pressure.begin());
+  std::copy(solution.data(), solution.data() + p.size(), g.pressure.begin());
+  if (inflow_) g.base_pressure = solution[p.size()];
   // The mean pressure on the top surface.
   double top = 0;
   if (top_ == TopCondition::undrained) {

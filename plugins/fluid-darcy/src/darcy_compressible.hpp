@@ -14,7 +14,9 @@ namespace quicksand::darcy {
 /// preconditioned conjugate gradients (Eigen). dp/dt follows the moving cells; their motion
 /// cancels out of the mixture volume balance, which is why the source is div u_s with u_s the
 /// deposited solid velocity and the plates' velocities on the bottom and top faces. Base: the
-/// prescribed p_base(t); top: drained (p = 0) or undrained (no flux relative to the plate).
+/// prescribed p_base(t), or an inflow (a Neumann condition: the Darcy flux A U(t) enters through
+/// the base, whose pressure is one more unknown, uniform over it); top: drained (p = 0) or
+/// undrained (no flux relative to the plate).
 /// Parameters: schemas/fluid/darcy_compressible.schema.json.
 class DarcyCompressible final : public FluidSolver {
  public:
@@ -29,7 +31,7 @@ class DarcyCompressible final : public FluidSolver {
 
  private:
   void update_permeability(FluidGrid& g) const;
-  void assemble(const FluidGrid& g, double dt, Eigen::SparseMatrix<double>& a, Eigen::VectorXd& b) const;
+  void assemble(const FluidGrid& g, double dt, double base_flux, Eigen::SparseMatrix<double>& a, Eigen::VectorXd& b) const;
   double solid_divergence(const FluidGrid& g, std::size_t ix, std::size_t iy, std::size_t iz) const;
   /// Fluid volume flux into the domain through the base, m^3/s (Darcy, base face to the first layer).
   double base_inflow(const FluidGrid& g) const;
@@ -38,6 +40,8 @@ class DarcyCompressible final : public FluidSolver {
   FluidProperties fluid_;
   TopCondition top_;
   TimeFunction base_pressure_;
+  bool inflow_;                 // the base prescribes the flux (base_velocity), else the pressure
+  TimeFunction base_velocity_;  // Darcy (superficial) velocity through the base, upward, m/s
   bool from_drag_law_;
   double kozeny_constant_, min_porosity_, max_porosity_;
   double pressure_change_, porosity_change_, pressure_scale_, tolerance_;
