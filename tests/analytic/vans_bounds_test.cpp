@@ -1,7 +1,7 @@
 // The open bounds of fluid.vans_incompressible, run through the CLI: the base and a drained top
 // pass fluid through (zero normal gradient of the velocity, advective flux with the upwind
 // value), so an empty periodic column's uniform flow coasts and a frozen bed's particles carry
-// the whole pressure drop; and the flux inlet at the base of both fluid solvers. Column and bed:
+// the whole pressure drop; one-way coupling; and the flux inlet at the base of both fluid solvers. Column and bed:
 // 4 x 4 x 20 cells of 1 mm between fixed bounds.
 #include <gtest/gtest.h>
 
@@ -120,6 +120,27 @@ TEST(VansInlet, FrozenBedTakesErgunsPressureDropForTheInletFlux) {
   EXPECT_NEAR(audit.column("base_pressure_Pa").back(), expected, 1e-8 * expected);
   EXPECT_NEAR(audit.column("base_inflow_m3_s").back(), superficial * area, 1e-12 * superficial * area);
   EXPECT_NEAR(audit.column("particle_force_z_N").back(), expected * area, 1e-8 * expected * area);
+}
+
+TEST(VansOneWay, FrozenBedLeavesTheColumnFlowAndFeelsErgunsDrag) {
+  // One-way coupling: the fluid sees porosity 1 and no drag, so the empty column's updraft w
+  // coasts through the frozen bed unchanged, and the 320 particles feel the drag law at their
+  // porosity 1 - pi/6 and slip w: Ergun's f w = V (150 (1-n) mu / (n d^2) + 1.75 rho w / d) w
+  // each (no pressure gradient). The fluid loses nothing. Round-off: 1e-12 of w, 1e-9 of the force.
+  const double w = 0.05, n = 1 - pi / 6, d = 1e-3, mu = 1e-3, volume = pi / 6 * d * d * d;
+  const double expected = 320 * volume * (150 * (1 - n) * mu / (n * d * d) + 1.75 * rho * w / d) * w;
+  TempDir dir("vans_bounds");
+  const auto out = run_case(dir, "one_way", column_case(0.05, {{"one_way", true}, {"initial_velocity", {0, 0, w}}}, true));
+  EXPECT_LE(worst_deviation(out, "fluid_vz_m_s", w), 1e-12 * w);
+  EXPECT_LE(worst_deviation(out, "pressure_Pa", 0), 1e-9 * rho * w * w);
+  const Csv audit(out / "fluid_audit.csv");
+  const auto force = audit.column("particle_force_z_N"), given = audit.column("drag_on_particles_z_N");
+  const auto lost = audit.column("drag_lost_by_fluid_z_N");
+  for (std::size_t r = 0; r < audit.rows(); ++r) {
+    EXPECT_NEAR(force[r], expected, 1e-9 * expected) << "row " << r;
+    EXPECT_NEAR(given[r], expected, 1e-9 * expected) << "row " << r;
+    EXPECT_EQ(lost[r], 0.0) << "row " << r;
+  }
 }
 
 TEST(DarcyInlet, FrozenBedTakesDarcysPressureDropForTheInletFlux) {

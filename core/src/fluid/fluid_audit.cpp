@@ -25,7 +25,8 @@ FluidAudit audit_fluid(const SimulationState& state) {
   for (const double v : g.solid_volume) a.deposited_volume += v;
   if (g.carries_velocity) {
     a.drag_on_particles = g.drag_on_particles[2];
-    for (std::size_t c = 0; c < g.count(); ++c) a.drag_lost_by_fluid += g.drag_sum[c] * g.fluid_vz[c] - g.drag_vz[c];
+    if (!g.one_way)  // one-way: the fluid loses nothing
+      for (std::size_t c = 0; c < g.count(); ++c) a.drag_lost_by_fluid += g.drag_sum[c] * g.fluid_vz[c] - g.drag_vz[c];
   }
   return a;
 }

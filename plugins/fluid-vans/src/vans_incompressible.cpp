@@ -30,7 +30,8 @@ VansIncompressible::VansIncompressible(Parameters& params)
       min_porosity_(params.number("min_porosity")),
       tolerance_(params.number("tolerance")),
       courant_(params.number("courant")),
-      advection_(params.boolean("advection")) {
+      advection_(params.boolean("advection")),
+      one_way_(params.boolean("one_way")) {
   const auto u0 = params.numbers("initial_velocity", 3);
   initial_velocity_ = {u0[0], u0[1], u0[2]};
   fluid_.density = params.number("density");
@@ -46,6 +47,7 @@ void VansIncompressible::initialize(SimulationState& state, const RunContext& ru
   g.fluid = fluid_;
   g.top = top_;
   g.carries_velocity = true;
+  g.one_way = one_way_;
   if (run.restarted) return;
   if (!g.base_pressure_controlled && !inflow_) g.base_pressure = base_pressure_(state.step.time);
   std::fill(g.fluid_vx.begin(), g.fluid_vx.end(), initial_velocity_[0]);
@@ -114,7 +116,7 @@ VansIncompressible::Predictor VansIncompressible::predict(const FluidGrid& g, do
   const std::size_t n = g.count();
   Predictor pr;
   pr.eps.resize(n);
-  for (std::size_t c = 0; c < n; ++c) pr.eps[c] = std::max(min_porosity_, g.porosity(c));
+  for (std::size_t c = 0; c < n; ++c) pr.eps[c] = one_way_ ? 1.0 : std::max(min_porosity_, g.porosity(c));
   for (auto& v : pr.u) v.resize(n);
   pr.a.resize(n);
   const double volume = g.cell_volume(), rho = fluid_.density;
@@ -124,10 +126,12 @@ VansIncompressible::Predictor VansIncompressible::predict(const FluidGrid& g, do
     for (std::size_t iy = 0; iy < g.cells[1]; ++iy)
       for (std::size_t ix = 0; ix < g.cells[0]; ++ix) {
         const std::size_t c = g.index(ix, iy, iz);
-        const double inertia = rho * pr.eps[c] / dt, drag = g.drag_sum[c] / volume;
+        const double inertia = rho * pr.eps[c] / dt, drag = one_way_ ? 0.0 : g.drag_sum[c] / volume;
         const auto e = explicit_terms(g, ix, iy, iz, pr.eps);
-        for (int k = 0; k < 3; ++k)
-          pr.u[k][c] = (inertia * (*u[k])[c] + (*bv[k])[c] / volume + e[static_cast<std::size_t>(k)]) / (inertia + drag);
+        for (int k = 0; k < 3; ++k) {
+          const double particles = one_way_ ? 0.0 : (*bv[k])[c] / volume;  // sum w f v / V, N/m^3
+          pr.u[k][c] = (inertia * (*u[k])[c] + particles + e[static_cast<std::size_t>(k)]) / (inertia + drag);
+        }
         pr.a[c] = pr.eps[c] / (inertia + drag);
       }
   return pr;

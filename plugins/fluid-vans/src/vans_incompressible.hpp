@@ -24,7 +24,9 @@ namespace quicksand::vans {
 /// order upwind and viscosity explicit. Bounds: the base and a drained top are open (fluid
 /// passes through with zero normal gradient of the velocity), an undrained top is a no-slip
 /// impermeable plate. The base is held at p_base(t) or, with an inflow, takes the superficial
-/// velocity U(t) with a uniform base pressure solved for (a plenum). Parameters: schemas/fluid/vans_incompressible.schema.json.
+/// velocity U(t) with a uniform base pressure solved for (a plenum). With one-way coupling the
+/// fluid is computed as if no particles were there (eps = 1, B = 0) and the particles still feel
+/// it. Parameters: schemas/fluid/vans_incompressible.schema.json.
 class VansIncompressible final : public FluidSolver {
  public:
   explicit VansIncompressible(Parameters& params);
@@ -59,6 +61,7 @@ class VansIncompressible final : public FluidSolver {
   TimeFunction base_velocity_;  // superficial fluid velocity through the base, upward, m/s
   double min_porosity_, tolerance_, courant_;
   bool advection_;
+  bool one_way_;  // the fluid ignores the particles (porosity 1, no drag sink)
   std::array<double, 3> initial_velocity_;  // m/s, the fluid velocity everywhere at the start
   double proposal_ = 0;
 };

@@ -24,7 +24,7 @@ struct FluidAudit {
   double deposited_volume = 0;           ///< solid volume on the grid, m^3
   double particle_volume = 0;            ///< volume of the particles in the fluid domain, m^3
   double drag_on_particles = 0;          ///< z drag the particles received, N (with a fluid velocity)
-  double drag_lost_by_fluid = 0;         ///< z momentum the fluid lost to them, sum (sum w f) u - sum w f v, N
+  double drag_lost_by_fluid = 0;         ///< z momentum the fluid lost to them, sum (sum w f) u - sum w f v, N (0 one-way)
 };
 
 /// The audit of `state` now (its fluid forces as last computed).

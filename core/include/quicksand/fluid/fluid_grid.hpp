@@ -57,6 +57,7 @@ struct FluidGrid {
   double base_inflow = 0;                    ///< fluid volume flux into the domain through the base, m^3/s (set by the solver)
   double base_volume = 0;                    ///< its time integral since the start, m^3
   bool carries_velocity = false;             ///< the solver has a fluid velocity (else Darcy: no u_f)
+  bool one_way = false;                      ///< the fluid ignores the particles (no drag sink; set by the solver each run, not checkpointed)
 
   // Solid fields, deposited by the coupling once per fluid step.
   std::vector<double> solid_volume;          ///< m^3 of particle volume in the cell
