@@ -1,8 +1,8 @@
 // The open bounds of fluid.vans_incompressible, run through the CLI: the base and a drained top
 // pass fluid through (zero normal gradient of the velocity, advective flux with the upwind
 // value), so an empty periodic column's uniform flow coasts and a frozen bed's particles carry
-// the whole pressure drop; one-way coupling; and the flux inlet at the base of both fluid solvers. Column and bed:
-// 4 x 4 x 20 cells of 1 mm between fixed bounds.
+// the whole pressure drop; one-way coupling; fluid walls in x; and the flux inlet at the base of
+// both fluid solvers. Column and bed: 4 x 4 x 20 cells of 1 mm between fixed bounds.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -42,11 +42,14 @@ json column_case(double duration, const json& fluid, bool bed) {
   return c;
 }
 
-// The largest deviation of any layer's fluid_vz (or pressure) from `expected`, over all samples.
-double worst_deviation(const fs::path& out, const std::string& column, double expected) {
+// The largest deviation of any layer's fluid_vz (or pressure) from `expected`, over the samples
+// from time `from` (s) on.
+double worst_deviation(const fs::path& out, const std::string& column, double expected, double from = 0) {
   const Csv csv(out / "fluid_profiles.csv");
+  const auto t = csv.column("time_s"), v = csv.column(column);
   double worst = 0;
-  for (const double v : csv.column(column)) worst = std::max(worst, std::abs(v - expected));
+  for (std::size_t r = 0; r < csv.rows(); ++r)
+    if (t[r] >= from) worst = std::max(worst, std::abs(v[r] - expected));
   return worst;
 }
 
@@ -141,6 +144,34 @@ TEST(VansOneWay, FrozenBedLeavesTheColumnFlowAndFeelsErgunsDrag) {
     EXPECT_NEAR(given[r], expected, 1e-9 * expected) << "row " << r;
     EXPECT_EQ(lost[r], 0.0) << "row " << r;
   }
+}
+
+TEST(VansWalls, PlanePoiseuilleBetweenTwoWallsInX) {
+  // An empty channel walled in x (4 mm, 16 cells of 0.25 mm), periodic in y, driven up z by
+  // p_base = G Lz (G = 1e4 Pa/m, 0.1 Pa s, Re ~ 5): u(x) = G x (L - x) / (2 mu). The second-order
+  // scheme with the no-slip wall at half a cell has the discrete answer exactly: the parabola at
+  // the cell centres plus G h^2 / (8 mu) (its wall cells see the wall shear G L / 2 through a
+  // half-cell difference). Its mean is the parabola's G L^2 / (12 mu) + G h^2 / (6 mu) (0.8 %
+  // above). Steady after 0.6 s (slowest mode e^(-pi^2 mu t / (rho L^2)) = 1e-16): the layers'
+  // mean w and the base flux within 1e-9 of the discrete answer (the CSV's 9 digits).
+  const double lx = 0.004, h = 0.25e-3, lz = 0.002, mu = 0.1, gradient = 1e4;
+  json c = column_case(0.6, {{"viscosity", mu}, {"base_pressure", {{"type", "constant"}, {"value", gradient * lz}}}}, false);
+  c["domain"] = {{"lower", {0, 0, 0}}, {"upper", {lx, h, lz}}, {"periodic", {false, true, false}}};
+  c["grid"] = {{"cell_size", h}, {"bottom", {{"z", 0}}}, {"top", {{"z", lz}}}};
+  c["run"]["dem"]["time_step"] = 1e-4;
+  c["run"]["fluid"]["time_step"] = 1e-4;  // explicit viscosity: 2 mu dt / (rho h^2) = 0.32
+  double discrete = 0;
+  for (int i = 0; i < 16; ++i) {
+    const double x = (i + 0.5) * h;
+    discrete += (gradient * x * (lx - x) / (2 * mu) + gradient * h * h / (8 * mu)) / 16;
+  }
+  const double parabola = gradient * lx * lx / (12 * mu);  // 0.1333 m/s
+  ASSERT_NEAR(discrete, parabola, 0.008 * parabola);
+  TempDir dir("vans_bounds");
+  const auto out = run_case(dir, "poiseuille", c);
+  EXPECT_LE(worst_deviation(out, "fluid_vz_m_s", discrete, 0.59), 1e-9 * discrete);  // the last sample
+  const double q = Csv(out / "fluid_audit.csv").column("base_inflow_m3_s").back();
+  EXPECT_NEAR(q / (lx * h), discrete, 1e-9 * discrete);
 }
 
 TEST(DarcyInlet, FrozenBedTakesDarcysPressureDropForTheInletFlux) {

@@ -4,7 +4,7 @@
 /// descriptor, so it records how the plugin itself was compiled.
 
 /// Bump on any change to a public interface, the descriptor or the registrar.
-#define QUICKSAND_ABI_VERSION 3u  // 2: AnalysisProbe::save/restore, PairList::generation; 3: FluidGrid::one_way
+#define QUICKSAND_ABI_VERSION 3u  // 2: AnalysisProbe::save/restore, PairList::generation; 3: FluidGrid::one_way, ::periodic
 
 #ifndef QUICKSAND_MARCH
 #define QUICKSAND_MARCH "unspecified"

@@ -48,19 +48,24 @@ double interior_face(const FluidGrid& g, std::size_t a, std::size_t b) {
 
 }  // namespace
 
-std::array<double, 6> face_pressures(const FluidGrid& g, std::size_t ix, std::size_t iy, std::size_t iz) {
+std::array<std::size_t, 6> face_neighbours(const FluidGrid& g, std::size_t ix, std::size_t iy, std::size_t iz) {
   const auto [nx, ny, nz] = g.cells;
+  const bool px = g.periodic[0], py = g.periodic[1];
+  return {ix > 0 || px ? g.index(wrap_prev(ix, nx), iy, iz) : no_neighbour,
+          ix + 1 < nx || px ? g.index(wrap_next(ix, nx), iy, iz) : no_neighbour,
+          iy > 0 || py ? g.index(ix, wrap_prev(iy, ny), iz) : no_neighbour,
+          iy + 1 < ny || py ? g.index(ix, wrap_next(iy, ny), iz) : no_neighbour,
+          iz > 0 ? g.index(ix, iy, iz - 1) : no_neighbour,
+          iz + 1 < nz ? g.index(ix, iy, iz + 1) : no_neighbour};
+}
+
+std::array<double, 6> face_pressures(const FluidGrid& g, std::size_t ix, std::size_t iy, std::size_t iz) {
   const std::size_t c = g.index(ix, iy, iz);
+  const auto nb = face_neighbours(g, ix, iy, iz);
   std::array<double, 6> f{};
-  f[0] = interior_face(g, c, g.index(wrap_prev(ix, nx), iy, iz));
-  f[1] = interior_face(g, c, g.index(wrap_next(ix, nx), iy, iz));
-  f[2] = interior_face(g, c, g.index(ix, wrap_prev(iy, ny), iz));
-  f[3] = interior_face(g, c, g.index(ix, wrap_next(iy, ny), iz));
-  f[4] = iz == 0 ? g.base_pressure : interior_face(g, c, g.index(ix, iy, iz - 1));
-  if (iz + 1 < nz)
-    f[5] = interior_face(g, c, g.index(ix, iy, iz + 1));
-  else
-    f[5] = g.top == TopCondition::drained ? 0.0 : g.pressure[c];
+  for (std::size_t k = 0; k < 6; ++k) f[k] = nb[k] == no_neighbour ? g.pressure[c] : interior_face(g, c, nb[k]);  // walls: no flux
+  if (iz == 0) f[4] = g.base_pressure;
+  if (nb[5] == no_neighbour) f[5] = g.top == TopCondition::drained ? 0.0 : g.pressure[c];
   return f;
 }
 

@@ -39,10 +39,12 @@ std::size_t cells_along(double length, double cell) {
 
 FluidGrid make_fluid_grid(const GridSpec& spec, const SimulationState& state) {
   const Box& box = state.domain.box;
-  if (!box.periodic[0] || !box.periodic[1])
-    throw ParameterError({"/domain/periodic", "the fluid grid needs a box periodic in x and y",
-                          {"set /domain/periodic to [true, true, false]"}});
+  for (int k = 0; k < 2; ++k)
+    if (!(box.length(k) > 0))  // a walled axis still needs the box's extent for the fluid walls
+      throw ParameterError({"/domain/upper", fmt::format("the fluid grid needs a box of some extent along {}", k == 0 ? "x" : "y"),
+                            {"set /domain/upper above /domain/lower"}});
   FluidGrid g;
+  g.periodic = {box.periodic[0], box.periodic[1]};
   g.active = true;
   g.x0 = box.lower[0], g.y0 = box.lower[1];
   g.lx = box.length(0), g.ly = box.length(1);

@@ -13,7 +13,7 @@ double sphere_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r
 }  // namespace
 
 std::array<Axis, 3> grid_axes(const FluidGrid& g) {
-  return {Axis{g.x0, g.dx(), g.cells[0], true}, Axis{g.y0, g.dy(), g.cells[1], true},
+  return {Axis{g.x0, g.dx(), g.cells[0], g.periodic[0]}, Axis{g.y0, g.dy(), g.cells[1], g.periodic[1]},
           Axis{g.z_bottom, g.dz(), g.cells[2], false}};
 }
 

@@ -7,7 +7,7 @@
 
 namespace quicksand::coupling {
 
-/// The three axes of a fluid grid: x and y periodic, z bounded by the fluid domain.
+/// The three axes of a fluid grid: x and y periodic or walled as the grid is, z bounded by the fluid domain.
 std::array<Axis, 3> grid_axes(const FluidGrid& g);
 
 /// Volume-averaging coupling over state.fluid with per-axis weights from `weights_along`:

@@ -78,15 +78,18 @@ double harmonic(double a, double b) { return a + b > 0 ? 2 * a * b / (a + b) : 0
 // the solid velocity on interior faces the solid-volume-weighted mean of the two cells and the
 // plates' velocities on the bottom and top faces.
 double DarcyCompressible::solid_divergence(const FluidGrid& g, std::size_t ix, std::size_t iy, std::size_t iz) const {
-  const auto [nx, ny, nz] = g.cells;
   const std::size_t c = g.index(ix, iy, iz);
+  const auto nb = face_neighbours(g, ix, iy, iz);
   const auto& v = g.solid_volume;
-  auto face = [&](const std::vector<double>& u, std::size_t o) { return solid_face_velocity(v[c], u[c], v[o], u[o]); };
+  // The solid velocity on face k: 0 on a fluid wall of x or y.
+  auto face = [&](const std::vector<double>& u, std::size_t k) {
+    return nb[k] == no_neighbour ? 0.0 : solid_face_velocity(v[c], u[c], v[nb[k]], u[nb[k]]);
+  };
   const double ax = g.dy() * g.dz(), ay = g.dx() * g.dz(), az = g.dx() * g.dy();
-  double flux = ax * (face(g.solid_vx, g.index(wrap_next(ix, nx), iy, iz)) - face(g.solid_vx, g.index(wrap_prev(ix, nx), iy, iz)));
-  flux += ay * (face(g.solid_vy, g.index(ix, wrap_next(iy, ny), iz)) - face(g.solid_vy, g.index(ix, wrap_prev(iy, ny), iz)));
-  const double up = iz + 1 < nz ? face(g.solid_vz, g.index(ix, iy, iz + 1)) : g.v_top;
-  const double down = iz > 0 ? face(g.solid_vz, g.index(ix, iy, iz - 1)) : g.v_bottom;
+  double flux = ax * (face(g.solid_vx, 1) - face(g.solid_vx, 0));
+  flux += ay * (face(g.solid_vy, 3) - face(g.solid_vy, 2));
+  const double up = nb[5] != no_neighbour ? face(g.solid_vz, 5) : g.v_top;
+  const double down = nb[4] != no_neighbour ? face(g.solid_vz, 4) : g.v_bottom;
   return flux + az * (up - down);
 }
 
@@ -115,18 +118,16 @@ void DarcyCompressible::assemble(const FluidGrid& g, double dt, double base_flux
         const double storage = n * fluid_.compressibility * volume / dt;
         double diagonal = storage;
         double rhs = storage * g.pressure[c] - solid_divergence(g, ix, iy, iz);
+        const auto nb = face_neighbours(g, ix, iy, iz);
         auto link = [&](std::size_t o, double area, double distance) {
-          if (o == c) return;  // a single cell along a periodic axis links to itself
+          if (o == c || o == no_neighbour) return;  // a single periodic cell links to itself; a wall or bound: below
           const double t = harmonic(k, g.permeability[o]) / eta * area / distance;
           diagonal += t;
           entries.emplace_back(static_cast<int>(c), static_cast<int>(o), -t);
         };
-        link(g.index(wrap_next(ix, nx), iy, iz), dy * dz, dx);
-        link(g.index(wrap_prev(ix, nx), iy, iz), dy * dz, dx);
-        link(g.index(ix, wrap_next(iy, ny), iz), dx * dz, dy);
-        link(g.index(ix, wrap_prev(iy, ny), iz), dx * dz, dy);
-        if (iz + 1 < nz) link(g.index(ix, iy, iz + 1), dx * dy, dz);
-        if (iz > 0) link(g.index(ix, iy, iz - 1), dx * dy, dz);
+        link(nb[0], dy * dz, dx), link(nb[1], dy * dz, dx);  // a fluid wall of x or y has no flux
+        link(nb[2], dx * dz, dy), link(nb[3], dx * dz, dy);
+        link(nb[4], dx * dy, dz), link(nb[5], dx * dy, dz);
         const double boundary = k / eta * dx * dy / (0.5 * dz);  // centre to the bottom or top face
         if (iz == 0 && inflow_) {
           diagonal += boundary, plenum_diagonal += boundary;

@@ -10,18 +10,6 @@
 
 namespace quicksand::vans {
 
-namespace {
-
-// The six neighbours of a cell (x-, x+, y-, y+, z-, z+), npos where the z bound is.
-constexpr std::size_t none = static_cast<std::size_t>(-1);
-std::array<std::size_t, 6> neighbours(const FluidGrid& g, std::size_t ix, std::size_t iy, std::size_t iz) {
-  const auto [nx, ny, nz] = g.cells;
-  return {g.index(wrap_prev(ix, nx), iy, iz), g.index(wrap_next(ix, nx), iy, iz), g.index(ix, wrap_prev(iy, ny), iz),
-          g.index(ix, wrap_next(iy, ny), iz), iz > 0 ? g.index(ix, iy, iz - 1) : none,
-          iz + 1 < nz ? g.index(ix, iy, iz + 1) : none};
-}
-}  // namespace
-
 VansIncompressible::VansIncompressible(Parameters& params)
     : top_(params.string("top") == "undrained" ? TopCondition::undrained : TopCondition::drained),
       base_pressure_(TimeFunction::from_json(params.raw("base_pressure"), "/base_pressure")),
@@ -60,11 +48,12 @@ double VansIncompressible::next_time_step() const {
 }
 
 // Advection (first-order upwind) and viscous stress of the fluid, explicit, per unit volume, N/m^3.
-// Interior faces: the means of the two cells; the z bounds: bound_terms.
+// Interior faces: the means of the two cells; the walls of a non-periodic x or y: no-slip at
+// rest; the z bounds: add_bound_terms.
 std::array<double, 3> VansIncompressible::explicit_terms(const FluidGrid& g, std::size_t ix, std::size_t iy,
                                                          std::size_t iz, const std::vector<double>& eps) const {
   const std::size_t c = g.index(ix, iy, iz);
-  const auto nb = neighbours(g, ix, iy, iz);
+  const auto nb = face_neighbours(g, ix, iy, iz);
   const double h[3] = {g.dx(), g.dy(), g.dz()};
   const std::vector<double>* u[3] = {&g.fluid_vx, &g.fluid_vy, &g.fluid_vz};
   std::array<double, 3> e{};
@@ -72,7 +61,12 @@ std::array<double, 3> VansIncompressible::explicit_terms(const FluidGrid& g, std
     const int axis = f / 2;
     const double sign = f % 2 == 0 ? -1.0 : 1.0;  // outward normal along the axis
     const std::size_t o = nb[static_cast<std::size_t>(f)];
-    if (o == none) {
+    if (o == no_neighbour && axis < 2) {  // a fluid wall: no-slip at rest, at half a cell, no flux
+      for (std::size_t k = 0; k < 3; ++k)
+        e[k] -= fluid_.viscosity * eps[c] * (*u[k])[c] / (0.5 * h[axis] * h[axis]);
+      continue;
+    }
+    if (o == no_neighbour) {
       add_bound_terms(g, c, f == 4, eps[c], e);
       continue;
     }
@@ -154,13 +148,14 @@ void VansIncompressible::solve_pressure(FluidGrid& g, const Predictor& pr, doubl
     for (std::size_t iy = 0; iy < g.cells[1]; ++iy)
       for (std::size_t ix = 0; ix < g.cells[0]; ++ix) {
         const std::size_t c = g.index(ix, iy, iz);
-        const auto nb = neighbours(g, ix, iy, iz);
+        const auto nb = face_neighbours(g, ix, iy, iz);
         double diagonal = 0, rhs = 0;
         for (int f = 0; f < 6; ++f) {
           const int axis = f / 2;
           const double sign = f % 2 == 0 ? -1.0 : 1.0;
           const std::size_t o = nb[static_cast<std::size_t>(f)];
-          if (o == none) {
+          if (o == no_neighbour && axis < 2) continue;  // a fluid wall: no flux
+          if (o == no_neighbour) {
             const bool bottom = f == 4;
             const double wall = bottom ? g.v_bottom : g.v_top;
             if (!bottom && top_ == TopCondition::undrained) {  // the mixture moves with the plate

@@ -35,7 +35,8 @@ enum class TopCondition : std::uint8_t {
   undrained,  ///< no flux relative to the (impermeable) moving top; the fluid pushes it with p_top A
 };
 
-/// A structured grid over the fluid domain: the box's x-y extent (periodic in x and y) times
+/// A structured grid over the fluid domain: the box's x-y extent (each of x and y periodic, or
+/// closed by impermeable no-slip fluid walls at the box faces where the box is not) times
 /// the height between the bottom and top bounds, with nz layers that stretch uniformly as the
 /// bounds move. Cell (ix, iy, iz) has index ix + nx (iy + ny iz). Cell fields are arrays of
 /// count() values (structure of arrays); the coupling writes the solid fields, the solver the
@@ -45,6 +46,7 @@ struct FluidGrid {
   std::array<std::size_t, 3> cells = {0, 0, 0};
   double x0 = 0, y0 = 0;                     ///< lower corner of the box in x and y, m
   double lx = 0, ly = 0;                     ///< box lengths in x and y, m
+  std::array<bool, 2> periodic = {true, true};  ///< x, y: periodic, else walled at the box faces (set by the grid builder)
   double z_bottom = 0, z_top = 0;            ///< current bounds, m
   double v_bottom = 0, v_top = 0;            ///< their velocities (the mesh velocity at the bounds), m/s
   std::int32_t bottom_plate = -1, top_plate = -1;  ///< plates that carry the bounds (-1: fixed)
@@ -95,6 +97,13 @@ struct FluidGrid {
 inline std::size_t wrap_next(std::size_t i, std::size_t n) { return i + 1 == n ? 0 : i + 1; }
 inline std::size_t wrap_prev(std::size_t i, std::size_t n) { return i == 0 ? n - 1 : i - 1; }
 
+/// Marks a face with no cell beyond it: a z bound or the wall of a non-periodic x or y.
+inline constexpr std::size_t no_neighbour = static_cast<std::size_t>(-1);
+
+/// The cells across the six faces of cell (ix, iy, iz) (x-, x+, y-, y+, z-, z+), wrapped along a
+/// periodic axis, no_neighbour at a z bound or a wall.
+std::array<std::size_t, 6> face_neighbours(const FluidGrid& g, std::size_t ix, std::size_t iy, std::size_t iz);
+
 /// The solid velocity on the face between two cells: their velocities ua, ub weighted by their
 /// solid volumes va, vb (0 between two empty cells), m/s.
 inline double solid_face_velocity(double va, double ua, double vb, double ub) {
@@ -103,13 +112,14 @@ inline double solid_face_velocity(double va, double ua, double vb, double ub) {
 
 /// Excess pressure on the six faces of cell (ix, iy, iz): x-, x+, y-, y+, z-, z+. Interior faces
 /// take the flux-continuous (permeability-weighted) mean of the two cells; the base face is
-/// base_pressure; the top face is 0 when drained and the top cell's pressure when undrained.
-/// Pa.
+/// base_pressure; the top face is 0 when drained and the top cell's pressure when undrained; a
+/// wall face (no flux) the cell's own pressure. Pa.
 std::array<double, 6> face_pressures(const FluidGrid& g, std::size_t ix, std::size_t iy, std::size_t iz);
 
 /// Pressure gradient of a cell from its face pressures, Pa/m. Summed over cells times the cell
-/// volume it telescopes to A (p_top - p_base) along z and 0 along x and y, which makes the
-/// total fluid force on the particles exactly (p_base - p_top) A (conventions.md).
+/// volume it telescopes to A (p_top - p_base) along z and 0 along a periodic x or y, which makes
+/// the total z fluid force on the particles exactly (p_base - p_top) A (conventions.md); along a
+/// walled axis it telescopes to the walls' pressure difference.
 std::array<double, 3> pressure_gradient(const FluidGrid& g, std::size_t ix, std::size_t iy, std::size_t iz);
 
 }  // namespace quicksand
