@@ -125,6 +125,17 @@ TEST(VansInlet, FrozenBedTakesErgunsPressureDropForTheInletFlux) {
   EXPECT_NEAR(audit.column("particle_force_z_N").back(), expected * area, 1e-8 * expected * area);
 }
 
+TEST(VansInlet, AnInflowIntoAnUndrainedBoxIsRefusedAtBase) {
+  // An incompressible fluid cannot enter a closed box: refused before the run, at /fluid/base.
+  TempDir dir("vans_bounds");
+  const json fluid = {{"base", "inflow"}, {"top", "undrained"}};
+  dir.write("closed.json", column_case(0.01, fluid, false));
+  const Outcome o = run_shell(cli() + " run closed.json --output closed", dir.path());
+  EXPECT_NE(o.exit_code, 0);
+  EXPECT_NE(o.err.find("closed.json at /fluid/base"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("needs a drained top"), std::string::npos) << o.err;
+}
+
 TEST(VansOneWay, FrozenBedLeavesTheColumnFlowAndFeelsErgunsDrag) {
   // One-way coupling: the fluid sees porosity 1 and no drag, so the empty column's updraft w
   // coasts through the frozen bed unchanged, and the 320 particles feel the drag law at their
