@@ -15,6 +15,8 @@ namespace quicksand::darcy {
 DarcyCompressible::DarcyCompressible(Parameters& params)
     : top_(params.string("top") == "undrained" ? TopCondition::undrained : TopCondition::drained),
       base_pressure_(TimeFunction::from_json(params.raw("base_pressure"), "/base_pressure")),
+      inflow_(params.string("base") == "inflow"),
+      base_velocity_(TimeFunction::from_json(params.raw("base_velocity"), "/base_velocity")),
       from_drag_law_(params.string("permeability") == "drag_law"),
       kozeny_constant_(params.number("kozeny_constant")),
       min_porosity_(params.number("min_porosity")),
@@ -29,6 +31,9 @@ DarcyCompressible::DarcyCompressible(Parameters& params)
   fluid_.compressibility = params.number("compressibility");
   if (!(max_porosity_ > min_porosity_))
     throw ParameterError({"/max_porosity", "max_porosity must exceed min_porosity", {"e.g. min 0.2, max 0.9"}});
+  if (inflow_ && top_ == TopCondition::undrained && !(fluid_.compressibility > 0))
+    throw ParameterError({"/base", "base \"inflow\" into an undrained layer needs a compressible fluid",
+                          {"set /fluid/compressibility > 0, drain the top, or prescribe the base pressure"}});
 }
 
 namespace {
@@ -57,7 +62,7 @@ void DarcyCompressible::initialize(SimulationState& state, const RunContext& run
   g.top = top_;
   g.carries_velocity = false;
   if (run.restarted) return;  // the checkpoint has the fields
-  if (!g.base_pressure_controlled) g.base_pressure = base_pressure_(state.step.time);
+  if (!g.base_pressure_controlled) g.base_pressure = inflow_ ? initial_pressure_ : base_pressure_(state.step.time);
   std::fill(g.pressure.begin(), g.pressure.end(), initial_pressure_);
   g.top_pressure = top_ == TopCondition::undrained ? initial_pressure_ : 0.0;
   update_permeability(g);  // of the initial deposit
@@ -96,27 +101,35 @@ double harmonic(double a, double b) { return a + b > 0 ? 2 * a * b / (a + b) : 0
 // the solid velocity on interior faces the solid-volume-weighted mean of the two cells and the
 // plates' velocities on the bottom and top faces.
 double DarcyCompressible::solid_divergence(const FluidGrid& g, std::size_t ix, std::size_t iy, std::size_t iz) const {
-  const auto [nx, ny, nz] = g.cells;
   const std::size_t c = g.index(ix, iy, iz);
+  const auto nb = face_neighbours(g, ix, iy, iz);
   const auto& v = g.solid_volume;
-  auto face = [&](const std::vector<double>& u, std::size_t o) { return solid_face_velocity(v[c], u[c], v[o], u[o]); };
+  // The solid velocity on face k: 0 on a fluid wall of x or y.
+  auto face = [&](const std::vector<double>& u, std::size_t k) {
+    return nb[k] == no_neighbour ? 0.0 : solid_face_velocity(v[c], u[c], v[nb[k]], u[nb[k]]);
+  };
   const double ax = g.dy() * g.dz(), ay = g.dx() * g.dz(), az = g.dx() * g.dy();
-  double flux = ax * (face(g.solid_vx, g.index(wrap_next(ix, nx), iy, iz)) - face(g.solid_vx, g.index(wrap_prev(ix, nx), iy, iz)));
-  flux += ay * (face(g.solid_vy, g.index(ix, wrap_next(iy, ny), iz)) - face(g.solid_vy, g.index(ix, wrap_prev(iy, ny), iz)));
-  const double up = iz + 1 < nz ? face(g.solid_vz, g.index(ix, iy, iz + 1)) : g.v_top;
-  const double down = iz > 0 ? face(g.solid_vz, g.index(ix, iy, iz - 1)) : g.v_bottom;
+  double flux = ax * (face(g.solid_vx, 1) - face(g.solid_vx, 0));
+  flux += ay * (face(g.solid_vy, 3) - face(g.solid_vy, 2));
+  const double up = nb[5] != no_neighbour ? face(g.solid_vz, 5) : g.v_top;
+  const double down = nb[4] != no_neighbour ? face(g.solid_vz, 4) : g.v_bottom;
   return flux + az * (up - down);
 }
 
 // Backward Euler: (S/dt) p + sum_f T_f (p - p_f) = (S/dt) p_old - div, S = phi beta V (m^3/Pa),
-// T = (k_face / eta) A / distance (m^3/(Pa s)), harmonic-mean face permeabilities.
-void DarcyCompressible::assemble(const FluidGrid& g, double dt, Eigen::SparseMatrix<double>& a, Eigen::VectorXd& b) const {
+// T = (k_face / eta) A / distance (m^3/(Pa s)), harmonic-mean face permeabilities. With an
+// inflow base, p_b is unknown number count(), uniform over the base (a plenum), and its row is
+// sum over the base faces of T (p_b - p) = base_flux (A U(t + dt), m^3/s).
+void DarcyCompressible::assemble(const FluidGrid& g, double dt, double base_flux, Eigen::SparseMatrix<double>& a,
+                                 Eigen::VectorXd& b) const {
   const auto [nx, ny, nz] = g.cells;
   const double dx = g.dx(), dy = g.dy(), dz = g.dz(), volume = g.cell_volume();
   const double eta = fluid_.viscosity;
+  const std::size_t unknowns = g.count() + (inflow_ ? 1 : 0), plenum = g.count();
   std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(7 * g.count());
-  b.resize(static_cast<Eigen::Index>(g.count()));
+  entries.reserve(7 * unknowns);
+  b.resize(static_cast<Eigen::Index>(unknowns));
+  double plenum_diagonal = 0;
   for (std::size_t iz = 0; iz < nz; ++iz)
     for (std::size_t iy = 0; iy < ny; ++iy)
       for (std::size_t ix = 0; ix < nx; ++ix) {
@@ -128,48 +141,66 @@ void DarcyCompressible::assemble(const FluidGrid& g, double dt, Eigen::SparseMat
         const double storage = n * fluid_.compressibility * volume / dt;
         double diagonal = storage;
         double rhs = storage * g.pressure[c] - solid_divergence(g, ix, iy, iz);
+        const auto nb = face_neighbours(g, ix, iy, iz);
         auto link = [&](std::size_t o, double area, double distance) {
-          if (o == c) return;  // a single cell along a periodic axis links to itself
+          if (o == c || o == no_neighbour) return;  // a single periodic cell links to itself; a wall or bound: below
           const double t = harmonic(k, g.permeability[o]) / eta * area / distance;
           diagonal += t;
           entries.emplace_back(static_cast<int>(c), static_cast<int>(o), -t);
         };
-        link(g.index(wrap_next(ix, nx), iy, iz), dy * dz, dx);
-        link(g.index(wrap_prev(ix, nx), iy, iz), dy * dz, dx);
-        link(g.index(ix, wrap_next(iy, ny), iz), dx * dz, dy);
-        link(g.index(ix, wrap_prev(iy, ny), iz), dx * dz, dy);
-        if (iz + 1 < nz) link(g.index(ix, iy, iz + 1), dx * dy, dz);
-        if (iz > 0) link(g.index(ix, iy, iz - 1), dx * dy, dz);
+        link(nb[0], dy * dz, dx), link(nb[1], dy * dz, dx);  // a fluid wall of x or y has no flux
+        link(nb[2], dx * dz, dy), link(nb[3], dx * dz, dy);
+        link(nb[4], dx * dy, dz), link(nb[5], dx * dy, dz);
         const double boundary = k / eta * dx * dy / (0.5 * dz);  // centre to the bottom or top face
-        if (iz == 0) diagonal += boundary, rhs += boundary * g.base_pressure;
+        if (iz == 0 && inflow_) {
+          diagonal += boundary, plenum_diagonal += boundary;
+          entries.emplace_back(static_cast<int>(c), static_cast<int>(plenum), -boundary);
+          entries.emplace_back(static_cast<int>(plenum), static_cast<int>(c), -boundary);
+        } else if (iz == 0) {
+          diagonal += boundary, rhs += boundary * g.base_pressure;
+        }
         if (iz + 1 == nz && top_ == TopCondition::drained) diagonal += boundary;  // p = 0 on the top face
         entries.emplace_back(static_cast<int>(c), static_cast<int>(c), diagonal);
         b[static_cast<Eigen::Index>(c)] = rhs;
       }
-  a.resize(static_cast<Eigen::Index>(g.count()), static_cast<Eigen::Index>(g.count()));
+  if (inflow_) {
+    if (!(plenum_diagonal > 0))
+      throw RunDiverged("darcy_compressible: base \"inflow\", and no cell of the base layer has a permeability\n"
+                        "  the base layer holds no particles: nothing carries the flux");
+    entries.emplace_back(static_cast<int>(plenum), static_cast<int>(plenum), plenum_diagonal);
+    b[static_cast<Eigen::Index>(plenum)] = base_flux;
+  }
+  a.resize(static_cast<Eigen::Index>(unknowns), static_cast<Eigen::Index>(unknowns));
   a.setFromTriplets(entries.begin(), entries.end());  // duplicates (nx or ny = 2) are summed
 }
 
 void DarcyCompressible::advance(SimulationState& state, double dt) {
   FluidGrid& g = state.fluid;
-  if (!g.base_pressure_controlled) g.base_pressure = base_pressure_(state.step.time + dt);
+  if (inflow_ && g.base_pressure_controlled)
+    throw ParameterError({"/base", "base \"inflow\" solves for the base pressure, and a controller also drives it",
+                          {"remove the pore_pressure controller or prescribe the base pressure (base \"pressure\")"}});
+  if (!g.base_pressure_controlled && !inflow_) g.base_pressure = base_pressure_(state.step.time + dt);
   update_permeability(g);
   Eigen::SparseMatrix<double> a;
   Eigen::VectorXd b;
-  assemble(g, dt, a, b);
+  assemble(g, dt, g.area() * base_velocity_(state.step.time + dt), a, b);
   const Eigen::Map<Eigen::VectorXd> p(g.pressure.data(), static_cast<Eigen::Index>(g.count()));
   const Eigen::VectorXd before = p;
+  Eigen::VectorXd guess(b.size());
+  guess.head(p.size()) = p;
+  if (inflow_) guess[p.size()] = g.base_pressure;
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> cg;
   cg.setTolerance(tolerance_);
   cg.setMaxIterations(10 * static_cast<Eigen::Index>(g.count()) + 100);
   cg.compute(a);
-  const Eigen::VectorXd solution = cg.solveWithGuess(b, before);
+  const Eigen::VectorXd solution = cg.solveWithGuess(b, guess);
   if (cg.info() != Eigen::Success || !solution.allFinite())
     throw RunDiverged("darcy_compressible: the pressure solve did not converge at t = " + std::to_string(state.step.time) +
                       " s (" + std::to_string(cg.iterations()) + " iterations, error " + std::to_string(cg.error()) +
                       ")\n  check the permeability range (min_porosity, max_porosity) and the fluid step limits");
   iterations_ = static_cast<std::size_t>(cg.iterations());
-  std::copy(solution.data(), solution.data() + solution.size(), g.pressure.begin());
+  std::copy(solution.data(), solution.data() + p.size(), g.pressure.begin());
+  if (inflow_) g.base_pressure = solution[p.size()];
   // The mean pressure on the top surface.
   double top = 0;
   if (top_ == TopCondition::undrained) {

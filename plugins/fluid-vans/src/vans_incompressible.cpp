@@ -10,28 +10,24 @@
 
 namespace quicksand::vans {
 
-namespace {
-
-// The six neighbours of a cell (x-, x+, y-, y+, z-, z+), npos where the z bound is.
-constexpr std::size_t none = static_cast<std::size_t>(-1);
-std::array<std::size_t, 6> neighbours(const FluidGrid& g, std::size_t ix, std::size_t iy, std::size_t iz) {
-  const auto [nx, ny, nz] = g.cells;
-  return {g.index(wrap_prev(ix, nx), iy, iz), g.index(wrap_next(ix, nx), iy, iz), g.index(ix, wrap_prev(iy, ny), iz),
-          g.index(ix, wrap_next(iy, ny), iz), iz > 0 ? g.index(ix, iy, iz - 1) : none,
-          iz + 1 < nz ? g.index(ix, iy, iz + 1) : none};
-}
-}  // namespace
-
 VansIncompressible::VansIncompressible(Parameters& params)
     : top_(params.string("top") == "undrained" ? TopCondition::undrained : TopCondition::drained),
       base_pressure_(TimeFunction::from_json(params.raw("base_pressure"), "/base_pressure")),
+      inflow_(params.string("base") == "inflow"),
+      base_velocity_(TimeFunction::from_json(params.raw("base_velocity"), "/base_velocity")),
       min_porosity_(params.number("min_porosity")),
       tolerance_(params.number("tolerance")),
       courant_(params.number("courant")),
-      advection_(params.boolean("advection")) {
+      advection_(params.boolean("advection")),
+      one_way_(params.boolean("one_way")) {
+  const auto u0 = params.numbers("initial_velocity", 3);
+  initial_velocity_ = {u0[0], u0[1], u0[2]};
   fluid_.density = params.number("density");
   fluid_.viscosity = params.number("viscosity");
   fluid_.compressibility = 0;
+  if (inflow_ && top_ == TopCondition::undrained)
+    throw ParameterError({"/base", "base \"inflow\" needs a drained top: an incompressible fluid cannot enter a closed box",
+                          {"set /fluid/top to \"drained\", or prescribe the base pressure (base \"pressure\")"}});
 }
 
 void VansIncompressible::initialize(SimulationState& state, const RunContext& run, const DragLaw&) {
@@ -39,8 +35,12 @@ void VansIncompressible::initialize(SimulationState& state, const RunContext& ru
   g.fluid = fluid_;
   g.top = top_;
   g.carries_velocity = true;
+  g.one_way = one_way_;
   if (run.restarted) return;
-  if (!g.base_pressure_controlled) g.base_pressure = base_pressure_(state.step.time);
+  if (!g.base_pressure_controlled && !inflow_) g.base_pressure = base_pressure_(state.step.time);
+  std::fill(g.fluid_vx.begin(), g.fluid_vx.end(), initial_velocity_[0]);
+  std::fill(g.fluid_vy.begin(), g.fluid_vy.end(), initial_velocity_[1]);
+  std::fill(g.fluid_vz.begin(), g.fluid_vz.end(), initial_velocity_[2]);
 }
 
 double VansIncompressible::next_time_step() const {
@@ -48,11 +48,12 @@ double VansIncompressible::next_time_step() const {
 }
 
 // Advection (first-order upwind) and viscous stress of the fluid, explicit, per unit volume, N/m^3.
-// The bounds are no-slip walls at rest tangentially and move with their plates vertically.
+// Interior faces: the means of the two cells; the walls of a non-periodic x or y: no-slip at
+// rest; the z bounds: add_bound_terms.
 std::array<double, 3> VansIncompressible::explicit_terms(const FluidGrid& g, std::size_t ix, std::size_t iy,
                                                          std::size_t iz, const std::vector<double>& eps) const {
   const std::size_t c = g.index(ix, iy, iz);
-  const auto nb = neighbours(g, ix, iy, iz);
+  const auto nb = face_neighbours(g, ix, iy, iz);
   const double h[3] = {g.dx(), g.dy(), g.dz()};
   const std::vector<double>* u[3] = {&g.fluid_vx, &g.fluid_vy, &g.fluid_vz};
   std::array<double, 3> e{};
@@ -60,17 +61,18 @@ std::array<double, 3> VansIncompressible::explicit_terms(const FluidGrid& g, std
     const int axis = f / 2;
     const double sign = f % 2 == 0 ? -1.0 : 1.0;  // outward normal along the axis
     const std::size_t o = nb[static_cast<std::size_t>(f)];
-    double value[3], eps_face;
-    if (o == none) {  // a z bound: the wall's velocity (vertical: the bound's own)
-      const double wall = f == 4 ? g.v_bottom : g.v_top;
-      for (int k = 0; k < 3; ++k) value[k] = k == 2 ? wall : 0.0;
-      eps_face = eps[c];
-      // viscous: the wall at half a cell
-      for (int k = 0; k < 3; ++k) e[static_cast<std::size_t>(k)] += fluid_.viscosity * eps_face * (value[k] - (*u[k])[c]) / (0.5 * h[2] * h[2]);
+    if (o == no_neighbour && axis < 2) {  // a fluid wall: no-slip at rest, at half a cell, no flux
+      for (std::size_t k = 0; k < 3; ++k)
+        e[k] -= fluid_.viscosity * eps[c] * (*u[k])[c] / (0.5 * h[axis] * h[axis]);
       continue;
     }
+    if (o == no_neighbour) {
+      add_bound_terms(g, c, f == 4, eps[c], e);
+      continue;
+    }
+    double value[3];
     for (int k = 0; k < 3; ++k) value[k] = (*u[k])[o];
-    eps_face = 0.5 * (eps[c] + eps[o]);
+    const double eps_face = 0.5 * (eps[c] + eps[o]);
     for (int k = 0; k < 3; ++k)
       e[static_cast<std::size_t>(k)] += fluid_.viscosity * eps_face * (value[k] - (*u[k])[c]) / (h[axis] * h[axis]);
     if (advection_) {
@@ -83,11 +85,32 @@ std::array<double, 3> VansIncompressible::explicit_terms(const FluidGrid& g, std
   return e;
 }
 
+// The face of cell c on the base (base) or the top, porosity eps there. An open bound (the base,
+// a drained top) lets the fluid through with zero normal gradient of every velocity component:
+// no viscous stress, and the advective flux eps (w - v_bound) through the moving bound carries
+// the upwind value, which zero gradient makes the cell's own velocity whether the fluid leaves
+// or enters. An undrained top is an impermeable plate: no-slip at half a cell (at rest
+// tangentially, the plate's velocity vertically) and no flux through it.
+void VansIncompressible::add_bound_terms(const FluidGrid& g, std::size_t c, bool base, double eps,
+                                         std::array<double, 3>& e) const {
+  const double u[3] = {g.fluid_vx[c], g.fluid_vy[c], g.fluid_vz[c]};
+  const double h = g.dz();
+  if (!base && top_ == TopCondition::undrained) {
+    const double wall[3] = {0.0, 0.0, g.v_top};
+    for (std::size_t k = 0; k < 3; ++k) e[k] += fluid_.viscosity * eps * (wall[k] - u[k]) / (0.5 * h * h);
+    return;
+  }
+  if (!advection_) return;
+  const double outward = base ? g.v_bottom - u[2] : u[2] - g.v_top;  // relative to the bound, m/s
+  const double flux = eps * outward / h;                              // per unit volume, 1/s
+  for (std::size_t k = 0; k < 3; ++k) e[k] -= fluid_.density * flux * u[k];
+}
+
 VansIncompressible::Predictor VansIncompressible::predict(const FluidGrid& g, double dt) const {
   const std::size_t n = g.count();
   Predictor pr;
   pr.eps.resize(n);
-  for (std::size_t c = 0; c < n; ++c) pr.eps[c] = std::max(min_porosity_, g.porosity(c));
+  for (std::size_t c = 0; c < n; ++c) pr.eps[c] = one_way_ ? 1.0 : std::max(min_porosity_, g.porosity(c));
   for (auto& v : pr.u) v.resize(n);
   pr.a.resize(n);
   const double volume = g.cell_volume(), rho = fluid_.density;
@@ -97,10 +120,12 @@ VansIncompressible::Predictor VansIncompressible::predict(const FluidGrid& g, do
     for (std::size_t iy = 0; iy < g.cells[1]; ++iy)
       for (std::size_t ix = 0; ix < g.cells[0]; ++ix) {
         const std::size_t c = g.index(ix, iy, iz);
-        const double inertia = rho * pr.eps[c] / dt, drag = g.drag_sum[c] / volume;
+        const double inertia = rho * pr.eps[c] / dt, drag = one_way_ ? 0.0 : g.drag_sum[c] / volume;
         const auto e = explicit_terms(g, ix, iy, iz, pr.eps);
-        for (int k = 0; k < 3; ++k)
-          pr.u[k][c] = (inertia * (*u[k])[c] + (*bv[k])[c] / volume + e[static_cast<std::size_t>(k)]) / (inertia + drag);
+        for (int k = 0; k < 3; ++k) {
+          const double particles = one_way_ ? 0.0 : (*bv[k])[c] / volume;  // sum w f v / V, N/m^3
+          pr.u[k][c] = (inertia * (*u[k])[c] + particles + e[static_cast<std::size_t>(k)]) / (inertia + drag);
+        }
         pr.a[c] = pr.eps[c] / (inertia + drag);
       }
   return pr;
@@ -108,26 +133,29 @@ VansIncompressible::Predictor VansIncompressible::predict(const FluidGrid& g, do
 
 // Mixture continuity per cell, sum over faces of A [(1 - eps) u_s + eps (u^ - a dp/dn)] = 0,
 // with p_base on the base face and p = 0 (drained) or the plate's velocity (undrained) on top.
+// With an inflow base p_base is one more unknown (index count()), uniform over the base, and its
+// row prescribes the total flux (add_plenum_row).
 void VansIncompressible::solve_pressure(FluidGrid& g, const Predictor& pr, double now) const {
-  const std::size_t n = g.count();
+  const std::size_t n = g.count(), unknowns = n + (inflow_ ? 1 : 0);
   const double h[3] = {g.dx(), g.dy(), g.dz()};
   const double area[3] = {g.dy() * g.dz(), g.dx() * g.dz(), g.dx() * g.dy()};
   const std::vector<double>* us[3] = {&g.solid_vx, &g.solid_vy, &g.solid_vz};
   const auto& vs = g.solid_volume;
   std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(7 * n);
-  Eigen::VectorXd b(static_cast<Eigen::Index>(n));
+  entries.reserve(7 * unknowns);
+  Eigen::VectorXd b(static_cast<Eigen::Index>(unknowns));
   for (std::size_t iz = 0; iz < g.cells[2]; ++iz)
     for (std::size_t iy = 0; iy < g.cells[1]; ++iy)
       for (std::size_t ix = 0; ix < g.cells[0]; ++ix) {
         const std::size_t c = g.index(ix, iy, iz);
-        const auto nb = neighbours(g, ix, iy, iz);
+        const auto nb = face_neighbours(g, ix, iy, iz);
         double diagonal = 0, rhs = 0;
         for (int f = 0; f < 6; ++f) {
           const int axis = f / 2;
           const double sign = f % 2 == 0 ? -1.0 : 1.0;
           const std::size_t o = nb[static_cast<std::size_t>(f)];
-          if (o == none) {
+          if (o == no_neighbour && axis < 2) continue;  // a fluid wall: no flux
+          if (o == no_neighbour) {
             const bool bottom = f == 4;
             const double wall = bottom ? g.v_bottom : g.v_top;
             if (!bottom && top_ == TopCondition::undrained) {  // the mixture moves with the plate
@@ -136,7 +164,10 @@ void VansIncompressible::solve_pressure(FluidGrid& g, const Predictor& pr, doubl
             }
             const double t = area[2] * pr.eps[c] * pr.a[c] / (0.5 * h[2]);
             diagonal += t;
-            rhs += t * (bottom ? g.base_pressure : 0.0);
+            if (bottom && inflow_)
+              entries.emplace_back(static_cast<int>(c), static_cast<int>(n), -t);
+            else
+              rhs += t * (bottom ? g.base_pressure : 0.0);
             rhs -= sign * area[2] * ((1 - pr.eps[c]) * wall + pr.eps[c] * pr.u[2][c]);
             continue;
           }
@@ -152,18 +183,42 @@ void VansIncompressible::solve_pressure(FluidGrid& g, const Predictor& pr, doubl
         entries.emplace_back(static_cast<int>(c), static_cast<int>(c), diagonal);
         b[static_cast<Eigen::Index>(c)] = rhs;
       }
-  Eigen::SparseMatrix<double> a(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  if (inflow_) add_plenum_row(g, pr, now, entries, b);
+  const auto size = static_cast<Eigen::Index>(unknowns);
+  Eigen::SparseMatrix<double> a(size, size);
   a.setFromTriplets(entries.begin(), entries.end());
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> cg;
   cg.setTolerance(tolerance_);
-  cg.setMaxIterations(10 * static_cast<Eigen::Index>(n) + 100);
+  cg.setMaxIterations(10 * size + 100);
   cg.compute(a);
-  const Eigen::Map<Eigen::VectorXd> guess(g.pressure.data(), static_cast<Eigen::Index>(n));
-  const Eigen::VectorXd p = cg.solveWithGuess(b, Eigen::VectorXd(guess));
+  Eigen::VectorXd guess(size);
+  std::copy(g.pressure.begin(), g.pressure.end(), guess.data());
+  if (inflow_) guess[static_cast<Eigen::Index>(n)] = g.base_pressure;
+  const Eigen::VectorXd p = cg.solveWithGuess(b, guess);
   if (cg.info() != Eigen::Success || !p.allFinite())
     throw RunDiverged("vans_incompressible: the pressure solve did not converge at t = " + std::to_string(now) + " s (" +
                       std::to_string(cg.iterations()) + " iterations)\n  check /grid, min_porosity and the fluid step");
-  std::copy(p.data(), p.data() + p.size(), g.pressure.begin());
+  std::copy(p.data(), p.data() + static_cast<Eigen::Index>(n), g.pressure.begin());
+  if (inflow_) g.base_pressure = p[static_cast<Eigen::Index>(n)];
+}
+
+// The base as a plenum under a distributor (the inlet of a fluidised bed): its pressure p_b is
+// uniform and such that the mixture flux through the base, A (v_bottom + U(t)) with U the
+// superficial fluid velocity relative to the base, enters: sum over the base faces of
+// A_f [(1 - eps) v_bottom + eps (u^ - a (p - p_b) / (dz/2))] = A (v_bottom + U).
+void VansIncompressible::add_plenum_row(const FluidGrid& g, const Predictor& pr, double now,
+                                        std::vector<Eigen::Triplet<double>>& entries, Eigen::VectorXd& b) const {
+  const std::size_t n = g.count(), layer = g.cells[0] * g.cells[1];
+  const double face = g.dx() * g.dy();
+  double diagonal = 0, rhs = g.area() * (g.v_bottom + base_velocity_(now));
+  for (std::size_t c = 0; c < layer; ++c) {
+    const double t = face * pr.eps[c] * pr.a[c] / (0.5 * g.dz());
+    diagonal += t;
+    entries.emplace_back(static_cast<int>(n), static_cast<int>(c), -t);
+    rhs -= face * ((1 - pr.eps[c]) * g.v_bottom + pr.eps[c] * pr.u[2][c]);
+  }
+  entries.emplace_back(static_cast<int>(n), static_cast<int>(n), diagonal);
+  b[static_cast<Eigen::Index>(n)] = rhs;
 }
 
 // u = u^ - a grad p at the cells; the face pressures weighted by the mobility eps a, which the
@@ -190,7 +245,10 @@ void VansIncompressible::correct(FluidGrid& g, const Predictor& pr) {
 void VansIncompressible::advance(SimulationState& state, double dt) {
   FluidGrid& g = state.fluid;
   const double now = state.step.time + dt;
-  if (!g.base_pressure_controlled) g.base_pressure = base_pressure_(now);
+  if (inflow_ && g.base_pressure_controlled)
+    throw ParameterError({"/base", "base \"inflow\" solves for the base pressure, and a controller also drives it",
+                          {"remove the pore_pressure controller or prescribe the base pressure (base \"pressure\")"}});
+  if (!g.base_pressure_controlled && !inflow_) g.base_pressure = base_pressure_(now);
   const Predictor pr = predict(g, dt);
   solve_pressure(g, pr, now);
   correct(g, pr);

@@ -1,4 +1,5 @@
 #pragma once
+#include <Eigen/Sparse>
 #include <array>
 #include <vector>
 
@@ -20,7 +21,12 @@ namespace quicksand::vans {
 /// (Eigen conjugate gradients) whose face fluxes conserve volume exactly. In the Darcy limit
 /// (B large, steady) eps (u - u_s) = -(eps^2 / B) grad p: Darcy with k = mu eps^2 / beta, the
 /// incompressible limit of darcy_compressible with its drag-law permeability. Advection first
-/// order upwind and viscosity explicit. Parameters: schemas/fluid/vans_incompressible.schema.json.
+/// order upwind and viscosity explicit. Bounds: the base and a drained top are open (fluid
+/// passes through with zero normal gradient of the velocity), an undrained top is a no-slip
+/// impermeable plate. The base is held at p_base(t) or, with an inflow, takes the superficial
+/// velocity U(t) with a uniform base pressure solved for (a plenum). With one-way coupling the
+/// fluid is computed as if no particles were there (eps = 1, B = 0) and the particles still feel
+/// it. Parameters: schemas/fluid/vans_incompressible.schema.json.
 class VansIncompressible final : public FluidSolver {
  public:
   explicit VansIncompressible(Parameters& params);
@@ -40,14 +46,23 @@ class VansIncompressible final : public FluidSolver {
   Predictor predict(const FluidGrid& g, double dt) const;
   std::array<double, 3> explicit_terms(const FluidGrid& g, std::size_t ix, std::size_t iy, std::size_t iz,
                                        const std::vector<double>& eps) const;
+  void add_bound_terms(const FluidGrid& g, std::size_t c, bool base, double eps, std::array<double, 3>& e) const;
   void solve_pressure(FluidGrid& g, const Predictor& pr, double now) const;
+  /// The base pressure unknown's row with an inflow base: sum over the base faces of t (p_b - p)
+  /// = the prescribed mixture flux less the predicted one, m^3/s.
+  void add_plenum_row(const FluidGrid& g, const Predictor& pr, double now, std::vector<Eigen::Triplet<double>>& entries,
+                      Eigen::VectorXd& b) const;
   void correct(FluidGrid& g, const Predictor& pr);
 
   FluidProperties fluid_;
   TopCondition top_;
   TimeFunction base_pressure_;
+  bool inflow_;                // the base prescribes the flux (base_velocity), else the pressure
+  TimeFunction base_velocity_;  // superficial fluid velocity through the base, upward, m/s
   double min_porosity_, tolerance_, courant_;
   bool advection_;
+  bool one_way_;  // the fluid ignores the particles (porosity 1, no drag sink)
+  std::array<double, 3> initial_velocity_;  // m/s, the fluid velocity everywhere at the start
   double proposal_ = 0;
 };
 
