@@ -93,7 +93,10 @@ TEST(ContactsWriter, AnObliqueSlidingContactIsFlaggedAtTheCoulombCap) {
   const auto sliding = csv.column("sliding"), fn = csv.column("normal_force_N"),
              ft = csv.column("tangential_force_N");
   const auto tx = csv.column("ft_x_N"), ty = csv.column("ft_y_N"), tz = csv.column("ft_z_N");
-  EXPECT_EQ(sliding.front(), 0.0);  // t = 0: one step of spring (k_t v dt), below the cap
+  // t = 0: nothing has moved, so the spring is empty and (e = 1, no dashpot) no friction acts.
+  EXPECT_EQ(sliding.front(), 0.0);
+  EXPECT_EQ(csv.column("spring_x_m").front(), 0.0);  // it held one step (v dt = 5.4e-7 m) before
+  EXPECT_EQ(ft.front(), 0.0);
   const std::size_t last = csv.rows() - 1;
   EXPECT_EQ(sliding[last], 1.0);
   // The capped force is scaled to mu F_n: equal to a few roundings.

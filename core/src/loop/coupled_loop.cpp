@@ -181,11 +181,11 @@ void CoupledLoop::update_neighbours() {
   p.update_ghosts();
 }
 
-void CoupledLoop::contact_forces(const dem::EndOfStepVelocity* dashpot_velocity) {
+void CoupledLoop::contact_forces(const dem::EndOfStepVelocity* dashpot_velocity, double step) {
   if (!neighbours_) return;
   auto& p = state_.particles;
   ScopedPhase timed(timer_, Phase::contact_forces);
-  ContactView view{p, state_.materials, state_.domain, neighbours_->pairs(), neighbours_->wall_pairs(), steps_.dem,
+  ContactView view{p, state_.materials, state_.domain, neighbours_->pairs(), neighbours_->wall_pairs(), step,
                    dashpot_velocity};
   models_.contact->add_forces(view);
   p.fold_ghost_forces();
@@ -316,10 +316,11 @@ void CoupledLoop::initialize() {
   materials_version_ = state_.materials.version();
   if (!restored_) {
     // Forces of the initial configuration, for the first half kick (a checkpoint has them); the
-    // velocities are those of t = 0 itself, so the dashpots take them as they are.
+    // velocities are those of t = 0 itself, so the dashpots take them as they are, and nothing
+    // has moved yet: the tangential springs take no step (dt 0).
     update_neighbours();
     state_.particles.clear_forces();
-    contact_forces(nullptr);
+    contact_forces(nullptr, 0.0);
     if (state_.fluid.active) {
       models_.coupling->compute_fluid_forces(state_);
       dem::add_fluid_forces(state_.particles);
@@ -441,7 +442,7 @@ void CoupledLoop::dem_substep() {
     dashpot_velocity = &end_of_step_;
   }
   p.clear_forces();
-  contact_forces(dashpot_velocity);
+  contact_forces(dashpot_velocity, dt);
   if (state_.fluid.active) {
     ScopedPhase timed(timer_, Phase::fluid_forces);
     follow_plates(state_.fluid, state_.plates);

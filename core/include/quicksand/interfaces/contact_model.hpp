@@ -17,7 +17,7 @@ struct ContactView {
   const Domain& domain;
   dem::PairList& pairs;
   dem::WallPairList& wall_pairs;
-  double dt;  ///< DEM substep, s
+  double dt;  ///< DEM substep, s: the interval the tangential springs grow over (0 for the forces at t = 0)
   /// The velocities the dashpots see (locals and ghosts, same indices as `particles`): the
   /// end-of-step estimate, or null for the particles' own (half-step) velocities. The tangential
   /// spring grows by the half-step velocity times dt either way.

@@ -99,8 +99,9 @@ class CoupledLoop {
   std::string stop_due() const;
   /// Rebuilds the neighbour lists if the particles moved far enough, and refreshes the ghosts.
   void update_neighbours();
-  /// Adds the contact forces; the dashpots see `dashpot_velocity` (null: the particles' own).
-  void contact_forces(const dem::EndOfStepVelocity* dashpot_velocity);
+  /// Adds the contact forces of a substep of `step` s (the springs' displacement interval: 0 for
+  /// the initial forces); the dashpots see `dashpot_velocity` (null: the particles' own).
+  void contact_forces(const dem::EndOfStepVelocity* dashpot_velocity, double step);
   void event_stop_due();  // the particle events of /run/stop, after every DEM step
   /// Freezes the particles from index `first` on whose centres lie in `box` (a source's "freeze").
   void freeze(std::size_t first, const FreezeBox& box);
