@@ -105,5 +105,35 @@ TEST(ZeroRestitution, TheTrueReboundFormRefusesIt) {
   EXPECT_EQ(run_shell(cli() + " run case.json", dir.path()).exit_code, 0);
 }
 
+TEST(LinearSpringDashpotStep, NeedsNoElasticConstantsAndStepsAtAFiftiethOfTheContact) {
+  // Without youngs_modulus and poisson_ratio, and without /run/dem/time_step: the step is
+  // pi sqrt(m*/k_n)/50 with m* = m/2 (two like spheres), exactly as computed here; the elastic
+  // rebound of the head-on pair then lasts t_c to 2 steps and returns 1 m/s.
+  const double kn = 1000, m = Glass::mass();
+  const json pair = {
+      {{"position", {-0.000502, 0, 0}}, {"diameter", Glass::diameter}, {"material", "glass"}, {"velocity", {0.5, 0, 0}}},
+      {{"position", {0.000502, 0, 0}}, {"diameter", Glass::diameter}, {"material", "glass"}, {"velocity", {-0.5, 0, 0}}}};
+  json c = contact_case(pair, 1.0, 0.0, {{"type", "linear_spring_dashpot"}, {"normal_stiffness", kn}}, 1.6e-4);
+  c["materials"]["glass"].erase("youngs_modulus");
+  c["materials"]["glass"].erase("poisson_ratio");
+  c["run"].erase("dem");
+  TempDir dir("analytic");
+  const auto out = run_case(dir, "lsd_step", c);
+  const double contact = std::numbers::pi * std::sqrt(0.5 * m / kn);
+  EXPECT_NEAR(dem_time_step(out), contact / 50, 1e-12 * contact);
+  EXPECT_NEAR(read_trace(out / "trace.csv", 0).vx.back(), -0.5, 1e-3);
+}
+
+TEST(LinearSpringDashpotStep, HertzMindlinRefusesAMaterialWithoutElasticConstants) {
+  json c = contact_case(falling, 0.5, 0.0, {{"type", "hertz_mindlin"}}, 1.2e-4);
+  c["materials"]["glass"].erase("youngs_modulus");
+  TempDir dir("analytic");
+  dir.write("case.json", c);
+  const Outcome o = run_shell(cli() + " validate case.json", dir.path());
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("/materials/glass"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("youngs_modulus"), std::string::npos) << o.err;
+}
+
 }  // namespace
 }  // namespace quicksand::test

@@ -68,12 +68,8 @@ TimeSteps CoupledLoop::choose_time_steps() const {
     if (p.size() == 0)
       throw ParameterError({"/run/dem/time_step", "no DEM time step: there are no particles to take it from",
                             {"set /run/dem/time_step, in s"}});
-    double smallest = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const Material& m = state_.materials[p.material[i]];
-      smallest = std::min(smallest, dem::rayleigh_time(p.radius[i], m.density, m.shear_modulus(), m.poisson_ratio));
-    }
-    t.dem = settings_.rayleigh_fraction * smallest;
+    t.dem = models_.contact->default_time_step(state_);
+    if (t.dem <= 0) t.dem = settings_.rayleigh_fraction * smallest_rayleigh_time();
   }
   double fluid = settings_.fluid_time_step.value_or(t.dem);
   t.substeps = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(fluid / t.dem - time_epsilon)));
@@ -81,6 +77,20 @@ TimeSteps CoupledLoop::choose_time_steps() const {
   t.dem = fluid / static_cast<double>(t.substeps);
   t.fluid_steps = static_cast<std::uint64_t>(std::ceil(settings_.duration / t.fluid - time_epsilon));
   return t;
+}
+
+double CoupledLoop::smallest_rayleigh_time() const {
+  const auto& p = state_.particles;
+  double smallest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Material& m = state_.materials[p.material[i]];
+    if (!m.has_elasticity())
+      throw ParameterError({"/materials/" + m.name, "no DEM time step: the default step is the Rayleigh time, which needs "
+                            "youngs_modulus and poisson_ratio",
+                            {"give the material youngs_modulus and poisson_ratio, or set /run/dem/time_step, in s"}});
+    smallest = std::min(smallest, dem::rayleigh_time(p.radius[i], m.density, m.shear_modulus(), m.poisson_ratio));
+  }
+  return smallest;
 }
 
 double CoupledLoop::choose_skin() const {

@@ -8,8 +8,8 @@ MaterialTable MaterialTable::from_json(const nlohmann::json& materials) {
   MaterialTable table;
   for (const auto& [name, m] : materials.items()) {
     table.materials_.push_back(Material{name, m.at("density").get<double>(),
-                                        m.at("youngs_modulus").get<double>(),
-                                        m.at("poisson_ratio").get<double>(),
+                                        m.value("youngs_modulus", 0.0),  // 0: not given
+                                        m.value("poisson_ratio", 0.0),
                                         m.at("friction").get<double>(),
                                         m.at("restitution").get<double>(),
                                         m.at("rolling_friction").get<double>()});

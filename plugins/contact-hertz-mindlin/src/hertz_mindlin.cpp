@@ -58,8 +58,13 @@ void HertzMindlin::initialize(const SimulationState& state) {
 }
 
 void HertzMindlin::check(const SimulationState& state) const {
-  if (damping_ != DampingForm::restitution) return;  // tsuji and mfix have a finite alpha at e = 0
   const auto& m = state.materials;
+  for (std::size_t a = 0; a < m.size(); ++a)
+    if (!m[static_cast<std::int32_t>(a)].has_elasticity())
+      throw ParameterError({"/materials/" + m[static_cast<std::int32_t>(a)].name,
+                            "hertz_mindlin takes its stiffness from the materials, and this one has no youngs_modulus",
+                            {"give it youngs_modulus and poisson_ratio"}});
+  if (damping_ != DampingForm::restitution) return;  // tsuji and mfix have a finite alpha at e = 0
   for (std::size_t a = 0; a < m.size(); ++a)
     for (std::size_t b = a; b < m.size(); ++b) {
       const double e = pair_properties(m, static_cast<std::int32_t>(a), static_cast<std::int32_t>(b), pairs_).restitution;

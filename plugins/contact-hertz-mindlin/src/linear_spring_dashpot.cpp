@@ -1,5 +1,9 @@
 #include "linear_spring_dashpot.hpp"
 
+#include <cmath>
+#include <limits>
+#include <numbers>
+
 #include "restitution.hpp"
 
 #include <algorithm>
@@ -10,8 +14,17 @@ LinearSpringDashpot::LinearSpringDashpot(Parameters& params)
     : kn_(params.number("normal_stiffness")),
       kt_ratio_(params.number("tangential_ratio")),
       eta_t_factor_(params.number("tangential_damping_ratio")),
+      steps_per_collision_(params.number("steps_per_collision")),
       rolling_(params.string("rolling_resistance") == "constant_torque" ? Rolling::constant_torque : Rolling::none),
       pairs_(read_pair_overrides(params.raw("pairs"))) {}
+
+double LinearSpringDashpot::default_time_step(const SimulationState& state) const {
+  const auto& p = state.particles;
+  double lightest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p.size(); ++i) lightest = std::min(lightest, p.mass[i]);
+  if (p.size() == 0) return 0;
+  return std::numbers::pi * std::sqrt(0.5 * lightest / kn_) / steps_per_collision_;
+}
 
 void LinearSpringDashpot::initialize(const SimulationState& state) {
   const auto& m = state.materials;

@@ -43,10 +43,13 @@ class LinearSpringDashpot final : public ContactModel {
   explicit LinearSpringDashpot(Parameters& params);
   std::size_t history_size() const override { return 3; }
   void initialize(const SimulationState& state) override;
+  /// t_c / steps_per_collision with t_c = pi sqrt(m*/k_n), m* = m/2 of the lightest particle
+  /// (the undamped contact time, the shortest: damping lengthens it), as MFIX-DEM's DTSOLID.
+  double default_time_step(const SimulationState& state) const override;
   void add_forces(ContactView& view) override;
 
  private:
-  double kn_, kt_ratio_, eta_t_factor_;
+  double kn_, kt_ratio_, eta_t_factor_, steps_per_collision_;
   Rolling rolling_;
   std::vector<PairOverride> pairs_;
   PairTable<LinearCoefficients> table_;

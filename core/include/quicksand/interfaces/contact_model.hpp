@@ -40,6 +40,9 @@ class ContactModel : public Pluggable {
   /// Refuses, before the run, what the model cannot do with these materials and particles
   /// (throws ParameterError with a pointer from the case's root). The default accepts all.
   virtual void check(const SimulationState&) const {}
+  /// The DEM step the law's own stiffness asks for when the case sets none, s; 0 to leave it to
+  /// the materials' Rayleigh time (the default).
+  virtual double default_time_step(const SimulationState&) const { return 0; }
   /// Adds the contact forces of the current configuration.
   virtual void add_forces(ContactView& view) = 0;
 };

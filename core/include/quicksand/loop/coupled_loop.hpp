@@ -97,6 +97,8 @@ class CoupledLoop {
   void check_finite() const;
   bool at_rest() const;
   std::string stop_due() const;
+  /// The Rayleigh time of the smallest particle, s (refused where a material has no E and nu).
+  double smallest_rayleigh_time() const;
   /// Rebuilds the neighbour lists if the particles moved far enough, and refreshes the ghosts.
   void update_neighbours();
   /// Adds the contact forces of a substep of `step` s (the springs' displacement interval: 0 for

@@ -13,11 +13,13 @@ namespace quicksand {
 struct Material {
   std::string name;
   double density = 0;          ///< kg/m^3
-  double youngs_modulus = 0;   ///< Pa
-  double poisson_ratio = 0;    ///< dimensionless, in (-1, 0.5)
+  double youngs_modulus = 0;   ///< Pa; 0 when the case gives none (a law with its own stiffness)
+  double poisson_ratio = 0;    ///< dimensionless, in (-1, 0.5); 0 when not given
   double friction = 0;         ///< Coulomb sliding friction coefficient, dimensionless
   double restitution = 1;      ///< normal coefficient of restitution of a binary impact
   double rolling_friction = 0; ///< rolling-resistance coefficient mu_r, dimensionless
+  /// Whether the case gave the elastic constants (youngs_modulus, with poisson_ratio).
+  bool has_elasticity() const { return youngs_modulus > 0; }
   /// Shear modulus G = E / (2 (1 + nu)), Pa.
   double shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
 };
