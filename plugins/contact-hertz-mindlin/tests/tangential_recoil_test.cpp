@@ -90,7 +90,9 @@ double kinetic(double vx, double vz, double w) {
 }
 
 // The production kernel on a sphere touching the plane z = 0 at angle `theta` (rad, from the
-// normal), integrated as the coupled loop does (velocity Verlet, the wall contact's geometry).
+// normal), integrated as the coupled loop does (velocity Verlet, the wall contact's geometry) but with
+// the dashpots on the half-step velocity (/run/dem/dashpot_velocity "half_step"; the end-of-step
+// estimate is checked by DampedContact.* in tests/analytic): both converge to the same law.
 Rebound production(double theta, double e, double mu, double dt) {
   const HertzMindlinCoefficients c{Alumina::e_star(), Alumina::g_star(), mu,
                                    e < 1 ? hertz_damping(e, DampingForm::restitution) : 0.0, 8.0};
