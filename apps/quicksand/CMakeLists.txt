@@ -12,9 +12,11 @@ add_executable(quicksand
   command_validate.cpp
   exit_codes.cpp
   logging.cpp
+  output_folder.cpp
   progress.cpp
   run_record.cpp
   schema_table.cpp
+  signals.cpp
   type_lookup.cpp
   study/expression.cpp
   study/mohr_coulomb.cpp

@@ -10,7 +10,10 @@
 #include "logging.hpp"
 #include "progress.hpp"
 #include "quicksand/errors.hpp"
+#include "quicksand/io/output_files.hpp"
+#include "output_folder.hpp"
 #include "run_record.hpp"
+#include "signals.hpp"
 
 namespace quicksand::cli {
 
@@ -29,38 +32,114 @@ struct RunOptions {
   StageOptions stage;
 };
 
-// Refuses an existing folder unless --overwrite, and even then one that is not a run's output.
-void check_output_folder(const RunOptions& o) {
-  std::error_code ec;
-  if (!fs::exists(o.output, ec)) return;
-  const std::string where = "--output " + o.output.string();
-  if (!o.overwrite)
-    throw ConfigError(where, {{"", "the output folder already exists", {"choose another with --output, or pass --overwrite to replace it"}}});
-  const bool empty = fs::is_directory(o.output, ec) && fs::is_empty(o.output, ec);
-  if (!empty && !fs::exists(o.output / "resolved.json", ec))
-    throw ConfigError(where, {{"", "refusing to overwrite a folder that is not a quicksand output folder",
-                               {"it has no resolved.json; remove it yourself or choose another --output"}}});
-}
-
 std::string command_line(const std::vector<std::string>& args) {
   std::string line = "quicksand run";
   for (const auto& a : args) line += " " + a;
   return line;
 }
 
+// What the run reads: the case, a stage's checkpoint, and every existing absolute path in the
+// resolved case (plugins, particle files). Its output folder may hold none of them.
+std::vector<fs::path> case_inputs(const CaseSession& session, const RunOptions& o) {
+  std::vector<fs::path> inputs{o.case_file};
+  if (!o.stage.checkpoint.empty()) inputs.push_back(o.stage.checkpoint);
+  std::vector<const nlohmann::json*> todo{&session.validated.resolved};
+  std::error_code ec;
+  while (!todo.empty()) {
+    const auto* v = todo.back();
+    todo.pop_back();
+    if (v->is_structured())
+      for (const auto& child : *v) todo.push_back(&child);
+    else if (v->is_string() && fs::path(v->get_ref<const std::string&>()).is_absolute() &&
+             fs::exists(v->get_ref<const std::string&>(), ec))
+      inputs.emplace_back(v->get<std::string>());
+  }
+  return inputs;
+}
+
+// A restart into another folder: its series begin with the rows the checkpoint's own run wrote
+// before it (that run's folder: the one above its checkpoints/ folder).
+void resume_from_earlier_folder(CoupledLoop& loop, const fs::path& restart) {
+  const fs::path earlier = fs::absolute(restart).parent_path().parent_path();
+  loop.outputs().resume({loop.state().step.time, 0.5 * loop.time_steps().dem, earlier});
+}
+
+struct Outcome {
+  std::string status = "completed";
+  int code = exit_ok;
+  RunEnding ending = RunEnding::completed;
+  void failed(const std::string& status_word, int exit_code, const std::string& why) {
+    spdlog::error("run stopped: {}", why);
+    status = status_word, code = exit_code, ending = RunEnding::failed;
+  }
+};
+
+// Runs the loop to its end, a stop criterion or a signal; every failure becomes the outcome.
+Outcome run_loop(CoupledLoop& loop, Progress& progress) {
+  Outcome outcome;
+  try {
+    loop.initialize();
+    loop.run([&](const StepInfo& s, double d) {
+      progress(s, d);
+      if (const int signal = pending_signal()) loop.request_stop("signal " + signal_name(signal));
+    });
+  } catch (const RunDiverged& e) {
+    outcome.failed("diverged", exit_diverged, e.what());
+  } catch (const io::OutputError& e) {
+    outcome.failed("failed", exit_failure, std::string("an output could not be written: ") + e.what());
+  } catch (const std::exception& e) {
+    outcome.failed("failed", exit_failure, e.what());
+  }
+  progress.done();
+  if (outcome.code == exit_ok && pending_signal()) {
+    outcome.status = "interrupted", outcome.code = exit_interrupted, outcome.ending = RunEnding::interrupted;
+  }
+  return outcome;
+}
+
+// The end checkpoints, the models' last files, timing.txt: an output that cannot be written
+// turns a completed run into a failed one.
+void finish(CoupledLoop& loop, Outcome& outcome) {
+  try {
+    loop.finalize(outcome.ending);
+    write_timing(loop.outputs(), loop);
+  } catch (const std::exception& e) {
+    outcome.failed("failed", exit_failure, std::string("an output could not be written: ") + e.what());
+  }
+}
+
+void report(const Outcome& outcome, const RunOptions& o, const CoupledLoop& loop) {
+  const auto& step = loop.state().step;
+  spdlog::info("{}: {} DEM steps to t = {:.6g} s; output in {}", outcome.status, step.dem_step, step.time,
+               o.output.string());
+  if (outcome.code == exit_interrupted)
+    spdlog::info("what was written so far is kept in {}", o.output.string());
+  else if (outcome.code != exit_ok)
+    spdlog::error("what was written so far is kept in {}", o.output.string());
+  if (outcome.code == exit_interrupted && fs::exists(o.output / "checkpoints"))
+    spdlog::info("resume with: quicksand run {} --output {} --restart {}/checkpoints/step_{:09d}.qsc", o.case_file.string(),
+                 o.output.string(), o.output.string(), step.dem_step);
+}
+
 int execute(const RunOptions& o, const std::vector<std::string>& args) {
   log_to_console(o.verbose);
+  install_signal_handlers();
   Framework framework;
   CaseSession session = open_case(framework, o.case_file, o.sets, o.output, o.stage);
   if (!o.restart.empty()) restore_from(session, o.restart);
-  check_output_folder(o);
+  const OutputMode mode = check_output_folder(o.output, o.overwrite, case_inputs(session, o), o.restart);
+  if (pending_signal()) return exit_interrupted;  // before anything was written
   // Validation passed: from here on the run writes into its folder and keeps what it wrote.
-  fs::remove_all(o.output);
   fs::create_directories(o.output);
-  also_log_to(o.output / "run.log");
-  const auto line = command_line(args);
-  write_resolved(o.output, resolved_record(session, framework, line, "running"));
+  const OutputLock lock(o.output);
+  if (mode == OutputMode::replace) remove_marked_outputs(o.output);
+  if (mode != OutputMode::fresh) remove_stale_temporaries(o.output);
   auto& loop = *session.loop;
+  if (!o.restart.empty() && mode != OutputMode::resume_in_place) resume_from_earlier_folder(loop, o.restart);
+  also_log_to(o.output / "run.log", mode == OutputMode::resume_in_place);
+  loop.outputs().record("run.log");
+  const auto line = command_line(args);
+  write_resolved(loop.outputs(), resolved_record(session, framework, line, "running"));
   const auto& steps = loop.time_steps();
   spdlog::info("case {}: {} particles, DEM step {:.4g} s x {} per fluid step of {:.4g} s, {} fluid steps",
                o.case_file.string(), loop.state().particles.size(), steps.dem, steps.substeps, steps.fluid,
@@ -68,31 +147,16 @@ int execute(const RunOptions& o, const std::vector<std::string>& args) {
   const auto& run = session.validated.resolved["run"];
   Progress progress(run["output"]["progress"].get<std::string>(), run["output"]["log_every"].get<double>(),
                     loop.state().particles.size());
-  std::string status = "completed";
-  int code = exit_ok;
+  Outcome outcome = run_loop(loop, progress);
+  finish(loop, outcome);
   try {
-    loop.initialize();
-    loop.run([&](const StepInfo& s, double d) { progress(s, d); });
-    progress.done();
-  } catch (const RunDiverged& e) {
-    progress.done();
-    spdlog::error("run stopped: {}", e.what());
-    spdlog::error("what was written so far is kept in {}", o.output.string());
-    status = "diverged";
-    code = exit_diverged;
+    write_resolved(loop.outputs(), resolved_record(session, framework, line, outcome.status));
   } catch (const std::exception& e) {
-    progress.done();
-    spdlog::error("run failed: {}", e.what());
-    spdlog::error("what was written so far is kept in {}", o.output.string());
-    status = "failed";
-    code = exit_failure;
+    spdlog::error("the run's status ({}) could not be recorded: {}", outcome.status, e.what());
+    return exit_failure;
   }
-  loop.finalize();
-  write_timing(o.output, loop);
-  write_resolved(o.output, resolved_record(session, framework, line, status));
-  spdlog::info("{}: {} DEM steps to t = {:.6g} s; output in {}", status, loop.state().step.dem_step,
-               loop.state().step.time, o.output.string());
-  return code;
+  report(outcome, o, loop);
+  return outcome.code;
 }
 
 }  // namespace
@@ -101,7 +165,7 @@ int run_command(const std::vector<std::string>& args) {
   po::options_description opts("usage: quicksand run CASE.json [options]\n\noptions");
   opts.add_options()("help,h", "show this help")(
       "output,o", po::value<std::string>(), "output folder (default: <case name>_output in the current folder)")(
-      "overwrite", "replace an existing output folder of an earlier run")(
+      "overwrite", "replace an existing output folder of an earlier run (deletes only the files that run wrote)")(
       "set", po::value<std::vector<std::string>>()->composing(),
       "override a value: /json/pointer=VALUE (VALUE parsed as JSON, else a string); repeatable")(
       "restart", po::value<std::string>(), "resume from a checkpoint of this case (checkpoints/step_N.qsc)")(

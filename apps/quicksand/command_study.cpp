@@ -7,6 +7,7 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "signals.hpp"
 #include "logging.hpp"
 #include "quicksand/errors.hpp"
 #include "study/study_plan.hpp"
@@ -61,9 +62,11 @@ int study_command(const std::vector<std::string>& args) {
     study::RunLimits limits;
     if (vm.count("jobs")) limits.jobs = vm["jobs"].as<std::size_t>();
     if (vm.count("most-cases")) limits.most_cases = vm["most-cases"].as<std::size_t>();
+    install_signal_handlers();
     const std::size_t incomplete = study::run_study(plan, self, limits);
     std::cout << "study: " << plan.output.string() << "/summary.md; " << incomplete << " case(s) not complete"
               << (incomplete ? " (rerun the same command to resume)" : "") << "\n";
+    if (pending_signal() != 0) return static_cast<int>(exit_interrupted);
     return static_cast<int>(incomplete == 0 ? exit_ok : exit_failure);
   });
 }

@@ -15,8 +15,8 @@ void log_to_console(bool verbose) {
   spdlog::set_default_logger(logger);
 }
 
-void also_log_to(const std::filesystem::path& file) {
-  auto sink = std::make_shared<spdlog::sinks::basic_file_sink_mt>(file.string(), /*truncate=*/true);
+void also_log_to(const std::filesystem::path& file, bool append) {
+  auto sink = std::make_shared<spdlog::sinks::basic_file_sink_mt>(file.string(), /*truncate=*/!append);
   sink->set_level(spdlog::level::debug);
   sink->set_pattern("[%Y-%m-%d %H:%M:%S.%e] [%l] %v");
   spdlog::default_logger()->sinks().push_back(sink);

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <fstream>
 
 #include "quicksand/abi.hpp"
 #include "quicksand/version.hpp"
@@ -79,14 +78,8 @@ json resolved_record(const CaseSession& session, const Framework& framework, con
   return record;
 }
 
-void write_resolved(const std::filesystem::path& dir, const json& record) {
-  std::ofstream out(dir / "resolved.json");
-  out << record.dump(2) << "\n";
-}
+void write_resolved(io::OutputFiles& files, const json& record) { files.write_file("resolved.json", record.dump(2) + "\n"); }
 
-void write_timing(const std::filesystem::path& dir, const CoupledLoop& loop) {
-  std::ofstream out(dir / "timing.txt");
-  out << loop.timer().table();
-}
+void write_timing(io::OutputFiles& files, const CoupledLoop& loop) { files.write_file("timing.txt", loop.timer().table()); }
 
 }  // namespace quicksand::cli

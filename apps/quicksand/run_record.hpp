@@ -16,10 +16,10 @@ namespace quicksand::cli {
 nlohmann::json resolved_record(const CaseSession& session, const Framework& framework,
                                const std::string& command_line, const std::string& status);
 
-/// Writes `record` as DIR/resolved.json.
-void write_resolved(const std::filesystem::path& dir, const nlohmann::json& record);
+/// Writes `record` as resolved.json of the run's outputs (whole, renamed into place).
+void write_resolved(io::OutputFiles& files, const nlohmann::json& record);
 
-/// Writes the loop's phase timing table as DIR/timing.txt.
-void write_timing(const std::filesystem::path& dir, const CoupledLoop& loop);
+/// Writes the loop's phase timing table as timing.txt of the run's outputs.
+void write_timing(io::OutputFiles& files, const CoupledLoop& loop);
 
 }  // namespace quicksand::cli

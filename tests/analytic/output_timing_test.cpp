@@ -109,9 +109,10 @@ TEST(StopOnEvents, ARestartKeepsTheEventStateAndTheListedTimes) {
   const auto t_whole = Csv(whole / "time_series.csv").column("time_s");
   const auto t_resumed = Csv(dir.path() / "resumed" / "time_series.csv").column("time_s");
   ASSERT_EQ(t_whole.size(), 3u);
-  ASSERT_EQ(t_resumed.size(), 2u);  // the rows after the checkpoint, none twice
-  EXPECT_EQ(t_resumed[0], t_whole[1]);
-  EXPECT_EQ(t_resumed[1], t_whole[2]);
+  // The row before the checkpoint comes from the checkpoint's own folder, the two after it from
+  // the resumed run: every row once.
+  ASSERT_EQ(t_resumed.size(), 3u);
+  EXPECT_EQ(t_resumed, t_whole);
 }
 
 // A case may resume with other outputs than the checkpoint's: a writer and a probe added at the

@@ -115,10 +115,10 @@ TEST(Study, RunsResumesAndFitsMohrCoulomb) {
   }
   EXPECT_NEAR(sigma[3], 5000, 0) << "the matrix value in its column";
   // An interrupted case (its record says "running", as a killed run leaves it, and only its first
-  // checkpoint written) resumes from that checkpoint; the others are skipped. The resumed folder
-  // holds the whole series, the interrupted rows before the resumed ones, equal to the
-  // uninterrupted run's byte for byte (a bitwise restart, the probe's references and onset
-  // detectors carried in the checkpoint), and the same failure.json.
+  // checkpoint written) resumes from that checkpoint in its own folder; the others are skipped.
+  // The folder holds the whole series, the rows before the checkpoint kept and the resumed ones
+  // after them, equal to the uninterrupted run's byte for byte (a bitwise restart, the probe's
+  // references and onset detectors carried in the checkpoint), and the same failure.json.
   const fs::path held = out / "hold" / "ratio-0.8_sigma_n-10000";
   const std::string whole_series = read_file(held / "shear.csv"), whole_failure = read_file(held / "failure.json");
   std::vector<fs::path> checkpoints;
@@ -134,27 +134,21 @@ TEST(Study, RunsResumesAndFitsMohrCoulomb) {
   ASSERT_EQ(o.exit_code, 0) << o.out << o.err;
   lines = log_lines(out / "study.log");
   EXPECT_EQ(count(lines, "resume hold/ratio-0.8_sigma_n-10000"), 1);
-  EXPECT_TRUE(fs::exists(out / "hold" / "ratio-0.8_sigma_n-10000.interrupted"));
+  EXPECT_FALSE(fs::exists(out / "hold" / "ratio-0.8_sigma_n-10000.interrupted")) << "resumed in place";
   EXPECT_EQ(json::parse(read_file(held / "resolved.json"))["provenance"]["status"], "completed");
   EXPECT_NE(read_file(held / "resolved.json").find("--restart"), std::string::npos);
   EXPECT_EQ(read_file(held / "shear.csv"), whole_series);
   EXPECT_EQ(read_file(held / "failure.json"), whole_failure);
-  // Interrupted again: once after the resumed run's first checkpoint (it resumes from that one,
-  // the earlier interruption's rows kept in front), once before it wrote any (it resumes from
-  // the earlier interruption's checkpoint again). The series stays whole both times.
+  // Interrupted again: once after its first checkpoint with a row cut in half at the end of its
+  // series (as kill -9 mid-write leaves it: the resumed run drops the rows after the checkpoint),
+  // once before it wrote any (it runs again from its start). The series stays whole both times.
   auto interrupt = [&](bool keep_first_checkpoint) {
     std::vector<fs::path> own;
     for (const auto& e : fs::directory_iterator(held / "checkpoints"))
       if (e.path().filename().string().rfind("step_", 0) == 0) own.push_back(e.path());
     std::sort(own.begin(), own.end());
     for (std::size_t k = keep_first_checkpoint ? 1 : 0; k < own.size(); ++k) fs::remove(own[k]);
-    if (keep_first_checkpoint) {  // as a killed resumed run leaves it: its series from its restart on
-      std::istringstream rows(whole_series);
-      std::string line, cut;
-      for (int k = 0; std::getline(rows, line); ++k)
-        if (k == 0 || k > 3) cut += line + "\n";
-      std::ofstream(held / "shear.csv") << cut;
-    }
+    if (keep_first_checkpoint) std::ofstream(held / "shear.csv", std::ios::app) << "1.0e+00,123";
     auto r = json::parse(read_file(held / "resolved.json"));
     r["provenance"]["status"] = "running";
     std::ofstream(held / "resolved.json") << r.dump();
@@ -166,7 +160,8 @@ TEST(Study, RunsResumesAndFitsMohrCoulomb) {
     EXPECT_EQ(read_file(held / "shear.csv"), whole_series) << (keep_first ? "from its own checkpoint" : "from the earlier one");
     EXPECT_EQ(read_file(held / "failure.json"), whole_failure);
   }
-  EXPECT_EQ(count(log_lines(out / "study.log"), "resume hold/ratio-0.8_sigma_n-10000"), 3);
+  EXPECT_EQ(count(log_lines(out / "study.log"), "resume hold/ratio-0.8_sigma_n-10000"), 2);
+  EXPECT_EQ(count(log_lines(out / "study.log"), "start hold/ratio-0.8_sigma_n-10000"), 2) << "first, and without checkpoints";
 }
 
 // apps/plot/plot_study.py draws the calibration, the onsets against the fit and the friction

@@ -14,11 +14,18 @@
 #include <sstream>
 #include <thread>
 
+#include <sys/prctl.h>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 
 #include "expression.hpp"
 #include "mohr_coulomb.hpp"
 #include "study_summary.hpp"
+#include "../exit_codes.hpp"
+#include "../output_folder.hpp"
+#include "../signals.hpp"
 #include "quicksand/errors.hpp"
 
 namespace quicksand::cli::study {
@@ -51,55 +58,61 @@ std::optional<fs::path> last_checkpoint(const fs::path& output) {
   return last;
 }
 
-// After a resumed run: each time series (a CSV whose first column is time_s) of the interrupted
-// folder `kept` that the resumed run in `output` wrote too gets the interrupted run's rows before
-// the resumed run's first sample put in front, so that the case's folder holds the whole series.
-void stitch_series(const fs::path& kept, const fs::path& output) {
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(kept, ec)) {
-    if (e.path().extension() != ".csv" || !fs::exists(output / e.path().filename())) continue;
-    std::ifstream old_in(e.path()), new_in(output / e.path().filename());
-    std::string old_header, new_header, line;
-    std::getline(old_in, old_header), std::getline(new_in, new_header);
-    if (old_header != new_header || old_header.rfind("time_s,", 0) != 0) continue;
-    std::vector<std::string> resumed;
-    while (std::getline(new_in, line)) resumed.push_back(line);
-    const double first = resumed.empty() ? std::numeric_limits<double>::infinity() : std::stod(resumed.front());
-    std::ostringstream whole;
-    whole << new_header << "\n";
-    while (std::getline(old_in, line))
-      if (!line.empty() && std::stod(line) < first - 1e-9 * std::max(1.0, std::abs(first))) whole << line << "\n";
-    for (const auto& r : resumed) whole << r << "\n";
-    new_in.close();
-    std::ofstream(output / e.path().filename()) << whole.str();
-  }
-}
-
-// Whether std::system's status says the case was ended by SIGINT or SIGTERM: the user's Ctrl-C
-// reaches the case (std::system ignores it in the study itself), or its shell's 128 + signal.
+// Whether a case's wait status says it was ended by SIGINT, SIGTERM or SIGHUP: the clean end of
+// `quicksand run` (exit 6), the signal itself, or a shell's 128 + signal.
 bool interrupted_by_user(int status) {
   if (status == -1) return false;
-  if (WIFSIGNALED(status)) return WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM;
-  return WIFEXITED(status) && (WEXITSTATUS(status) == 128 + SIGINT || WEXITSTATUS(status) == 128 + SIGTERM);
+  const auto stop_signal = [](int s) { return s == SIGINT || s == SIGTERM || s == SIGHUP; };
+  if (WIFSIGNALED(status)) return stop_signal(WTERMSIG(status));
+  if (!WIFEXITED(status)) return false;
+  const int code = WEXITSTATUS(status);
+  return code == exit_interrupted || (code > 128 && stop_signal(code - 128));
 }
 
-// Where an interrupted case resumes, its folder moved to <case>.interrupted: its own last
-// checkpoint (the rows of an earlier interruption put in front of its series first), or, when a
-// resumed run stopped before writing one, the last one of the earlier interruption again. None
-// for a case that never wrote a checkpoint: it runs from its start.
+// Where an interrupted case resumes: the last checkpoint in its own folder (the run continues
+// there: its series keep the rows written before that checkpoint). None for a case that never
+// wrote one: it runs from its start.
 std::optional<fs::path> resume_point(const fs::path& output) {
-  const fs::path kept = output.string() + ".interrupted";
-  if (const auto own = fs::exists(output) ? last_checkpoint(output) : std::nullopt) {
-    if (fs::exists(kept)) stitch_series(kept, output);
-    fs::remove_all(kept);
-    fs::rename(output, kept);
-    return kept / "checkpoints" / own->filename();
+  return fs::exists(output) ? last_checkpoint(output) : std::nullopt;
+}
+
+// Waits (up to `most` s) while a live run holds the case's folder, as one the killed driver of an
+// earlier study started may, ending on its SIGTERM; whether the folder is free.
+bool wait_for_folder(const fs::path& output, double most) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(most);
+  while (live_lock_owner(output) != 0) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
-  if (const auto earlier = fs::exists(kept) ? last_checkpoint(kept) : std::nullopt) {
-    fs::remove_all(output);
-    return earlier;
+  return true;
+}
+
+// Runs `command` with /bin/sh in a child process that gets SIGTERM when the study's driver dies
+// (a killed driver leaves no orphaned case: each ends cleanly, with its checkpoint); the first
+// SIGINT, SIGTERM or SIGHUP the driver receives is passed on. Returns the child's wait status.
+int run_case_process(const std::string& command) {
+  const std::string script = "exec " + command;
+  const pid_t parent = ::getpid();
+  const pid_t child = ::fork();
+  if (child < 0) return -1;
+  if (child == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() != parent) ::_exit(128 + SIGTERM);  // the driver died before the line above
+    ::execl("/bin/sh", "sh", "-c", script.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
   }
-  return std::nullopt;
+  int status = 0;
+  bool passed_on = false;
+  for (;;) {
+    const pid_t done = ::waitpid(child, &status, WNOHANG);
+    if (done == child) return status;
+    if (done < 0 && errno != EINTR) return -1;
+    if (!passed_on && pending_signal() != 0) {
+      ::kill(child, pending_signal());
+      passed_on = true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
 }
 
 // A string value with its "${key}" tokens replaced by the case's matrix values and its
@@ -234,7 +247,7 @@ std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const Ru
   Log log(plan.output / "study.log");
   const std::size_t jobs = limits.jobs.value_or(plan.jobs);
   std::size_t started = 0, incomplete = 0;
-  std::atomic<bool> stop{false};  // Ctrl-C (or a TERM) ended a case: start no other
+  std::atomic<bool> stop{false};  // Ctrl-C (or a TERM, a HUP) ended a case or reached the driver: start no other
   Scope scope = base_scope();
   for (const auto& stage : plan.stages) {
     std::vector<const StudyCase*> todo;
@@ -260,14 +273,17 @@ std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const Ru
           ++started;
         }
         std::string command = case_command(stage, c, scope, plan, quicksand, Unevaluated::refuse);
+        if (!wait_for_folder(c.output, 120)) {
+          log.line("busy", c, running);
+          continue;
+        }
         const auto checkpoint = resume_point(c.output);
         if (checkpoint)  // (a resumed stage case is prepared from its start too: --from with --restart)
           command += " --restart " + quote(checkpoint->string());
         fs::create_directories(c.output.parent_path());
         log.line(checkpoint ? "resume" : "start", c, ++running);
-        const int rc = std::system((command + " > " + quote(c.output.string() + ".log") + " 2>&1").c_str());
-        if (checkpoint) stitch_series(c.output.string() + ".interrupted", c.output);
-        if (interrupted_by_user(rc)) stop = true;
+        const int rc = run_case_process(command + " > " + quote(c.output.string() + ".log") + " 2>&1");
+        if (interrupted_by_user(rc) || pending_signal() != 0) stop = true;
         log.line(rc == 0 ? "done" : stop ? "interrupted" : fmt::format("exit-{}", rc), c, --running);
       }
     };

@@ -33,8 +33,10 @@ CoupledLoop::CoupledLoop(RunSettings settings, CaseModels models, SimulationStat
       models_(std::move(models)),
       state_(std::move(state)),
       run_(std::move(run)),
+      files_(std::make_unique<io::OutputFiles>(run_.output_dir)),
       stop_events_(settings_) {
   state_.gravity = settings_.gravity;
+  run_.files = files_.get();
 }
 
 namespace {
@@ -311,6 +313,10 @@ void log_fluid_grid(const FluidGrid& g) {
 void CoupledLoop::initialize() {
   ScopedPhase timed(timer_, Phase::setup);
   run_.restarted = restored_;
+  // A restart's series keep the rows written before the checkpoint (in this folder unless the
+  // caller named the earlier run's folder).
+  if (restored_ && !files_->resuming())
+    files_->resume({state_.step.time, 0.5 * steps_.dem, run_.output_dir});
   if (state_.fluid.active) log_fluid_grid(state_.fluid);
   if (state_.fluid.active && !restored_) {  // the solver's initial fields may depend on the solid
     follow_plates(state_.fluid, state_.plates);
@@ -403,25 +409,22 @@ void CoupledLoop::adapt_fluid_step() {
 }
 
 void CoupledLoop::open_fluid_audit() {
-  const auto file = run_.output_dir / "fluid_audit.csv";
-  const bool exists = restored_ && std::filesystem::exists(file);
-  audit_.open(file, exists ? std::ios::app : std::ios::trunc);
-  if (!exists)
-    audit_ << "time_s,fluid_dt_s,particle_force_x_N,particle_force_y_N,particle_force_z_N,expected_particle_force_z_N,"
-              "plate_force_z_N,base_force_N,buoyancy_z_N,deposited_volume_m3,particle_volume_m3,base_pressure_Pa,"
-              "top_pressure_Pa,base_inflow_m3_s,base_volume_m3,drag_on_particles_z_N,drag_lost_by_fluid_z_N\n";
+  audit_ = &files_->series(
+      "fluid_audit.csv",
+      "time_s,fluid_dt_s,particle_force_x_N,particle_force_y_N,particle_force_z_N,expected_particle_force_z_N,"
+      "plate_force_z_N,base_force_N,buoyancy_z_N,deposited_volume_m3,particle_volume_m3,base_pressure_Pa,"
+      "top_pressure_Pa,base_inflow_m3_s,base_volume_m3,drag_on_particles_z_N,drag_lost_by_fluid_z_N");
 }
 
 void CoupledLoop::fluid_audit_due() {
   if (state_.step.time + time_epsilon * steps_.dem < next_audit_) return;
   const FluidAudit a = audit_fluid(state_);
-  audit_ << fmt::format("{:.9g},{:.6g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n",
+  *audit_ << fmt::format("{:.9g},{:.6g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n",
                         state_.step.time, state_.step.fluid_dt, a.particle_force[0], a.particle_force[1],
                         a.particle_force[2], a.expected_particle_force, a.plate_force, a.base_force, a.buoyancy,
                         a.deposited_volume, a.particle_volume, state_.fluid.base_pressure, state_.fluid.top_pressure,
                         state_.fluid.base_inflow, state_.fluid.base_volume, a.drag_on_particles,
                         a.drag_lost_by_fluid);
-  audit_.flush();
   while (next_audit_ <= state_.step.time + time_epsilon * steps_.dem) next_audit_ += settings_.fluid_audit_every;
 }
 
@@ -480,16 +483,25 @@ void CoupledLoop::dem_substep() {
 void CoupledLoop::checkpoint_due() {
   if (!settings_.checkpoint_every || state_.step.time + time_epsilon * steps_.dem < next_checkpoint_) return;
   ScopedPhase timed(timer_, Phase::checkpoints);
-  write_checkpoint_file();
+  // The next due time first, so that the checkpoint carries it: a run resumed from it writes its
+  // next checkpoint where the uninterrupted run does (it used to write one a fluid step later).
   next_checkpoint_ += *settings_.checkpoint_every;
+  write_checkpoint_file();
 }
 
+void CoupledLoop::request_stop(std::string reason) {
+  if (stopped_) return;
+  stopped_ = true;
+  stop_reason_ = std::move(reason);
+}
+
+// Every row sampled so far reaches the disk before the checkpoint that resumes after it, and the
+// checkpoint appears whole under its name (written under a temporary one, synced, renamed).
 void CoupledLoop::write_checkpoint_file() const {
-  const auto folder = run_.output_dir / "checkpoints";
-  std::filesystem::create_directories(folder);
-  const auto file = folder / fmt::format("step_{:09d}.qsc", state_.step.dem_step);
-  std::ofstream out(file, std::ios::binary);
-  save_checkpoint(out);
+  files_->flush();
+  std::ostringstream bytes;
+  save_checkpoint(bytes);
+  files_->write_file(fmt::format("checkpoints/step_{:09d}.qsc", state_.step.dem_step), bytes.str(), true);
 }
 
 
@@ -654,18 +666,22 @@ void CoupledLoop::resume_schedules(double t, double dt) {
 
 void CoupledLoop::sample_due() {
   const double t = state_.step.time;
+  bool sampled = false;
   for (std::size_t i = 0; i < models_.probes.size(); ++i) {
     if (t + time_epsilon * steps_.dem < next_probe_[i]) continue;
     ScopedPhase timed(timer_, Phase::probes);
     models_.probes[i].model->sample(state_);
     next_probe_[i] = next_due(models_.probes[i], next_probe_[i], t, steps_.dem);
+    sampled = true;
   }
   for (std::size_t i = 0; i < models_.writers.size(); ++i) {
     if (t + time_epsilon * steps_.dem < next_writer_[i]) continue;
     ScopedPhase timed(timer_, Phase::writers);
     models_.writers[i].model->write(state_);
     next_writer_[i] = next_due(models_.writers[i], next_writer_[i], t, steps_.dem);
+    sampled = true;
   }
+  if (sampled) files_->check();  // a write the disk refused ends the run now, not at its end
 }
 
 std::string CoupledLoop::stop_due() const {
@@ -708,23 +724,24 @@ void CoupledLoop::check_finite() const {
       i, p.size(), state_.step.time, state_.step.dem_step, p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i]));
 }
 
-void CoupledLoop::finalize() {
+void CoupledLoop::finalize(RunEnding ending) {
   if (finalized_) return;
   finalized_ = true;
-  if (settings_.checkpoint_at_end) {
+  if (ending != RunEnding::failed) {
     ScopedPhase timed(timer_, Phase::checkpoints);
-    write_checkpoint_file();
-  }
-  if (settings_.stage_at_end) {
-    ScopedPhase timed(timer_, Phase::checkpoints);
-    std::filesystem::create_directories(run_.output_dir / "checkpoints");
-    std::ofstream out(run_.output_dir / "checkpoints" / "stage.qsc", std::ios::binary);
-    save_stage_checkpoint(out);
+    if (settings_.checkpoint_at_end || (ending == RunEnding::interrupted && settings_.checkpoint_every))
+      write_checkpoint_file();
+    if (settings_.stage_at_end && ending == RunEnding::completed) {
+      std::ostringstream bytes;
+      save_stage_checkpoint(bytes);
+      files_->write_file("checkpoints/stage.qsc", bytes.str(), true);
+    }
   }
   ScopedPhase timed(timer_, Phase::finalize);
   for (auto& p : models_.probes) p.model->finalize();
   for (auto& w : models_.writers) w.model->finalize(state_);
   models_.fluid->finalize();
+  files_->close();
 }
 
 }  // namespace quicksand

@@ -38,10 +38,9 @@ ContactsWriter::ContactsWriter(Parameters& params)
     : file_(params.string("file")), walls_(params.boolean("walls")) {}
 
 void ContactsWriter::initialize(const SimulationState&, const RunContext& run) {
-  out_.open(run.output_dir / file_);
-  out_ << "time_s,tag_i,tag_j,wall,overlap_m,normal_force_N,tangential_force_N,ft_x_N,ft_y_N,ft_z_"
+  out_ = &run.files->series(file_, "time_s,tag_i,tag_j,wall,overlap_m,normal_force_N,tangential_force_N,ft_x_N,ft_y_N,ft_z_"
           "N,spring_x_m,spring_y_m,"
-          "spring_z_m,normal_x,normal_y,normal_z,contact_x_m,contact_y_m,contact_z_m,sliding\n";
+          "spring_z_m,normal_x,normal_y,normal_z,contact_x_m,contact_y_m,contact_z_m,sliding");
 }
 
 void ContactsWriter::write(const SimulationState& state) {
@@ -70,7 +69,7 @@ void ContactsWriter::write_pairs(const SimulationState& state) {
       row.point[q] = centre[q] + lever * row.normal[q];
     }
     row.sliding = pairs.sliding[k];
-    out_ << fmt::format("{:.13g},{},{},-1,", state.step.time, p.tag[i], p.tag[j])
+    *out_ << fmt::format("{:.13g},{},{},-1,", state.step.time, p.tag[i], p.tag[j])
          << format_row(row);
   }
 }
@@ -96,7 +95,7 @@ void ContactsWriter::write_walls(const SimulationState& state) {
       row.point[q] = centre[q] - s * wall.normal[q];
     }
     row.sliding = walls.sliding[k];
-    out_ << fmt::format("{:.13g},{},-1,{},", state.step.time, p.tag[i], walls.wall[k])
+    *out_ << fmt::format("{:.13g},{},-1,{},", state.step.time, p.tag[i], walls.wall[k])
          << format_row(row);
   }
 }

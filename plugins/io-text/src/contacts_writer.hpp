@@ -17,7 +17,7 @@ class ContactsWriter final : public Writer {
   explicit ContactsWriter(Parameters& params);
   void initialize(const SimulationState& state, const RunContext& run) override;
   void write(const SimulationState& state) override;
-  void finalize(const SimulationState&) override { out_.close(); }
+  void finalize(const SimulationState&) override { out_ = nullptr; }  // the run closes its files
 
  private:
   void write_pairs(const SimulationState& state);
@@ -25,7 +25,7 @@ class ContactsWriter final : public Writer {
 
   std::string file_;
   bool walls_;  // also the particle-wall contacts
-  std::ofstream out_;
+  std::ostream* out_ = nullptr;  // owned by the run's OutputFiles
 };
 
 }  // namespace quicksand::io

@@ -34,25 +34,21 @@ void FluidMonitorWriter::check(const SimulationState& state) const {
 }
 
 void FluidMonitorWriter::initialize(const SimulationState&, const RunContext& run) {
-  out_.open(run.output_dir / file_);
-  out_ << "time_s,base_pressure_Pa,top_pressure_Pa";
-  for (std::size_t k = 0; k < pressure_heights_.size(); ++k)
-    out_ << fmt::format(",pressure_{}_Pa", k);
-  out_ << ",base_flux_m3_s,base_darcy_velocity_m_s,top_flux_m3_s,top_darcy_velocity_m_s";
-  for (std::size_t k = 0; k < flux_heights_.size(); ++k)
-    out_ << fmt::format(",flux_{0}_m3_s,darcy_velocity_{0}_m_s", k);
-  out_ << "\n";
+  std::string header = "time_s,base_pressure_Pa,top_pressure_Pa";
+  for (std::size_t k = 0; k < pressure_heights_.size(); ++k) header += fmt::format(",pressure_{}_Pa", k);
+  header += ",base_flux_m3_s,base_darcy_velocity_m_s,top_flux_m3_s,top_darcy_velocity_m_s";
+  for (std::size_t k = 0; k < flux_heights_.size(); ++k) header += fmt::format(",flux_{0}_m3_s,darcy_velocity_{0}_m_s", k);
+  out_ = &run.files->series(file_, header);
 }
 
 void FluidMonitorWriter::write(const SimulationState& state) {
   const FluidGrid& g = state.fluid;
-  out_ << fmt::format("{:.9e},{:.9e},{:.9e}", state.step.time, base_surface_pressure(g),
+  *out_ << fmt::format("{:.9e},{:.9e},{:.9e}", state.step.time, base_surface_pressure(g),
                       top_surface_pressure(g));
-  for (double z : pressure_heights_) out_ << fmt::format(",{:.9e}", pressure_at_height(g, z));
-  out_ << flux_cells(g, 0) << flux_cells(g, g.cells[2]);
-  for (double z : flux_heights_) out_ << flux_cells(g, nearest_face(g, z));
-  out_ << "\n";
-  out_.flush();
+  for (double z : pressure_heights_) *out_ << fmt::format(",{:.9e}", pressure_at_height(g, z));
+  *out_ << flux_cells(g, 0) << flux_cells(g, g.cells[2]);
+  for (double z : flux_heights_) *out_ << flux_cells(g, nearest_face(g, z));
+  *out_ << "\n";
 }
 
 }  // namespace quicksand::io

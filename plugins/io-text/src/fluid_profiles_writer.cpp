@@ -15,8 +15,7 @@ void FluidProfilesWriter::check(const SimulationState& state) const {
 }
 
 void FluidProfilesWriter::initialize(const SimulationState&, const RunContext& run) {
-  out_.open(run.output_dir / file_);
-  out_ << "time_s,layer,z_m,pressure_Pa,porosity,permeability_m2,solid_vz_m_s,fluid_vz_m_s,darcy_vz_m_s\n";
+  out_ = &run.files->series(file_, "time_s,layer,z_m,pressure_Pa,porosity,permeability_m2,solid_vz_m_s,fluid_vz_m_s,darcy_vz_m_s");
 }
 
 void FluidProfilesWriter::write(const SimulationState& state) {
@@ -29,10 +28,9 @@ void FluidProfilesWriter::write(const SimulationState& state) {
       q += darcy_velocity_z(g, c);
     }
     const double m = 1.0 / static_cast<double>(layer);
-    out_ << fmt::format("{:.9g},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", state.step.time, iz,
+    *out_ << fmt::format("{:.9g},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", state.step.time, iz,
                         g.z_bottom + (static_cast<double>(iz) + 0.5) * g.dz(), p * m, n * m, k * m, vs * m, vf * m, q * m);
   }
-  out_.flush();
 }
 
 }  // namespace quicksand::io

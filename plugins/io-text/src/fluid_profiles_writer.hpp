@@ -16,11 +16,11 @@ class FluidProfilesWriter final : public Writer {
   void check(const SimulationState& state) const override;
   void initialize(const SimulationState& state, const RunContext& run) override;
   void write(const SimulationState& state) override;
-  void finalize(const SimulationState&) override { out_.close(); }
+  void finalize(const SimulationState&) override { out_ = nullptr; }  // the run closes its files
 
  private:
   std::string file_;
-  std::ofstream out_;
+  std::ostream* out_ = nullptr;  // owned by the run's OutputFiles
 };
 
 }  // namespace quicksand::io

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
+#include <sstream>
 #include <numbers>
 
 namespace quicksand::io {
@@ -15,7 +15,7 @@ LammpsDataWriter::LammpsDataWriter(Parameters& params)
   if (params.has("keep_below")) keep_below_ = params.number("keep_below");
 }
 
-void LammpsDataWriter::initialize(const SimulationState&, const RunContext& run) { root_ = run.output_dir; }
+void LammpsDataWriter::initialize(const SimulationState&, const RunContext& run) { files_ = run.files; }
 
 void LammpsDataWriter::finalize(const SimulationState& state) {
   if (at_end_) write(state);
@@ -42,7 +42,7 @@ void LammpsDataWriter::write(const SimulationState& state) {
       hi[k] = std::max(hi[k], (*pos[k])[i] + p.radius[i]);
     }
   }
-  std::ofstream out(root_ / file_);
+  std::ostringstream out;
   out << fmt::format("quicksand particles at t = {:.9g} s\n\n{} atoms\n1 atom types\n\n", state.step.time, kept.size());
   for (int k = 0; k < 3; ++k) out << fmt::format("{:.17g} {:.17g} {}lo {}hi\n", lo[k], hi[k], "xyz"[k], "xyz"[k]);
   out << "\nAtoms\n\n";
@@ -61,6 +61,7 @@ void LammpsDataWriter::write(const SimulationState& state) {
       out << fmt::format("{} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", n + 1, p.vx[i], p.vy[i], p.vz[i], p.wx[i],
                          p.wy[i], p.wz[i]);
   }
+  files_->write_file(file_, out.str());  // whole or not at all: a data file cut short would mislead
 }
 
 }  // namespace quicksand::io

@@ -21,7 +21,7 @@ class LammpsDataWriter final : public Writer {
   bool at_end_;
   bool zero_velocities_;
   std::optional<double> keep_below_;
-  std::filesystem::path root_;
+  io::OutputFiles* files_ = nullptr;  // the run's
 };
 
 }  // namespace quicksand::io

@@ -42,21 +42,20 @@ Scalars measure(const SimulationState& state) {
 TimeSeriesWriter::TimeSeriesWriter(Parameters& params) : file_(params.string("file")) {}
 
 void TimeSeriesWriter::initialize(const SimulationState& state, const RunContext& run) {
-  out_.open(run.output_dir / file_);
-  out_ << "time_s,particles,kinetic_translational_J,kinetic_rotational_J,contacts,wall_contacts,max_overlap_over_d,gravity_z_m_s2";
-  for (const auto& plate : state.plates)
-    out_ << fmt::format(",{0}_dz_m,{0}_vx_m_s,{0}_vz_m_s,{0}_fx_N,{0}_fz_N", plate.name);
-  out_ << "\n";
+  std::string header =
+      "time_s,particles,kinetic_translational_J,kinetic_rotational_J,contacts,wall_contacts,max_overlap_over_d,gravity_z_m_s2";
+  for (const auto& plate : state.plates) header += fmt::format(",{0}_dz_m,{0}_vx_m_s,{0}_vz_m_s,{0}_fx_N,{0}_fz_N", plate.name);
+  out_ = &run.files->series(file_, header);
 }
 
 void TimeSeriesWriter::write(const SimulationState& state) {
   const Scalars s = measure(state);
-  out_ << fmt::format("{:.9e},{},{:.9e},{:.9e},{},{},{:.6e},{:.6g}", state.step.time, s.particles, s.kinetic, s.rotational,
+  *out_ << fmt::format("{:.9e},{},{:.9e},{:.9e},{},{},{:.6e},{:.6g}", state.step.time, s.particles, s.kinetic, s.rotational,
                       s.contacts, s.wall_contacts, s.max_overlap, state.gravity[2]);
   for (const auto& plate : state.plates)
-    out_ << fmt::format(",{:.12e},{:.9e},{:.9e},{:.9e},{:.9e}", plate.displacement[2], plate.velocity[0], plate.velocity[2],
+    *out_ << fmt::format(",{:.12e},{:.9e},{:.9e},{:.9e},{:.9e}", plate.displacement[2], plate.velocity[0], plate.velocity[2],
                         plate.contact_force[0], plate.contact_force[2]);
-  out_ << "\n";
+  *out_ << "\n";
 }
 
 }  // namespace quicksand::io

@@ -13,11 +13,11 @@ class TimeSeriesWriter final : public Writer {
   explicit TimeSeriesWriter(Parameters& params);
   void initialize(const SimulationState& state, const RunContext& run) override;
   void write(const SimulationState& state) override;
-  void finalize(const SimulationState&) override { out_.close(); }
+  void finalize(const SimulationState&) override { out_ = nullptr; }  // the run closes its files
 
  private:
   std::string file_;
-  std::ofstream out_;
+  std::ostream* out_ = nullptr;  // owned by the run's OutputFiles
 };
 
 }  // namespace quicksand::io

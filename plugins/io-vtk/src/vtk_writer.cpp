@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <fstream>
+#include <sstream>
 
 #include "quicksand/dem/contact_graph.hpp"
 #include "vtp_format.hpp"
@@ -15,31 +16,38 @@ VtkWriter::VtkWriter(Parameters& params)
     : contacts_(params.boolean("contacts")), fluid_(params.boolean("fluid")), folder_(params.string("folder")) {}
 
 void VtkWriter::initialize(const SimulationState&, const RunContext& run) {
-  root_ = run.output_dir;
-  fs::create_directories(root_ / folder_);
+  files_ = run.files;
+  fs::create_directories(run.output_dir / folder_);
+  if (files_->resumes_in_place()) {  // the snapshots written before the checkpoint stay in the collections
+    const double last = files_->resuming()->time + files_->resuming()->half_step;
+    const auto particles = read_collection(run.output_dir / "particles.pvd", last);
+    times_ = particles.times, particle_files_ = particles.files;
+    if (contacts_) contact_files_ = read_collection(run.output_dir / "contacts.pvd", last).files;
+    if (fluid_) fluid_files_ = read_collection(run.output_dir / "fluid.pvd", last).files;
+  }
 }
 
 void VtkWriter::write(const SimulationState& state) {
   const std::size_t k = times_.size();
   const std::string particles = fmt::format("{}/particles_{:06d}.vtp", folder_, k);
-  write_particles(state, root_ / particles);
+  write_particles(state, particles);
   times_.push_back(state.step.time);
   particle_files_.push_back(particles);
   if (contacts_) {
     const std::string contacts = fmt::format("{}/contacts_{:06d}.vtp", folder_, k);
-    write_contacts(state, root_ / contacts);
+    write_contacts(state, contacts);
     contact_files_.push_back(contacts);
   }
   if (fluid_ && state.fluid.active) {
     const std::string fluid = fmt::format("{}/fluid_{:06d}.vts", folder_, k);
-    write_fluid(state, root_ / fluid);
+    write_fluid(state, fluid);
     fluid_files_.push_back(fluid);
   }
   // Rewritten every time, so that the collections are complete even after a failed run.
   write_collections();
 }
 
-void VtkWriter::write_particles(const SimulationState& state, const fs::path& file) const {
+void VtkWriter::write_particles(const SimulationState& state, const std::string& file) const {
   const auto& p = state.particles;
   const std::size_t n = p.size();
   std::vector<double> points(3 * n), radius(n), v(3 * n), w(3 * n), f(3 * n), turned(n);
@@ -61,15 +69,16 @@ void VtkWriter::write_particles(const SimulationState& state, const fs::path& fi
     connectivity[i] = static_cast<std::int64_t>(i);
     offsets[i] = static_cast<std::int64_t>(i + 1);
   }
-  std::ofstream out(file, std::ios::binary);
+  std::ostringstream out;
   write_polydata(out, points, {Cells::verts, connectivity, offsets},
                  {float64_array("radius", radius), float64_array("velocity", v, 3), float64_array("angular_velocity", w, 3),
                   float64_array("rotation", turned), int64_array("coordination", coordination),
                   float64_array("force", f, 3), int64_array("motion", motion), int64_array("tag", tag)},
                  {});
+  files_->write_file(file, out.str());
 }
 
-void VtkWriter::write_contacts(const SimulationState& state, const fs::path& file) const {
+void VtkWriter::write_contacts(const SimulationState& state, const std::string& file) const {
   const auto& p = state.particles;
   std::vector<double> points, normal, tangential;
   std::vector<std::int64_t> connectivity, offsets;
@@ -86,12 +95,13 @@ void VtkWriter::write_contacts(const SimulationState& state, const fs::path& fil
       tangential.push_back(pairs.tangential_force[k]);
     }
   }
-  std::ofstream out(file, std::ios::binary);
+  std::ostringstream out;
   write_polydata(out, points, {Cells::lines, connectivity, offsets}, {},
                  {float64_array("normal_force", normal), float64_array("tangential_force", tangential)});
+  files_->write_file(file, out.str());
 }
 
-void VtkWriter::write_fluid(const SimulationState& state, const fs::path& file) const {
+void VtkWriter::write_fluid(const SimulationState& state, const std::string& file) const {
   const FluidGrid& g = state.fluid;
   const auto [nx, ny, nz] = g.cells;
   std::vector<double> points;
@@ -110,25 +120,24 @@ void VtkWriter::write_fluid(const SimulationState& state, const fs::path& file) 
     solid[3 * c] = g.solid_vx[c], solid[3 * c + 1] = g.solid_vy[c], solid[3 * c + 2] = g.solid_vz[c];
     fluid[3 * c] = g.fluid_vx[c], fluid[3 * c + 1] = g.fluid_vy[c], fluid[3 * c + 2] = g.fluid_vz[c];
   }
-  std::ofstream out(file, std::ios::binary);
+  std::ostringstream out;
   const std::size_t cells[3] = {nx, ny, nz};
   write_structured_grid(out, cells, points,
                         {float64_array("pressure", g.pressure), float64_array("porosity", porosity),
                          float64_array("permeability", g.permeability), float64_array("diameter", g.diameter),
                          float64_array("solid_velocity", solid, 3), float64_array("fluid_velocity", fluid, 3)});
+  files_->write_file(file, out.str());
 }
 
 void VtkWriter::write_collections() const {
-  std::ofstream particles(root_ / "particles.pvd");
-  write_collection(particles, times_, particle_files_);
-  if (contacts_) {
-    std::ofstream contacts(root_ / "contacts.pvd");
-    write_collection(contacts, times_, contact_files_);
-  }
-  if (!fluid_files_.empty()) {
-    std::ofstream fluid(root_ / "fluid.pvd");
-    write_collection(fluid, times_, fluid_files_);
-  }
+  const auto write = [&](const char* name, const std::vector<std::string>& files) {
+    std::ostringstream out;
+    write_collection(out, times_, files);
+    files_->write_file(name, out.str());
+  };
+  write("particles.pvd", particle_files_);
+  if (contacts_) write("contacts.pvd", contact_files_);
+  if (!fluid_files_.empty()) write("fluid.pvd", fluid_files_);
 }
 
 }  // namespace quicksand::io

@@ -18,15 +18,15 @@ class VtkWriter final : public Writer {
   void finalize(const SimulationState&) override {}
 
  private:
-  void write_particles(const SimulationState& state, const std::filesystem::path& file) const;
-  void write_contacts(const SimulationState& state, const std::filesystem::path& file) const;
-  void write_fluid(const SimulationState& state, const std::filesystem::path& file) const;
+  void write_particles(const SimulationState& state, const std::string& file) const;
+  void write_contacts(const SimulationState& state, const std::string& file) const;
+  void write_fluid(const SimulationState& state, const std::string& file) const;
   void write_collections() const;
 
   bool contacts_;
   bool fluid_;
   std::string folder_;
-  std::filesystem::path root_;
+  io::OutputFiles* files_ = nullptr;  // the run's: each file is written whole through it
   std::vector<double> times_;
   std::vector<std::string> particle_files_, contact_files_, fluid_files_;
 };

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
 
 #include "base64.hpp"
 
@@ -68,6 +70,22 @@ void write_structured_grid(std::ostream& out, const std::size_t cells[3], const 
   out << "</Points>\n<CellData>\n";
   for (const auto& a : cell_data) write_data_array(out, a);
   out << "</CellData>\n</Piece>\n</StructuredGrid>\n</VTKFile>\n";
+}
+
+Collection read_collection(const std::filesystem::path& file, double before) {
+  Collection c;
+  std::ifstream in(file);
+  const std::string stamp = "<DataSet timestep=\"", name = "file=\"";
+  for (std::string line; std::getline(in, line);) {
+    const auto t = line.find(stamp), f = line.find(name);
+    if (t == std::string::npos || f == std::string::npos) continue;
+    const double time = std::strtod(line.c_str() + t + stamp.size(), nullptr);
+    if (!(time < before)) break;
+    const auto start = f + name.size();
+    c.times.push_back(time);
+    c.files.push_back(line.substr(start, line.find('"', start) - start));
+  }
+  return c;
 }
 
 void write_collection(std::ostream& out, const std::vector<double>& times, const std::vector<std::string>& files) {

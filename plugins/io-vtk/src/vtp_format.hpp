@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <filesystem>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -39,6 +40,13 @@ void write_polydata(std::ostream& out, const std::vector<double>& points, const 
 /// `points` are the (cells + 1) corner points, x fastest, then y, then z (x y z interleaved, m).
 void write_structured_grid(std::ostream& out, const std::size_t cells[3], const std::vector<double>& points,
                            const std::vector<DataArray>& cell_data);
+
+/// The data sets of a ParaView collection (.pvd) with a time step below `before` (s), in order.
+struct Collection {
+  std::vector<double> times;
+  std::vector<std::string> files;
+};
+Collection read_collection(const std::filesystem::path& file, double before);
 
 /// A ParaView collection (.pvd) of `files` (relative paths) at `times` (s).
 void write_collection(std::ostream& out, const std::vector<double>& times, const std::vector<std::string>& files);

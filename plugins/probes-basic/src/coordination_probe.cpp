@@ -19,8 +19,8 @@ CoordinationProbe::CoordinationProbe(Parameters& params)
 }
 
 void CoordinationProbe::initialize(const SimulationState&, const RunContext& run) {
-  out_.open(run.output_dir / file_name_);
-  out_ << "time_s,particles,contacts,Z,Z_m,rattlers" << (region_ ? ",region_particles,region_Z" : "") << "\n";
+  out_ = &run.files->series(file_name_, std::string("time_s,particles,contacts,Z,Z_m,rattlers") +
+                                             (region_ ? ",region_particles,region_Z" : ""));
 }
 
 void CoordinationProbe::sample(const SimulationState& state) {
@@ -37,18 +37,18 @@ void CoordinationProbe::sample(const SimulationState& state) {
     a = vertex[a], b = vertex[b];
   }
   const Coordination c = thornton_ ? coordination_thornton(n, edges) : coordination_iterative(n, edges, min_contacts_);
-  out_ << fmt::format("{:.9e},{},{},{:.6f},{:.6f},{}", state.step.time, n, c.contacts, c.z, c.z_mechanical, c.rattlers);
+  *out_ << fmt::format("{:.9e},{},{},{:.6f},{:.6f},{}", state.step.time, n, c.contacts, c.z, c.z_mechanical, c.rattlers);
   if (region_) {
     std::size_t inside = 0, sum = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (p.motion[i] == ParticleMotion::free && centre_inside(p, i, region_->lower, region_->upper))
         ++inside, sum += count[i];
     }
-    out_ << fmt::format(",{},{:.6f}", inside, inside ? static_cast<double>(sum) / static_cast<double>(inside) : 0.0);
+    *out_ << fmt::format(",{},{:.6f}", inside, inside ? static_cast<double>(sum) / static_cast<double>(inside) : 0.0);
   }
-  out_ << "\n";
+  *out_ << "\n";
 }
 
-void CoordinationProbe::finalize() { out_.close(); }
+void CoordinationProbe::finalize() { out_ = nullptr; }
 
 }  // namespace quicksand::probes

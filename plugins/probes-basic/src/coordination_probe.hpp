@@ -27,7 +27,7 @@ class CoordinationProbe final : public AnalysisProbe {
   std::size_t min_contacts_;
   std::optional<Box> region_;
   std::string file_name_;
-  std::ofstream out_;
+  std::ostream* out_ = nullptr;  // owned by the run's OutputFiles
 };
 
 }  // namespace quicksand::probes

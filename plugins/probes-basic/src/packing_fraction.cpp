@@ -28,14 +28,13 @@ PackingFraction::PackingFraction(Parameters& params) : file_name_(params.string(
 }
 
 void PackingFraction::initialize(const SimulationState&, const RunContext& run) {
-  out_.open(run.output_dir / file_name_);
-  out_ << "time_s,packing_fraction\n";
+  out_ = &run.files->series(file_name_, "time_s,packing_fraction");
 }
 
 void PackingFraction::sample(const SimulationState& state) {
-  out_ << fmt::format("{:.9e},{:.6f}\n", state.step.time, packing_fraction(state.particles, lower_, upper_));
+  *out_ << fmt::format("{:.9e},{:.6f}\n", state.step.time, packing_fraction(state.particles, lower_, upper_));
 }
 
-void PackingFraction::finalize() { out_.close(); }
+void PackingFraction::finalize() { out_ = nullptr; }
 
 }  // namespace quicksand::probes

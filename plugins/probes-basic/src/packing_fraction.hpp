@@ -19,7 +19,7 @@ class PackingFraction final : public AnalysisProbe {
  private:
   std::array<double, 3> lower_{}, upper_{};
   std::string file_name_;
-  std::ofstream out_;
+  std::ostream* out_ = nullptr;  // owned by the run's OutputFiles
 };
 
 /// Volume of the spheres of `p` whose centres lie in [lower, upper], divided by the box volume.

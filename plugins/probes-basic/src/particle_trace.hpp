@@ -20,7 +20,7 @@ class ParticleTrace final : public AnalysisProbe {
  private:
   std::vector<std::uint64_t> tags_;
   std::string file_name_;
-  std::ofstream out_;
+  std::ostream* out_ = nullptr;  // owned by the run's OutputFiles
 };
 
 }  // namespace quicksand::probes

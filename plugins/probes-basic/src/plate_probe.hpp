@@ -17,7 +17,7 @@ class PlateProbe final : public AnalysisProbe {
 
  private:
   std::string file_name_;
-  std::ofstream out_;
+  std::ostream* out_ = nullptr;  // owned by the run's OutputFiles
 };
 
 }  // namespace quicksand::probes

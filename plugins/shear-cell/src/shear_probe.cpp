@@ -25,10 +25,9 @@ ShearProbe::ShearProbe(Parameters& params)
 void ShearProbe::initialize(const SimulationState& state, const RunContext& run) {
   top_ = plate_index(state.plates, top_name_);
   if (!bottom_name_.empty()) bottom_ = plate_index(state.plates, bottom_name_, "/bottom");
-  out_.open(run.output_dir / file_);
-  failure_file_ = run.output_dir / "failure.json";
-  out_ << "time_s,tau_Pa,sigma_n_Pa,sigma_c_Pa,p_base_Pa,p_mean_Pa,p_top_Pa,mu_app,mu_c,plate_vx_m_s,plate_vz_m_s,"
-          "thickness_m,shear_displacement_m,shear_strain,volumetric_strain,kinetic_energy_J,contacts\n";
+  out_ = &run.files->series(file_, "time_s,tau_Pa,sigma_n_Pa,sigma_c_Pa,p_base_Pa,p_mean_Pa,p_top_Pa,mu_app,mu_c,plate_vx_m_s,plate_vz_m_s,"
+                                   "thickness_m,shear_displacement_m,shear_strain,volumetric_strain,kinetic_energy_J,contacts");
+  files_ = run.files;
 }
 
 // Layer thickness: between the fluid grid's bounds, else between the plates' inner surfaces
@@ -65,7 +64,7 @@ void ShearProbe::sample(const SimulationState& state) {
   if (first_) h0_ = h, x0_ = plate.displacement[0], first_ = false;
   const double slip = plate.displacement[0] - x0_;
   const KineticEnergy e = kinetic_energy(state.particles);
-  out_ << fmt::format("{:.9e},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9e},{:.9e},{:.12e},{:.9e},{:.9e},{:.9e},{:.9e},{}\n",
+  *out_ << fmt::format("{:.9e},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9e},{:.9e},{:.12e},{:.9e},{:.9e},{:.9e},{:.9e},{}\n",
                       state.step.time, tau, sigma_n, sigma_c, p_base, p_mean, p_top, mu_app, mu_c, plate.velocity[0],
                       plate.velocity[2], h, slip, slip / h0_, -(h - h0_) / h0_, e.translational + e.rotational,
                       dem::touching_contacts(state).size());
@@ -92,7 +91,7 @@ void ShearProbe::write_failure() const {
     j["slip_onset"] = {{"time_s", slip_->time}, {"p_Pa", slip_->pressure}, {"mu_app", slip_->friction}, {"speed_m_s", slip_speed_}};
   else
     j["slip_onset"] = nullptr;
-  std::ofstream(failure_file_) << j.dump(2) << "\n";
+  files_->write_file("failure.json", j.dump(2) + "\n");
 }
 
 // The references (initial thickness and displacement), the friction-drop detector and the slip
@@ -113,7 +112,7 @@ void ShearProbe::restore(io::BinaryReader& in) {
 }
 
 void ShearProbe::finalize() {
-  out_.close();
+  out_ = nullptr;
   write_failure();
 }
 

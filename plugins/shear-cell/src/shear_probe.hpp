@@ -39,8 +39,8 @@ class ShearProbe final : public AnalysisProbe {
   std::optional<SlipOnset> slip_;
   double h0_ = 0, x0_ = 0;
   bool first_ = true;
-  std::ofstream out_;
-  std::filesystem::path failure_file_;
+  std::ostream* out_ = nullptr;  // owned by the run's OutputFiles
+  io::OutputFiles* files_ = nullptr;  // the run's: failure.json is written whole through it
 };
 
 }  // namespace quicksand::shear

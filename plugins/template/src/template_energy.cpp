@@ -21,16 +21,15 @@ Energy energy_of(const quicksand::SimulationState& state) {
 TemplateEnergy::TemplateEnergy(quicksand::Parameters& params) : file_name_(params.string("file")) {}
 
 void TemplateEnergy::initialize(const quicksand::SimulationState&, const quicksand::RunContext& run) {
-  out_.open(run.output_dir / file_name_);
-  out_ << "time_s,kinetic_translational_J,kinetic_rotational_J,potential_J,total_J\n";
+  out_ = &run.files->series(file_name_, "time_s,kinetic_translational_J,kinetic_rotational_J,potential_J,total_J");
 }
 
 void TemplateEnergy::sample(const quicksand::SimulationState& state) {
   const Energy e = energy_of(state);
-  out_ << fmt::format("{:.9e},{:.17e},{:.17e},{:.17e},{:.17e}\n", state.step.time, e.kinetic_translational,
+  *out_ << fmt::format("{:.9e},{:.17e},{:.17e},{:.17e},{:.17e}\n", state.step.time, e.kinetic_translational,
                       e.kinetic_rotational, e.potential, e.total());
 }
 
-void TemplateEnergy::finalize() { out_.close(); }
+void TemplateEnergy::finalize() { out_ = nullptr; }
 
 }  // namespace template_plugin

@@ -28,7 +28,7 @@ class TemplateEnergy final : public quicksand::AnalysisProbe {
 
  private:
   std::string file_name_;
-  std::ofstream out_;
+  std::ostream* out_ = nullptr;  // owned by the run's OutputFiles
 };
 
 }  // namespace template_plugin

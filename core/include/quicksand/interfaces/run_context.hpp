@@ -1,12 +1,17 @@
 #pragma once
 #include <filesystem>
 
+#include "quicksand/io/output_files.hpp"
+
 namespace quicksand {
 
 /// What a model may know about the run it is part of.
 struct RunContext {
   std::filesystem::path output_dir;  ///< folder the run writes into; exists during initialize()
   bool restarted = false;            ///< the state comes from a checkpoint: keep its fields
+  /// The run's output files: open series and streams and write whole files through it, so that
+  /// every write is checked, series are flushed at checkpoints and resume whole on a restart.
+  io::OutputFiles* files = nullptr;
 };
 
 }  // namespace quicksand

@@ -11,6 +11,7 @@
 #include "quicksand/dem/end_of_step_velocity.hpp"
 #include "quicksand/dem/neighbour_list.hpp"
 #include "quicksand/io/binary_stream.hpp"
+#include "quicksand/io/output_files.hpp"
 
 #include "quicksand/interfaces/run_context.hpp"
 #include "quicksand/loop/case_models.hpp"
@@ -42,6 +43,13 @@ struct StageStart {
   bool reset_shear = false;     ///< zero the plates' accumulated displacement along x
 };
 
+/// How a run ended, for finalize(): what it writes at the end depends on it.
+enum class RunEnding {
+  completed,    ///< the duration or a stop criterion: end checkpoint and stage checkpoint as the case says
+  interrupted,  ///< a signal: a checkpoint to resume from (when the case writes checkpoints), no stage checkpoint
+  failed,       ///< diverged or an error: no checkpoints (the state or the disk cannot be trusted)
+};
+
 /// The minimal core: runs the registered models through the named phases of a coupled step
 /// (fluid steps with DEM substeps inside). It holds no physics of its own beyond integration.
 class CoupledLoop {
@@ -70,8 +78,15 @@ class CoupledLoop {
   void run(const ProgressCallback& progress = {});
   /// Runs `fluid_steps` more fluid steps, past the case's duration if need be (benchmarks).
   void advance(std::uint64_t fluid_steps);
-  /// Finalizes probes, writers and the fluid (also after a failed run, keeping their output).
-  void finalize();
+  /// Ends the run after the current fluid step, as if a stop criterion held (`reason` becomes the
+  /// stop reason, e.g. "signal SIGINT"); safe to call from the progress callback.
+  void request_stop(std::string reason);
+  /// Finalizes probes, writers and the fluid (also after a failed run, keeping their output),
+  /// writes the end checkpoints `ending` allows, and closes the output files; throws
+  /// io::OutputError when an output could not be written.
+  void finalize(RunEnding ending = RunEnding::completed);
+  /// The run's output files (series, streams, whole files; checked and flushed by the loop).
+  io::OutputFiles& outputs() { return *files_; }
 
   const TimeSteps& time_steps() const { return steps_; }
   /// Whether the run ended early because the particles came to rest (run/stop).
@@ -133,7 +148,8 @@ class CoupledLoop {
   std::vector<double> next_writer_;
   double next_checkpoint_ = 0;
   double next_audit_ = 0;
-  std::ofstream audit_;  // fluid_audit.csv
+  std::unique_ptr<io::OutputFiles> files_;
+  std::ostream* audit_ = nullptr;  // fluid_audit.csv
   bool restored_ = false;
   std::vector<std::pair<std::string, std::string>> probe_states_;  // read from a checkpoint: type, bytes
   bool stopped_ = false;
