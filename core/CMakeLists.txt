@@ -26,6 +26,7 @@ add_library(quicksand_core SHARED
   src/fluid/grid_builder.cpp
   src/loop/case_models.cpp
   src/loop/checkpoint.cpp
+  src/loop/checkpoint_checks.cpp
   src/loop/coupled_loop.cpp
   src/loop/domain_reader.cpp
   src/loop/particle_stop_events.cpp

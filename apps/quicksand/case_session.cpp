@@ -49,9 +49,20 @@ std::uint64_t case_fingerprint(const json& resolved) {
 }
 }  // namespace
 
-void restore_from(CaseSession& session, const fs::path& file) {
+namespace {
+// A checkpoint must be a regular file (reading /dev/zero or a FIFO would never end).
+std::ifstream open_checkpoint(const fs::path& file, const std::string& where) {
+  std::error_code ec;
+  if (fs::exists(file, ec) && !fs::is_regular_file(file, ec))
+    throw ConfigError(where, {{"", "the checkpoint is not a regular file", {"give a checkpoints/*.qsc file of a run"}}});
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw ConfigError("--restart " + file.string(), {{"", "cannot open the checkpoint", {}}});
+  if (!in) throw ConfigError(where, {{"", "cannot open the checkpoint", {}}});
+  return in;
+}
+}  // namespace
+
+void restore_from(CaseSession& session, const fs::path& file) {
+  std::ifstream in = open_checkpoint(file, "--restart " + file.string());
   try {
     session.loop->restore_checkpoint(in);
   } catch (const io::CheckpointError& e) {
@@ -67,8 +78,7 @@ CaseSession open_case(Framework& framework, const fs::path& file, const std::vec
 namespace {
 StageStart read_stage(const StageOptions& stage) {
   const std::string where = "--from " + stage.checkpoint.string();
-  std::ifstream in(stage.checkpoint, std::ios::binary);
-  if (!in) throw ConfigError(where, {{"", "cannot open the checkpoint", {}}});
+  std::ifstream in = open_checkpoint(stage.checkpoint, where);
   StageStart s;
   s.checkpoint.assign(std::istreambuf_iterator<char>(in), {});
   for (const auto& r : stage.resets) {

@@ -106,7 +106,7 @@ TEST(Checkpoint, AnotherFormatVersionIsRefused) {
   EXPECT_EQ(o.err,
             "config error: --restart old.qsc at /\n"
             "  cannot resume from this checkpoint\n"
-            "  the checkpoint has format version 0; this quicksand reads version 4 only\n"
+            "  the checkpoint has format version 0; this quicksand reads version 5 only\n"
             "  rerun the case from its start with this quicksand, or resume it with the quicksand that wrote it\n");
   EXPECT_FALSE(fs::exists(dir.path() / "again"));
 }

@@ -317,15 +317,53 @@ void NeighbourList::save_contacts(io::BinaryWriter& out, const ParticleArrays& p
   out.value(builds_);
 }
 
-void NeighbourList::restore(io::BinaryReader& in) {
+void NeighbourList::restore(io::BinaryReader& in, std::size_t particles, std::size_t walls) {
   for (auto* v : {&pairs_.i, &pairs_.j, &wall_pairs_.particle, &wall_pairs_.wall}) in.vector(*v);
   for (auto* v : {&pairs_.history, &pairs_.normal_force, &pairs_.tangential_force, &wall_pairs_.history,
                   &wall_pairs_.normal_force, &wall_pairs_.tangential_force, &x0_, &y0_, &z0_})
     in.vector(*v);
   in.vector(wall0_);
   in.value(builds_);
+  check_restored(particles, walls);
   clear_sliding_state();
   ++pairs_.generation;
+}
+
+namespace {
+[[noreturn]] void damaged(const std::string& what) { throw io::CheckpointError("damaged checkpoint: " + what); }
+
+bool all_finite(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
+}  // namespace
+
+// Lists of equal lengths, history of the contact model's stride, indices in range, finite values.
+void NeighbourList::check_restored(std::size_t particles, std::size_t walls) const {
+  const std::size_t n = pairs_.i.size(), m = wall_pairs_.particle.size(), h = settings_.history_size;
+  if (pairs_.j.size() != n || pairs_.normal_force.size() != n || pairs_.tangential_force.size() != n)
+    damaged(fmt::format("the pair list has {} first, {} second particles and {} and {} forces", n, pairs_.j.size(),
+                        pairs_.normal_force.size(), pairs_.tangential_force.size()));
+  if (wall_pairs_.wall.size() != m || wall_pairs_.normal_force.size() != m || wall_pairs_.tangential_force.size() != m)
+    damaged(fmt::format("the wall pair list has {} particles, {} walls and {} and {} forces", m, wall_pairs_.wall.size(),
+                        wall_pairs_.normal_force.size(), wall_pairs_.tangential_force.size()));
+  if (pairs_.history.size() != n * h || wall_pairs_.history.size() != m * h)
+    damaged(fmt::format("the contact history has {} and {} values for {} pairs and {} wall pairs of {} each (the "
+                        "contact model's)", pairs_.history.size(), wall_pairs_.history.size(), n, m, h));
+  for (std::size_t k = 0; k < n; ++k)
+    if (pairs_.i[k] >= particles || pairs_.j[k] >= particles || pairs_.i[k] == pairs_.j[k])
+      damaged(fmt::format("pair {} joins particles {} and {}; there are {}", k, pairs_.i[k], pairs_.j[k], particles));
+  for (std::size_t k = 0; k < m; ++k)
+    if (wall_pairs_.particle[k] >= particles || wall_pairs_.wall[k] >= walls)
+      damaged(fmt::format("wall pair {} joins particle {} of {} and wall {} of {}", k, wall_pairs_.particle[k], particles,
+                          wall_pairs_.wall[k], walls));
+  if (y0_.size() != x0_.size() || z0_.size() != x0_.size())
+    damaged(fmt::format("the reference positions have {}, {} and {} entries", x0_.size(), y0_.size(), z0_.size()));
+  for (const auto* v : {&pairs_.history, &pairs_.normal_force, &pairs_.tangential_force, &wall_pairs_.history,
+                        &wall_pairs_.normal_force, &wall_pairs_.tangential_force, &x0_, &y0_, &z0_})
+    if (!all_finite(*v)) damaged("the neighbour lists hold a non-finite force, history or reference position");
+  for (const auto& w : wall0_)
+    if (!std::isfinite(w[0]) || !std::isfinite(w[1]) || !std::isfinite(w[2]))
+      damaged("the neighbour lists hold a non-finite wall reference point");
 }
 
 void NeighbourList::clear_sliding_state() {

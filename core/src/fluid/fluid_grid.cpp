@@ -1,6 +1,9 @@
 #include "quicksand/fluid/fluid_grid.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
+#include <string>
 
 namespace quicksand {
 
@@ -34,14 +37,46 @@ void FluidGrid::save(io::BinaryWriter& out) const {
   for (const auto* field : all_fields()) out.vector(*field);
 }
 
+namespace {
+[[noreturn]] void damaged(const std::string& what) { throw io::CheckpointError("damaged checkpoint: " + what); }
+}  // namespace
+
 void FluidGrid::restore(io::BinaryReader& in) {
-  in.value(active), in.value(cells), in.value(x0), in.value(y0), in.value(lx), in.value(ly);
+  active = in.flag("the fluid grid's 'active'");
+  in.value(cells), in.value(x0), in.value(y0), in.value(lx), in.value(ly);
   in.value(z_bottom), in.value(z_top), in.value(v_bottom), in.value(v_top);
   in.value(bottom_plate), in.value(top_plate), in.value(bottom_offset), in.value(top_offset);
-  in.value(fluid), in.value(top), in.value(base_pressure), in.value(base_pressure_controlled), in.value(top_pressure), in.value(base_inflow), in.value(base_volume),
-      in.value(carries_velocity);
+  in.value(fluid);
+  const auto condition = in.value<std::uint8_t>();
+  if (condition > static_cast<std::uint8_t>(TopCondition::undrained)) damaged(fmt::format("the fluid grid's top condition is {}", condition));
+  top = static_cast<TopCondition>(condition);
+  in.value(base_pressure);
+  base_pressure_controlled = in.flag("the fluid grid's 'base_pressure_controlled'");
+  in.value(top_pressure), in.value(base_inflow), in.value(base_volume);
+  carries_velocity = in.flag("the fluid grid's 'carries_velocity'");
   in.value(drag_on_particles);
-  for (auto* field : all_fields()) in.vector(*field);
+  // The cell count, without overflow (more cells than the bytes left could hold is refused):
+  // each field must then hold that many values.
+  const std::size_t limit = in.remaining() / sizeof(double);
+  std::size_t n = 1;
+  for (const std::size_t c : cells) {
+    if (c != 0 && n > limit / c)
+      damaged(fmt::format("the fluid grid claims {} x {} x {} cells, more than the file holds", cells[0], cells[1], cells[2]));
+    n *= c;
+  }
+  for (auto* field : all_fields()) {
+    in.vector(*field);
+    if (field->size() != n) damaged(fmt::format("a fluid field has {} values for {} cells", field->size(), n));
+    for (const double v : *field)
+      if (!std::isfinite(v)) damaged(fmt::format("a fluid field holds {}", v));
+  }
+  for (const double v : {x0, y0, lx, ly, z_bottom, z_top, v_bottom, v_top, bottom_offset, top_offset, fluid.density,
+                         fluid.viscosity, fluid.compressibility, base_pressure, top_pressure, base_inflow, base_volume,
+                         drag_on_particles[0], drag_on_particles[1], drag_on_particles[2]})
+    if (!std::isfinite(v)) damaged(fmt::format("the fluid grid holds {}", v));
+  if (active && (n == 0 || !(lx > 0) || !(ly > 0) || !(z_top > z_bottom)))
+    damaged(fmt::format("the fluid grid has {} x {} x {} cells over {} x {} m from z = {} to {} m", cells[0], cells[1],
+                        cells[2], lx, ly, z_bottom, z_top));
 }
 
 namespace {

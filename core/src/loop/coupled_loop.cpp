@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string_view>
 #include <cmath>
 #include <limits>
@@ -19,6 +20,7 @@
 #include "quicksand/fluid/grid_builder.hpp"
 #include "quicksand/io/binary_stream.hpp"
 #include "quicksand/loop/checkpoint.hpp"
+#include "checkpoint_checks.hpp"
 #include "quicksand/state/particle_measures.hpp"
 
 namespace quicksand {
@@ -38,8 +40,6 @@ CoupledLoop::CoupledLoop(RunSettings settings, CaseModels models, SimulationStat
 }
 
 namespace {
-constexpr char checkpoint_magic[8] = {'Q', 'S', 'C', 'H', 'K', 'P', 'T', '\0'};
-
 void save_plates(io::BinaryWriter& out, const std::vector<RigidPlate>& plates) {
   out.value<std::uint64_t>(plates.size());
   for (const auto& p : plates) {
@@ -50,12 +50,24 @@ void save_plates(io::BinaryWriter& out, const std::vector<RigidPlate>& plates) {
 }
 
 void restore_plates(io::BinaryReader& in, std::vector<RigidPlate>& plates) {
-  plates.resize(in.value<std::uint64_t>());
+  const RigidPlate q;  // the bytes of one plate without its name's characters
+  constexpr std::size_t name_bytes = sizeof(std::uint64_t);
+  const std::size_t bytes = name_bytes + sizeof q.mass + sizeof q.area + 1 + sizeof q.axis + 5 * sizeof q.velocity;
+  plates.resize(in.count(bytes, "the plate list"));
   for (auto& p : plates) {
     in.string(p.name);
-    in.value(p.mass), in.value(p.area), in.value(p.gravity), in.value(p.axis), in.value(p.velocity);
+    in.value(p.mass), in.value(p.area);
+    p.gravity = in.flag("a plate's 'gravity'");
+    in.value(p.axis), in.value(p.velocity);
     in.value(p.displacement), in.value(p.external_force), in.value(p.contact_force), in.value(p.fluid_force);
   }
+  check_restored_plates(plates);
+}
+
+// Writes a checkpoint's bytes with their trailer (length and checksum).
+void write_sealed(std::ostream& stream, std::string bytes) {
+  seal_checkpoint(bytes);
+  stream.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 }  // namespace
 
@@ -239,16 +251,8 @@ void CoupledLoop::form_plates() {
 // the case names takes the case's motion, loads and area; the rest of the file is read by
 // carry_stage_history().
 void CoupledLoop::load_stage() {
-  stage_stream_.str(stage_->checkpoint);
-  io::BinaryReader in(stage_stream_);
-  char magic[8];
-  in.value(magic);
-  if (std::string_view(magic, 8) != std::string_view(checkpoint_magic, 8))
-    throw io::CheckpointError("not a quicksand checkpoint (it does not start with QSCHKPT)");
-  if (const auto version = in.value<std::uint32_t>();
-      version < oldest_stage_format_version || version > checkpoint_format_version)
-    throw io::CheckpointError(fmt::format("the checkpoint has format version {}; a stage starts from versions {} to {}",
-                                          version, oldest_stage_format_version, checkpoint_format_version));
+  const std::string_view bytes = check_checkpoint(stage_->checkpoint, oldest_stage_format_version).state;
+  io::BinaryReader in(bytes);
   in.value<std::uint64_t>();  // another case's fingerprint: a new stage may change its physics
   StepInfo step;
   TimeSteps steps;
@@ -256,11 +260,14 @@ void CoupledLoop::load_stage() {
   state_.particles.restore(in);
   std::vector<RigidPlate> plates;
   restore_plates(in, plates);
+  check_restored_particles(state_.particles, state_.materials.size(), plates.size());
   std::vector<Wall> walls;
   std::vector<double> next;
   in.vector(walls), in.vector(next), in.vector(next);
   in.value<double>();
-  stage_has_neighbours_ = in.value<std::uint8_t>() != 0;
+  stage_has_neighbours_ = in.flag("the neighbour-list flag");
+  stage_rest_ = bytes.substr(in.offset());
+  stage_walls_ = walls.size();
   for (const auto& spec : state_.domain.plates) {
     auto it = std::find_if(plates.begin(), plates.end(), [&](const RigidPlate& p) { return p.name == spec.plate.name; });
     if (it == plates.end())
@@ -288,8 +295,8 @@ void CoupledLoop::load_stage() {
 // over by particle tags; then its fluid pressure and velocity where the grids agree.
 void CoupledLoop::carry_stage_history() {
   if (!stage_ || !stage_has_neighbours_) return;
-  io::BinaryReader in(stage_stream_);
-  neighbours_->restore(in);
+  io::BinaryReader in(stage_rest_);
+  neighbours_->restore(in, state_.particles.total(), stage_walls_);
   if (neighbours_->pairs().history.size() != neighbours_->pairs().size() * models_.contact->history_size())
     throw io::CheckpointError("the checkpoint's contact model keeps another history than this case's");
   FluidGrid saved;
@@ -526,14 +533,14 @@ void CoupledLoop::restore_probe_states() {
       spdlog::warn("{} ({}) was not in the checkpoint at that place: it starts afresh (its references from now)", p.pointer, p.type);
       continue;
     }
-    std::istringstream bytes(probe_states_[i].second);
-    io::BinaryReader blob(bytes);
+    io::BinaryReader blob(probe_states_[i].second);
     p.model->restore(blob);
   }
 }
 
 void CoupledLoop::save_checkpoint(std::ostream& stream) const {
-  io::BinaryWriter out(stream);
+  std::ostringstream buffer;  // the trailer needs the length and checksum of the whole
+  io::BinaryWriter out(buffer);
   save_header(out);
   state_.particles.save(out);
   save_plates(out, state_.plates);
@@ -546,10 +553,12 @@ void CoupledLoop::save_checkpoint(std::ostream& stream) const {
   save_fluid_tail(out);
   save_probe_states(out);
   stop_events_.save(out);
+  write_sealed(stream, std::move(buffer).str());
 }
 
 void CoupledLoop::save_stage_checkpoint(std::ostream& stream) const {
-  io::BinaryWriter out(stream);
+  std::ostringstream buffer;
+  io::BinaryWriter out(buffer);
   save_header(out);
   ParticleArrays particles = state_.particles;
   particles.clear_ghosts();
@@ -566,20 +575,15 @@ void CoupledLoop::save_stage_checkpoint(std::ostream& stream) const {
   save_fluid_tail(out);
   out.value<std::uint64_t>(0);  // no probe states: a new stage's probes start afresh
   out.value<std::uint8_t>(0), out.value<std::uint8_t>(0);  // nor its stop events
+  write_sealed(stream, std::move(buffer).str());
 }
 
+// The whole file is read and its trailer checked before anything is parsed; every part is then
+// checked as it is read (counts against the bytes left, indices in range, values finite) and
+// nothing may be left over.
 void CoupledLoop::restore_checkpoint(std::istream& stream) {
-  io::BinaryReader in(stream);
-  char magic[8];
-  in.value(magic);
-  if (std::string_view(magic, 8) != std::string_view(checkpoint_magic, 8))
-    throw io::CheckpointError("not a quicksand checkpoint (it does not start with QSCHKPT)");
-  const auto version = in.value<std::uint32_t>();
-  if (version != checkpoint_format_version)
-    throw io::CheckpointError(fmt::format(
-        "the checkpoint has format version {}; this quicksand reads version {} only\n"
-        "  rerun the case from its start with this quicksand, or resume it with the quicksand that wrote it",
-        version, checkpoint_format_version));
+  const std::string file(std::istreambuf_iterator<char>(stream), {});
+  io::BinaryReader in(check_checkpoint(file, checkpoint_format_version).state);
   if (in.value<std::uint64_t>() != settings_.case_fingerprint)
     throw io::CheckpointError(
         "the checkpoint was written by a case with other materials, contact model, domain, walls, plates or DEM settings\n"
@@ -587,27 +591,37 @@ void CoupledLoop::restore_checkpoint(std::istream& stream) {
   in.value(state_.step);
   TimeSteps saved;
   in.value(saved);
+  check_restored_steps(state_.step, saved);
   state_.particles.restore(in);
+  const std::size_t plates = state_.plates.size(), walls = state_.domain.walls.size();
   restore_plates(in, state_.plates);
   in.vector(state_.domain.walls);
+  if (state_.plates.size() != plates || state_.domain.walls.size() != walls)
+    throw io::CheckpointError(fmt::format("damaged checkpoint: it has {} plates and {} walls, the case {} and {}",
+                                          state_.plates.size(), state_.domain.walls.size(), plates, walls));
+  check_restored_particles(state_.particles, state_.materials.size(), plates);
+  check_restored_walls(state_.domain.walls, state_.materials.size());
   in.vector(next_probe_);
   in.vector(next_writer_);
   resume_schedules(state_.step.time, saved.dem);
   in.value(next_checkpoint_);
-  const bool had_neighbours = in.value<std::uint8_t>() != 0;
+  const bool had_neighbours = in.flag("the neighbour-list flag");
   if (had_neighbours != (neighbours_ != nullptr))
     throw io::CheckpointError("the checkpoint's contact model needs other neighbour lists than this case's");
-  if (neighbours_) neighbours_->restore(in);
+  if (neighbours_) neighbours_->restore(in, state_.particles.total(), walls);
   const bool fluid_case = state_.fluid.active;
   state_.fluid.restore(in);
   if (state_.fluid.active != fluid_case)
     throw io::CheckpointError("the checkpoint was written with another fluid setting (with or without a fluid solver)");
+  check_restored_grid(state_.fluid, plates);
   models_.fluid->restore(in);
   in.value(next_audit_);
   in.value(stop_plate_x0_);
-  probe_states_.resize(in.value<std::uint64_t>());
+  probe_states_.resize(in.count(2 * sizeof(std::uint64_t), "the probe list"));
   for (auto& [type, bytes] : probe_states_) in.string(type), in.string(bytes);
   stop_events_.restore(in);
+  if (in.remaining() != 0)
+    throw io::CheckpointError(fmt::format("damaged checkpoint: {} bytes are left after its last part", in.remaining()));
   // The run may be longer than the one that wrote the checkpoint; the steps themselves are equal.
   saved.fluid_steps = steps_.fluid_steps;
   steps_ = saved;

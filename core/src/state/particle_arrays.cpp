@@ -1,7 +1,11 @@
 #include "quicksand/state/particle_arrays.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <cmath>
 #include <numbers>
+#include <string>
 
 namespace quicksand {
 
@@ -122,12 +126,56 @@ void ParticleArrays::save(io::BinaryWriter& out) const {
   out.vector(ghost_shift);
 }
 
+namespace {
+[[noreturn]] void damaged(const std::string& what) { throw io::CheckpointError("damaged checkpoint: " + what); }
+
+// Every array as long as x, the ghosts' owners local, motions known, values finite, sizes and
+// masses positive, local tags unique and below the next tag.
+void check_restored(const ParticleArrays& p, std::uint64_t local, std::uint64_t next_tag) {
+  const std::size_t n = p.x.size();
+  for_each_array(p, [&](const auto& v) {
+    if (v.size() != n) damaged(fmt::format("the particle arrays have {} and {} entries", n, v.size()));
+  });
+  if (local > n) damaged(fmt::format("{} local particles, but the arrays have {} entries", local, n));
+  if (p.owner.size() != n - local || p.ghost_shift.size() != n - local)
+    damaged(fmt::format("{} ghosts, but {} owners and {} shifts", n - local, p.owner.size(), p.ghost_shift.size()));
+  for (std::size_t k = 0; k < p.owner.size(); ++k)
+    if (p.owner[k] >= local) damaged(fmt::format("ghost {} belongs to particle {} of {}", k, p.owner[k], local));
+  for (std::size_t i = 0; i < n; ++i)
+    if (static_cast<std::uint8_t>(p.motion[i]) > static_cast<std::uint8_t>(ParticleMotion::rigid_body))
+      damaged(fmt::format("particle {} has motion {}", i, static_cast<int>(p.motion[i])));
+  const std::pair<const char*, const std::vector<double>*> named[] = {
+      {"x", &p.x},   {"y", &p.y},   {"z", &p.z},   {"vx", &p.vx}, {"vy", &p.vy}, {"vz", &p.vz}, {"wx", &p.wx},
+      {"wy", &p.wy}, {"wz", &p.wz}, {"fx", &p.fx}, {"fy", &p.fy}, {"fz", &p.fz}, {"tx", &p.tx}, {"ty", &p.ty},
+      {"tz", &p.tz}, {"rx", &p.rx}, {"ry", &p.ry}, {"rz", &p.rz}, {"turned", &p.turned}, {"fluid_fx", &p.fluid_fx},
+      {"fluid_fy", &p.fluid_fy}, {"fluid_fz", &p.fluid_fz}, {"drag_coefficient", &p.drag_coefficient},
+      {"radius", &p.radius}, {"mass", &p.mass}, {"inertia", &p.inertia}};
+  for (const auto& [name, v] : named)
+    for (std::size_t i = 0; i < n; ++i)
+      if (!std::isfinite((*v)[i])) damaged(fmt::format("particle {} has {} = {}", i, name, (*v)[i]));
+  for (const auto* v : {&p.radius, &p.mass, &p.inertia})
+    for (std::size_t i = 0; i < n; ++i)
+      if (!((*v)[i] > 0)) damaged(fmt::format("particle {} has a radius, mass or inertia of {} (must be > 0)", i, (*v)[i]));
+  std::vector<std::uint64_t> tags(p.tag.begin(), p.tag.begin() + static_cast<std::ptrdiff_t>(local));
+  std::sort(tags.begin(), tags.end());
+  if (const auto twin = std::adjacent_find(tags.begin(), tags.end()); twin != tags.end())
+    damaged(fmt::format("two particles have tag {}", *twin));
+  if (!tags.empty() && tags.back() >= next_tag) damaged(fmt::format("tag {} is not below the next tag {}", tags.back(), next_tag));
+}
+}  // namespace
+
 void ParticleArrays::restore(io::BinaryReader& in) {
-  local_ = in.value<std::uint64_t>();
-  in.value(next_tag_);
+  const auto local = in.value<std::uint64_t>();
+  const auto next_tag = in.value<std::uint64_t>();
   for_each_array(*this, [&](auto& v) { in.vector(v); });
   in.vector(owner);
   in.vector(ghost_shift);
+  check_restored(*this, local, next_tag);
+  for (const auto& s : ghost_shift)
+    for (const double c : s)
+      if (!std::isfinite(c)) damaged(fmt::format("a ghost has a shift of {} m", c));
+  local_ = static_cast<std::size_t>(local);
+  next_tag_ = next_tag;
 }
 
 void ParticleArrays::permute(const std::vector<std::uint32_t>& order) {

@@ -69,8 +69,10 @@ class NeighbourList {
   void save(io::BinaryWriter& out) const;
   /// Reads what save() wrote: the next rebuild happens exactly when it would have. The tangential
   /// force vectors and sliding flags are not saved (every force evaluation sets them before
-  /// anything reads them): they restart at zero.
-  void restore(io::BinaryReader& in);
+  /// anything reads them): they restart at zero. Throws io::CheckpointError unless the lists are
+  /// consistent: equal lengths, the contact model's history stride, particle indices below
+  /// `particles` (locals and ghosts), wall indices below `walls`, finite values.
+  void restore(io::BinaryReader& in, std::size_t particles, std::size_t walls);
   /// Writes, in save()'s format, only the contacts that carry history or force, with ghosts
   /// replaced by their owners: enough for a later build to carry the history over by tags
   /// (a stage start), not for a bitwise restart.
@@ -86,6 +88,7 @@ class NeighbourList {
   void pair_walls(const ParticleArrays& p, const Domain& domain);
   void carry_history(const ParticleArrays& p);
   void clear_sliding_state();  // tangential vectors and sliding flags sized to the lists, zero
+  void check_restored(std::size_t particles, std::size_t walls) const;  // after restore()
 
   NeighbourSettings settings_;
   PairList pairs_;

@@ -1,16 +1,17 @@
 #pragma once
 #include <array>
 #include <cstdint>
-#include <istream>
+#include <cstring>
 #include <ostream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
 namespace quicksand::io {
 
-/// A checkpoint that cannot be read: truncated, not a checkpoint, another format version.
+/// A checkpoint that cannot be read: truncated, damaged, not a checkpoint, another format version.
 class CheckpointError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -41,10 +42,13 @@ class BinaryWriter {
   std::ostream& out_;
 };
 
-/// Reads what BinaryWriter wrote; throws CheckpointError when the stream ends early.
+/// Reads what BinaryWriter wrote from bytes held in memory (a whole checkpoint, already read),
+/// knowing how many are left: every count is checked against the remaining bytes before anything
+/// is allocated, so a damaged count is refused instead of allocating or reading past the end.
+/// Throws CheckpointError. The bytes must outlive the reader.
 class BinaryReader {
  public:
-  explicit BinaryReader(std::istream& in) : in_(in) {}
+  explicit BinaryReader(std::string_view bytes) : bytes_(bytes) {}
   template <class T>
   void value(T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
@@ -56,26 +60,49 @@ class BinaryReader {
     value(v);
     return v;
   }
+  /// A bool written as one byte (BinaryWriter's value(bool)): refused unless 0 or 1.
+  bool flag(const char* what) {
+    const auto b = value<std::uint8_t>();
+    if (b > 1) throw CheckpointError(std::string("damaged checkpoint: ") + what + " is " + std::to_string(b) + ", not 0 or 1");
+    return b == 1;
+  }
+  /// A count of items that take at least `bytes_each` bytes each in what follows; refused when
+  /// the bytes left could not hold them.
+  std::size_t count(std::size_t bytes_each, const char* what) {
+    const auto n = value<std::uint64_t>();
+    if (bytes_each > 0 && n > remaining() / bytes_each)
+      throw CheckpointError("damaged checkpoint: " + std::string(what) + " claims " + std::to_string(n) + " entries of " +
+                            std::to_string(bytes_each) + " bytes, but " + std::to_string(remaining()) +
+                            " bytes are left in the file");
+    return static_cast<std::size_t>(n);
+  }
   template <class T>
   void vector(std::vector<T>& v) {
-    const auto n = value<std::uint64_t>();
-    if (n > (std::uint64_t{1} << 40)) throw CheckpointError("corrupt checkpoint: an array claims " + std::to_string(n) + " entries");
+    static_assert(std::is_trivially_copyable_v<T>);
+    const std::size_t n = count(sizeof(T), "an array");
     v.resize(n);
     read(v.data(), n * sizeof(T));
   }
   void string(std::string& s) {
-    const auto n = value<std::uint64_t>();
-    if (n > (std::uint64_t{1} << 20)) throw CheckpointError("corrupt checkpoint: a name claims " + std::to_string(n) + " bytes");
-    s.resize(n);
-    read(s.data(), n);
+    const std::size_t n = count(1, "a name");
+    s.assign(bytes_.substr(at_, n));
+    at_ += n;
   }
+  /// Bytes not read yet.
+  std::size_t remaining() const { return bytes_.size() - at_; }
+  /// Bytes read so far.
+  std::size_t offset() const { return at_; }
 
  private:
   void read(void* to, std::size_t bytes) {
-    in_.read(static_cast<char*>(to), static_cast<std::streamsize>(bytes));
-    if (static_cast<std::size_t>(in_.gcount()) != bytes) throw CheckpointError("the checkpoint ends early (truncated file?)");
+    if (bytes > remaining())
+      throw CheckpointError("damaged checkpoint: it ends " + std::to_string(bytes - remaining()) +
+                            " bytes before its last part (truncated file?)");
+    if (bytes > 0) std::memcpy(to, bytes_.data() + at_, bytes);
+    at_ += bytes;
   }
-  std::istream& in_;
+  std::string_view bytes_;
+  std::size_t at_ = 0;
 };
 
 }  // namespace quicksand::io

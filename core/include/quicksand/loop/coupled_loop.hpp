@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <string_view>
 
 #include "quicksand/dem/end_of_step_velocity.hpp"
 #include "quicksand/dem/neighbour_list.hpp"
@@ -139,7 +140,8 @@ class CoupledLoop {
   bool stopped_ = false;
   std::string stop_reason_;
   std::optional<StageStart> stage_;
-  std::istringstream stage_stream_;  // the stage checkpoint, read in two passes
+  std::string_view stage_rest_;  // the stage checkpoint after its walls, for carry_stage_history()
+  std::size_t stage_walls_ = 0;  // the walls of the run that wrote it (its wall pairs index them)
   bool stage_has_neighbours_ = false;
   std::optional<std::size_t> stop_plate_;  // index of /run/stop/plate
   double stop_plate_x0_ = 0;               // its x displacement at the start
