@@ -1,5 +1,5 @@
 quicksand_add_plugin(sources_basic
-  SOURCES src/csv_spheres.cpp src/lammps_data.cpp src/lattice.cpp src/particle_list.cpp src/random_spheres.cpp src/plugin.cpp
+  SOURCES src/csv_spheres.cpp src/lammps_data.cpp src/particle_file.cpp src/lattice.cpp src/particle_list.cpp src/random_spheres.cpp src/plugin.cpp
   SCHEMAS ${PROJECT_SOURCE_DIR}/schemas/source/lattice.schema.json
           ${PROJECT_SOURCE_DIR}/schemas/source/list.schema.json
           ${PROJECT_SOURCE_DIR}/schemas/source/lammps_data.schema.json
