@@ -168,8 +168,9 @@ void check_placement(const std::vector<FileSphere>& spheres, const Domain& domai
         }
   }
   if (o.warned > 0)
-    spdlog::warn("{}: {} pairs of spheres overlap by more than {} of the smaller diameter (the largest {:.3g}, lines {} and {})",
-                 file, o.warned, overlap_warning_fraction, o.largest, o.line_a, o.line_b);
+    spdlog::warn("{}: {} of spheres {} by more than {} of the smaller diameter (the largest {:.3g}, lines {} and {})", file,
+                 o.warned == 1 ? "1 pair" : fmt::format("{} pairs", o.warned), o.warned == 1 ? "overlaps" : "overlap",
+                 overlap_warning_fraction, o.largest, o.line_a, o.line_b);
 }
 
 }  // namespace quicksand::sources
