@@ -106,13 +106,21 @@ T get(const std::string& bytes, std::size_t at) {
 constexpr std::size_t local_count_at = 100;
 constexpr std::size_t first_array_at = 116;
 
+// The offset of the count of particle array k (0-25 the doubles, then tag, material, motion, body).
+std::size_t array_at(const std::string& bytes, int k) {
+  static const std::size_t element[] = {8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 4, 1, 4};
+  std::size_t at = first_array_at;
+  for (int j = 0; j < k; ++j) at += 8 + get<std::uint64_t>(bytes, at) * element[j];
+  return at;
+}
+constexpr int material_array = 27, body_array = 29;
+
 // The offset of the first pair index (pairs_.i's first entry) of a checkpoint without plates:
 // past the 30 particle arrays, owner and ghost_shift, the plates, walls, schedules and the flag.
 std::size_t first_pair_at(const std::string& bytes) {
-  std::size_t at = first_array_at;
+  std::size_t at = array_at(bytes, body_array);
   auto skip_vector = [&](std::size_t element) { at += 8 + get<std::uint64_t>(bytes, at) * element; };
-  for (int k = 0; k < 26; ++k) skip_vector(8);  // the double arrays
-  skip_vector(8), skip_vector(4), skip_vector(1), skip_vector(4);  // tag, material, motion, body
+  skip_vector(4);                   // body
   skip_vector(4), skip_vector(24);  // owner, ghost_shift
   EXPECT_EQ(get<std::uint64_t>(bytes, at), 0u) << "no plates";
   at += 8;
@@ -221,6 +229,16 @@ TEST(CheckpointErrors, CraftedCountsAndIndicesAreRefused) {
   EXPECT_NE(err.find("; there are 8\n"), std::string::npos) << err;
 
   bytes = f.restart_bytes;
+  put<std::int32_t>(bytes, array_at(bytes, material_array) + 8 + 2 * 4, 5);  // particle 2's material
+  EXPECT_EQ(refusal(resealed(bytes), false),
+            header(false) + "  damaged checkpoint: particle 2 has material 5; the case has 1 materials\n");
+
+  bytes = f.stage_bytes;
+  put<std::int32_t>(bytes, array_at(bytes, body_array) + 8 + 4 * 4, 0);  // particle 4 in plate 0, of none
+  EXPECT_EQ(refusal(resealed(bytes), true),
+            header(true) + "  damaged checkpoint: particle 4 belongs to plate 0; the checkpoint has 0 plates\n");
+
+  bytes = f.restart_bytes;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   put<double>(bytes, first_array_at + 8 + 3 * 8, nan);  // particle 3's x
   EXPECT_EQ(refusal(resealed(bytes), false), header(false) + "  damaged checkpoint: particle 3 has x = nan\n");
@@ -239,6 +257,10 @@ TEST(CheckpointErrors, AFormat4StageStillStartsAStage) {
   put<std::uint32_t>(flipped, 8, 4);  // 5 -> 4, one bit
   EXPECT_EQ(refusal(flipped, true),
             header(true) + "  it says format version 4 but ends in a format-5 trailer: its version field is damaged\n");
+  // Its counts are checked all the same.
+  put<std::uint64_t>(old, local_count_at, 1);
+  EXPECT_EQ(refusal(old, true), header(true) + "  damaged checkpoint: 7 ghosts, but 0 owners and 0 shifts\n");
+  put<std::uint64_t>(old, local_count_at, 8);
   // A restart reads format 5 only.
   EXPECT_EQ(refusal(old, false), header(false) +
                                      "  the checkpoint has format version 4; this quicksand reads version 5 only\n"
