@@ -2,6 +2,7 @@
 // spheres): a consolidation, a calibration over a 2-value sigma_n matrix fitted by Mohr-Coulomb, and a hold
 // whose shear stress refers to the fit. Partial runs resume, interrupted cases continue from
 // their checkpoints, and at most `jobs` cases run at once.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -210,6 +211,35 @@ print("exit=%d" % study.wait())
   EXPECT_EQ(count(lines, "interrupted long/k-1"), 1);
   EXPECT_FALSE(fs::exists(dir.path() / "study_output" / "long" / "k-2"));
 }
+
+// The driver killed (kill -9, which it cannot catch) or sent a signal alone (not its process
+// group): its running case ends cleanly as interrupted, with a checkpoint, and no quicksand run is
+// left behind. (The case gets SIGTERM from PR_SET_PDEATHSIG, or the signal passed on.)
+class StudyDriver : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(StudyDriver, LeavesNoOrphanedCaseWhenItIsKilledOrSignalled) {
+  TempDir dir("study");
+  json long_case = stack(2.0, json::array({servo(10000)}), true);  // seconds of wall time
+  long_case["run"]["checkpoint"] = {{"every", 0.05}};
+  dir.write("long.json", long_case);
+  dir.write("study.json", json{{"stages", {{{"name", "long"}, {"case", "long.json"}}}}});
+  const std::string script = std::string("(") + cli() + " study study.json > study.out 2>&1 & pid=$!; " +
+                             "for i in $(seq 1000); do [ -e study_output/long/case/.quicksand.lock ] && break; sleep 0.01; done; " +
+                             "sleep 0.3; kill -" + GetParam() + " $pid; wait $pid; echo driver=$?; " +
+                             "for i in $(seq 1000); do [ -e study_output/long/case/.quicksand.lock ] || break; sleep 0.01; done; "
+                             "pgrep -f 'output study_output/long/case' >/dev/null && echo orphan; true)";
+  const auto o = run_shell(script, dir.path());
+  EXPECT_THAT(o.out, ::testing::HasSubstr(std::string("driver=") + (std::string(GetParam()) == "9" ? "137" : "6")))
+      << o.out << read_file(dir.path() / "study.out");
+  EXPECT_EQ(o.out.find("orphan"), std::string::npos) << "a case outlived its study";
+  const fs::path c = dir.path() / "study_output" / "long" / "case";
+  const auto record = json::parse(read_file(c / "resolved.json"));
+  EXPECT_EQ(record["provenance"]["status"], "interrupted") << read_file(c.string() + ".log");
+  EXPECT_EQ(record["provenance"]["derived"]["stop_reason"], "signal SIGTERM");
+  EXPECT_TRUE(fs::exists(c / "checkpoints")) << "it ended with a checkpoint to resume from";
+}
+
+INSTANTIATE_TEST_SUITE_P(Study, StudyDriver, ::testing::Values("9", "TERM"));
 
 TEST(Study, RefusesAnUnknownStageReference) {
   TempDir dir("study");
