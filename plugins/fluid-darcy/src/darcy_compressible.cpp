@@ -69,7 +69,10 @@ void DarcyCompressible::initialize(SimulationState& state, const RunContext& run
   log_diffusivity(g, fluid_, min_porosity_, max_porosity_);
 }
 
-void DarcyCompressible::check(const SimulationState&, const DragLaw& drag) const {
+void DarcyCompressible::check(const SimulationState& state, const DragLaw& drag) const {
+  if (inflow_ && state.fluid.base_pressure_controlled)
+    throw ParameterError({"/base", "base \"inflow\" solves for the base pressure, and a controller also drives it",
+                          {"remove the pore_pressure controller or prescribe the base pressure (base \"pressure\")"}});
   if (!from_drag_law_) return;
   const double k = drag.slow_flow_permeability(0.4, 1e-3, fluid_.density, fluid_.viscosity);
   if (!(std::isfinite(k) && k > 0))

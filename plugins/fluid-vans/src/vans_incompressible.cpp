@@ -30,6 +30,12 @@ VansIncompressible::VansIncompressible(Parameters& params)
                           {"set /fluid/top to \"drained\", or prescribe the base pressure (base \"pressure\")"}});
 }
 
+void VansIncompressible::check(const SimulationState& state, const DragLaw&) const {
+  if (inflow_ && state.fluid.base_pressure_controlled)
+    throw ParameterError({"/base", "base \"inflow\" solves for the base pressure, and a controller also drives it",
+                          {"remove the pore_pressure controller or prescribe the base pressure (base \"pressure\")"}});
+}
+
 void VansIncompressible::initialize(SimulationState& state, const RunContext& run, const DragLaw&) {
   FluidGrid& g = state.fluid;
   g.fluid = fluid_;

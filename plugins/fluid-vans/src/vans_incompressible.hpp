@@ -31,6 +31,8 @@ class VansIncompressible final : public FluidSolver {
  public:
   explicit VansIncompressible(Parameters& params);
   bool has_fluid() const override { return true; }
+  /// Refuses base "inflow" where a controller drives the base pressure.
+  void check(const SimulationState& state, const DragLaw& drag) const override;
   void initialize(SimulationState& state, const RunContext& run, const DragLaw& drag) override;
   void advance(SimulationState& state, double dt) override;
   double next_time_step() const override;

@@ -22,6 +22,11 @@ ShearProbe::ShearProbe(Parameters& params)
       slip_speed_(params.number("slip_speed")),
       after_(params.number("after")) {}
 
+void ShearProbe::check(const SimulationState& state) const {
+  plate_index(state.plates, top_name_);
+  if (!bottom_name_.empty()) plate_index(state.plates, bottom_name_, "/bottom");
+}
+
 void ShearProbe::initialize(const SimulationState& state, const RunContext& run) {
   top_ = plate_index(state.plates, top_name_);
   if (!bottom_name_.empty()) bottom_ = plate_index(state.plates, bottom_name_, "/bottom");

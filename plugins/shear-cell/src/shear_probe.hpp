@@ -17,6 +17,8 @@ namespace quicksand::shear {
 class ShearProbe final : public AnalysisProbe {
  public:
   explicit ShearProbe(Parameters& params);
+  /// Refuses an unknown plate or bottom plate.
+  void check(const SimulationState& state) const override;
   void initialize(const SimulationState& state, const RunContext& run) override;
   void sample(const SimulationState& state) override;
   void finalize() override;

@@ -45,6 +45,7 @@ class PorePressure final : public BoundaryController {
  public:
   explicit PorePressure(Parameters& params);
   void check(const SimulationState& state) const override;
+  bool drives_base_pressure() const override { return true; }
   void initialize(SimulationState& state, const RunContext& run) override;
   void apply(SimulationState& state) override;
 

@@ -12,6 +12,10 @@ namespace quicksand {
 class AnalysisProbe : public Pluggable {
  public:
   static constexpr Family family = Family::analysis_probe;
+  /// Refuses, before the run starts and before anything is written, a case this probe cannot
+  /// measure (ParameterError, pointer relative to its object): an unknown plate, no fluid.
+  /// Called after the particles, plates and fluid grid exist; `validate` calls it too.
+  virtual void check(const SimulationState&) const {}
   /// Opens the probe's outputs; called once before the first step.
   virtual void initialize(const SimulationState& state, const RunContext& run) = 0;
   /// Takes one sample of `state`.

@@ -13,6 +13,9 @@ class BoundaryController : public Pluggable {
   /// Refuses, before the run starts, a case it cannot drive (ParameterError, pointer relative
   /// to its object): an unknown plate, no fluid. The plates and the fluid grid exist.
   virtual void check(const SimulationState&) const {}
+  /// Whether it sets the fluid's base pressure (FluidGrid::base_pressure) itself, so that a
+  /// solver that solves for that pressure (base "inflow") refuses the case in its check().
+  virtual bool drives_base_pressure() const { return false; }
   /// Called once after the particles are inserted.
   virtual void initialize(SimulationState& state, const RunContext& run) = 0;
   /// Updates boundary loads or velocities for the substep that starts at `state.step.time`.

@@ -43,6 +43,11 @@ class ContactModel : public Pluggable {
   /// The DEM step the law's own stiffness asks for when the case sets none, s; 0 to leave it to
   /// the materials' Rayleigh time (the default).
   virtual double default_time_step(const SimulationState&) const { return 0; }
+  /// The largest DEM step the law is stable with for these particles, s: the loop refuses a
+  /// longer one unless /run/dem/allow_unstable_time_step. 0 (the default): the Rayleigh time of
+  /// the smallest particle, where the materials have youngs_modulus and poisson_ratio (no bound
+  /// where they have not); infinity: no bound (a law without stiffness).
+  virtual double max_stable_time_step(const SimulationState&) const { return 0; }
   /// Adds the contact forces of the current configuration.
   virtual void add_forces(ContactView& view) = 0;
 };
