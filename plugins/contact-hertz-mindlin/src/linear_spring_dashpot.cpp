@@ -18,12 +18,22 @@ LinearSpringDashpot::LinearSpringDashpot(Parameters& params)
       rolling_(params.string("rolling_resistance") == "constant_torque" ? Rolling::constant_torque : Rolling::none),
       pairs_(read_pair_overrides(params.raw("pairs"))) {}
 
-double LinearSpringDashpot::default_time_step(const SimulationState& state) const {
-  const auto& p = state.particles;
+namespace {
+// The undamped contact time pi sqrt(m*/k_n) of the lightest pair, m* = m/2 (0 without particles).
+double shortest_contact_time(const ParticleArrays& p, double kn) {
   double lightest = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < p.size(); ++i) lightest = std::min(lightest, p.mass[i]);
-  if (p.size() == 0) return 0;
-  return std::numbers::pi * std::sqrt(0.5 * lightest / kn_) / steps_per_collision_;
+  return p.size() ? std::numbers::pi * std::sqrt(0.5 * lightest / kn) : 0.0;
+}
+}  // namespace
+
+double LinearSpringDashpot::default_time_step(const SimulationState& state) const {
+  return shortest_contact_time(state.particles, kn_) / steps_per_collision_;
+}
+
+double LinearSpringDashpot::max_stable_time_step(const SimulationState& state) const {
+  const double t_c = shortest_contact_time(state.particles, kn_);
+  return t_c > 0 ? t_c / min_steps_per_collision : std::numeric_limits<double>::infinity();
 }
 
 void LinearSpringDashpot::initialize(const SimulationState& state) {

@@ -46,6 +46,10 @@ class LinearSpringDashpot final : public ContactModel {
   /// t_c / steps_per_collision with t_c = pi sqrt(m*/k_n), m* = m/2 of the lightest particle
   /// (the undamped contact time, the shortest: damping lengthens it), as MFIX-DEM's DTSOLID.
   double default_time_step(const SimulationState& state) const override;
+  /// t_c / min_steps_per_collision (5, the schema's least steps_per_collision): a longer step
+  /// resolves a collision in fewer than 5 steps (velocity Verlet is unstable past t_c / (pi/2)).
+  double max_stable_time_step(const SimulationState& state) const override;
+  static constexpr double min_steps_per_collision = 5;
   void add_forces(ContactView& view) override;
 
  private:

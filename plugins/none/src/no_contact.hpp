@@ -1,4 +1,6 @@
 #pragma once
+#include <limits>
+
 #include "quicksand/interfaces/contact_model.hpp"
 #include "quicksand/parameters.hpp"
 
@@ -12,6 +14,8 @@ class NoContact final : public ContactModel {
   bool needs_pairs() const override { return false; }
   void initialize(const SimulationState&) override {}
   void add_forces(ContactView&) override {}
+  /// No stiffness, no stability bound.
+  double max_stable_time_step(const SimulationState&) const override { return std::numeric_limits<double>::infinity(); }
 };
 
 }  // namespace quicksand::none

@@ -24,6 +24,10 @@ Lattice::Lattice(Parameters& params)
                           {"the spheres would overlap: use a spacing of at least the diameter"}});
 }
 
+double Lattice::count() const {
+  return static_cast<double>(counts_[0]) * static_cast<double>(counts_[1]) * static_cast<double>(counts_[2]);
+}
+
 void Lattice::insert(SimulationState& state) {
   const std::int32_t material = state.materials.index_of(material_).value();
   const double density = state.materials[material].density;

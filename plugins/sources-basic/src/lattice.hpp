@@ -13,6 +13,7 @@ class Lattice final : public ParticleSource {
   /// Reads the parameters; refuses a spacing smaller than the diameter (overlapping spheres).
   explicit Lattice(Parameters& params);
   void insert(SimulationState& state) override;
+  double count() const override;
 
  private:
   std::string material_;

@@ -12,6 +12,7 @@ class ParticleList final : public ParticleSource {
  public:
   explicit ParticleList(Parameters& params);
   void insert(SimulationState& state) override;
+  double count() const override { return static_cast<double>(entries_.size()); }
 
  private:
   struct Entry {

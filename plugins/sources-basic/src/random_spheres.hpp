@@ -19,6 +19,7 @@ class RandomSpheres final : public ParticleSource {
   explicit RandomSpheres(Parameters& params);
   /// Throws ParameterError when the box is too full to place every sphere.
   void insert(SimulationState& state) override;
+  double count() const override { return static_cast<double>(count_); }
 
  private:
   std::string material_;
