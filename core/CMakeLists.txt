@@ -24,6 +24,7 @@ add_library(quicksand_core SHARED
   src/fluid/fluid_grid.cpp
   src/fluid/fluid_measures.cpp
   src/fluid/grid_builder.cpp
+  src/loop/case_limits.cpp
   src/loop/case_models.cpp
   src/loop/checkpoint.cpp
   src/loop/coupled_loop.cpp

@@ -18,6 +18,7 @@
 #include "quicksand/fluid/fluid_audit.hpp"
 #include "quicksand/fluid/grid_builder.hpp"
 #include "quicksand/io/binary_stream.hpp"
+#include "quicksand/loop/case_limits.hpp"
 #include "quicksand/loop/checkpoint.hpp"
 #include "quicksand/state/particle_measures.hpp"
 
@@ -26,6 +27,12 @@ namespace quicksand {
 namespace {
 // Tolerance on comparisons of simulated times that are sums of many steps.
 constexpr double time_epsilon = 1e-9;
+
+// Translational plus rotational kinetic energy of the free particles, J.
+double total_kinetic_energy(const ParticleArrays& p) {
+  const KineticEnergy e = kinetic_energy(p);
+  return e.translational + e.rotational;
+}
 }  // namespace
 
 CoupledLoop::CoupledLoop(RunSettings settings, CaseModels models, SimulationState state, RunContext run)
@@ -72,11 +79,42 @@ TimeSteps CoupledLoop::choose_time_steps() const {
     if (t.dem <= 0) t.dem = settings_.rayleigh_fraction * smallest_rayleigh_time();
   }
   double fluid = settings_.fluid_time_step.value_or(t.dem);
-  t.substeps = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(fluid / t.dem - time_epsilon)));
+  const double substeps = std::ceil(fluid / t.dem - time_epsilon);
+  if (!(substeps <= settings_.max_steps))  // before the casts below, which would overflow
+    throw ParameterError({"/run/fluid/time_step",
+                          fmt::format("a fluid step of {:.4g} s holds {:.4g} DEM steps of {:.4g} s, more than /run/check/max_steps = {:.4g}",
+                                      fluid, substeps, t.dem, settings_.max_steps),
+                          {"choose a fluid step nearer the DEM step"}});
+  t.substeps = std::max<std::size_t>(1, static_cast<std::size_t>(substeps));
   t.fluid = fluid;
   t.dem = fluid / static_cast<double>(t.substeps);
+  check_stable(t.dem);
+  const double steps = settings_.duration / t.dem;
+  if (!(steps <= settings_.max_steps))
+    throw ParameterError({"/run/duration",
+                          fmt::format("the run would take {:.4g} DEM steps ({:.4g} s at {:.4g} s a step), more than /run/check/max_steps = {:.4g}",
+                                      steps, settings_.duration, t.dem, settings_.max_steps),
+                          {"shorten /run/duration, or raise /run/check/max_steps if you mean it"}});
   t.fluid_steps = static_cast<std::uint64_t>(std::ceil(settings_.duration / t.fluid - time_epsilon));
   return t;
+}
+
+// Refuses a DEM step above the contact law's stability bound, unless the case allows it.
+void CoupledLoop::check_stable(double dt) const {
+  double bound = models_.contact->max_stable_time_step(state_);
+  std::string what = "the contact law's stability bound";
+  if (bound == 0) {
+    bound = std::numeric_limits<double>::infinity();
+    if (const auto rayleigh = smallest_rayleigh_time_if_elastic()) {
+      bound = *rayleigh;
+      what = "the Rayleigh time of the smallest particle, the stability bound of a Hertzian contact";
+    }
+  }
+  if (dt <= bound * (1 + time_epsilon) || settings_.allow_unstable_time_step) return;
+  throw ParameterError({"/run/dem/time_step",
+                        fmt::format("the DEM step {:.4g} s is {:.3g} times {} ({:.4g} s)", dt, dt / bound, what, bound),
+                        {fmt::format("allowed: at most {:.4g} s; without /run/dem/time_step the step is chosen below it", bound),
+                         "set /run/dem/allow_unstable_time_step to true to run it anyway (it will likely diverge)"}});
 }
 
 double CoupledLoop::smallest_rayleigh_time() const {
@@ -93,6 +131,14 @@ double CoupledLoop::smallest_rayleigh_time() const {
   return smallest;
 }
 
+std::optional<double> CoupledLoop::smallest_rayleigh_time_if_elastic() const {
+  const auto& p = state_.particles;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!state_.materials[p.material[i]].has_elasticity()) return std::nullopt;
+  if (p.size() == 0) return std::nullopt;
+  return smallest_rayleigh_time();
+}
+
 double CoupledLoop::choose_skin() const {
   if (settings_.skin) return *settings_.skin;
   const auto& p = state_.particles;
@@ -106,17 +152,8 @@ void CoupledLoop::prepare() {
   if (stage_ && !models_.sources.empty())
     throw ParameterError({"/sources", "a stage started from a checkpoint takes its particles from it",
                           {"remove /sources, or run without --from"}});
-  for (std::size_t k = 0; k < models_.sources.size(); ++k) {
-    try {
-      const std::size_t first = state_.particles.size();
-      models_.sources[k]->insert(state_);
-      if (k < models_.source_freezes.size() && models_.source_freezes[k]) freeze(first, *models_.source_freezes[k]);
-    } catch (const ParameterError& e) {  // a source refusing its parameters: say where it sits
-      Diagnostic d = e.diagnostic();
-      d.pointer = (k < models_.source_pointers.size() ? models_.source_pointers[k] : "") + d.pointer;
-      throw ParameterError(d);
-    }
-  }
+  check_run_limits();
+  insert_particles();
   if (stage_)
     load_stage();
   else
@@ -144,6 +181,56 @@ void CoupledLoop::prepare() {
       neighbours_->build(state_.particles, state_.domain);
     } catch (const std::invalid_argument& e) {
       throw ParameterError({"/domain", e.what(), {"enlarge the periodic box or make that axis non-periodic"}});
+    }
+  }
+  check_initial_state();
+}
+
+// What the blow-up checks of the run would stop at once is refused before it starts.
+void CoupledLoop::check_initial_state() const {
+  const auto& p = state_.particles;
+  const FastestTravel f = fastest_travel(p, steps_.dem);
+  if (f.fraction > settings_.max_travel)
+    throw ParameterError({"/sources", fmt::format("particle {} starts at {:.4g} m/s: {:.3g} radii in one DEM step of {:.4g} s, "
+                                                  "more than /run/check/max_travel_per_step = {:.3g}",
+                                                  f.tag, f.speed, f.fraction, steps_.dem, settings_.max_travel),
+                          {"give the particles slower velocities, or a smaller /run/dem/time_step"}});
+  if (!neighbours_) return;
+  const DeepestOverlap d = deepest_overlap(p, neighbours_->pairs(), neighbours_->wall_pairs(), state_.domain.walls);
+  if (d.fraction > settings_.max_overlap)
+    throw ParameterError({"/sources", fmt::format("particle {} and {} overlap by {:.3g} of their radii sum ({:.4g} m) at the start, "
+                                                  "more than /run/check/max_overlap = {:.3g}",
+                                                  d.tag_a, d.tag_b >= 0 ? fmt::format("particle {}", d.tag_b) : fmt::format("wall {}", d.wall),
+                                                  d.fraction, d.overlap, settings_.max_overlap),
+                          {"move the particles apart (the contact law would throw them out at once)"}});
+}
+
+// The run's settings that contradict each other.
+void CoupledLoop::check_run_limits() const {
+  if (settings_.fluid_min_time_step > settings_.fluid_max_time_step)
+    throw ParameterError({"/run/fluid/min_time_step",
+                          fmt::format("min_time_step {:.4g} s is above max_time_step {:.4g} s",
+                                      settings_.fluid_min_time_step, settings_.fluid_max_time_step),
+                          {"allowed: min_time_step <= max_time_step"}});
+}
+
+// Each source in turn: its count is checked against the machine's memory before it inserts
+// anything, its particles against the box and the walls after.
+void CoupledLoop::insert_particles() {
+  const double memory = machine_memory();
+  for (std::size_t k = 0; k < models_.sources.size(); ++k) {
+    const std::string pointer = k < models_.source_pointers.size() ? models_.source_pointers[k] : "";
+    try {
+      const std::size_t first = state_.particles.size();
+      if (const double count = models_.sources[k]->count(); count >= 0)
+        check_particle_memory(static_cast<double>(first), count, memory, "/count");
+      models_.sources[k]->insert(state_);
+      check_inside_domain(state_.particles, first, state_.particles.size(), state_.domain, "");
+      if (k < models_.source_freezes.size() && models_.source_freezes[k]) freeze(first, *models_.source_freezes[k]);
+    } catch (const ParameterError& e) {  // a source refusing its parameters: say where it sits
+      Diagnostic d = e.diagnostic();
+      d.pointer = pointer + d.pointer;
+      throw ParameterError(d);
     }
   }
 }
@@ -175,12 +262,17 @@ void CoupledLoop::find_stop_plate() {
                           {"name one of /plates"}});
 }
 
-void CoupledLoop::check_models() const {
+void CoupledLoop::check_models() {
   models_.contact->check(state_);  // its pointers start at the case's root
-  if (models_.fluid->has_fluid()) checked("/fluid", [&] { models_.fluid->check(state_, *models_.drag); });
-  for (const auto& w : models_.writers) checked(w.pointer, [&] { w.model->check(state_); });
   for (std::size_t k = 0; k < models_.controllers.size(); ++k)
     checked(models_.controller_pointers[k], [&] { models_.controllers[k]->check(state_); });
+  if (models_.fluid->has_fluid()) {
+    for (const auto& c : models_.controllers)
+      if (c->drives_base_pressure()) state_.fluid.base_pressure_controlled = true;
+    checked("/fluid", [&] { models_.fluid->check(state_, *models_.drag); });
+  }
+  for (const auto& p : models_.probes) checked(p.pointer, [&] { p.model->check(state_); });
+  for (const auto& w : models_.writers) checked(w.pointer, [&] { w.model->check(state_); });
 }
 
 void CoupledLoop::update_neighbours() {
@@ -466,19 +558,26 @@ void CoupledLoop::dem_substep() {
   }
   ++state_.step.dem_step;
   state_.step.time = static_cast<double>(state_.step.dem_step) * dt;
-  if (state_.step.dem_step % settings_.check_every == 0) {
-    check_finite();
+  // The checks run every check_every steps, at the step that reaches the duration, and when an
+  // event stops the run, so that no run ends "completed" with a state that has blown up.
+  const bool ends = state_.step.time + time_epsilon * dt >= settings_.duration &&
+                    static_cast<double>(state_.step.dem_step - 1) * dt + time_epsilon * dt < settings_.duration;
+  const bool due = state_.step.dem_step % settings_.check_every == 0 || ends;
+  if (due) {
+    check_blow_up();
     if (!stopped_) {
       stop_reason_ = stop_due();
       stopped_ = !stop_reason_.empty();
     }
   }
   event_stop_due();
+  if (stopped_ && !due) check_blow_up();
   sample_due();
 }
 
 void CoupledLoop::checkpoint_due() {
   if (!settings_.checkpoint_every || state_.step.time + time_epsilon * steps_.dem < next_checkpoint_) return;
+  check_blow_up();  // a checkpoint of a state that has blown up would resume nothing
   ScopedPhase timed(timer_, Phase::checkpoints);
   write_checkpoint_file();
   next_checkpoint_ += *settings_.checkpoint_every;
@@ -654,14 +753,21 @@ void CoupledLoop::resume_schedules(double t, double dt) {
 
 void CoupledLoop::sample_due() {
   const double t = state_.step.time;
+  bool checked = false;  // the state is checked once before the first sample that is due
+  auto check_once = [&] {
+    if (!checked) check_blow_up();
+    checked = true;
+  };
   for (std::size_t i = 0; i < models_.probes.size(); ++i) {
     if (t + time_epsilon * steps_.dem < next_probe_[i]) continue;
+    check_once();
     ScopedPhase timed(timer_, Phase::probes);
     models_.probes[i].model->sample(state_);
     next_probe_[i] = next_due(models_.probes[i], next_probe_[i], t, steps_.dem);
   }
   for (std::size_t i = 0; i < models_.writers.size(); ++i) {
     if (t + time_epsilon * steps_.dem < next_writer_[i]) continue;
+    check_once();
     ScopedPhase timed(timer_, Phase::writers);
     models_.writers[i].model->write(state_);
     next_writer_[i] = next_due(models_.writers[i], next_writer_[i], t, steps_.dem);
@@ -706,6 +812,29 @@ void CoupledLoop::check_finite() const {
       "  position ({}, {}, {}) m, velocity ({}, {}, {}) m/s\n"
       "  the time step may be too large for the contact stiffness: lower /run/dem/rayleigh_fraction",
       i, p.size(), state_.step.time, state_.step.dem_step, p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i]));
+}
+
+void CoupledLoop::check_blow_up() const {
+  check_finite();
+  const auto& p = state_.particles;
+  const FastestTravel f = fastest_travel(p, steps_.dem);
+  if (f.fraction > settings_.max_travel)
+    throw RunDiverged(fmt::format(
+        "particle {} moves {:.3g} radii in one DEM step, more than /run/check/max_travel_per_step = {:.3g}, at t = {:.6g} s (DEM step {})\n"
+        "  its speed {:.4g} m/s, the DEM step {:.4g} s; kinetic energy {:.4g} J\n"
+        "  the time step is likely too large for the contact stiffness: lower /run/dem/time_step or /run/dem/rayleigh_fraction",
+        f.tag, f.fraction, settings_.max_travel, state_.step.time, state_.step.dem_step, f.speed, steps_.dem,
+        total_kinetic_energy(p)));
+  if (!neighbours_) return;
+  const DeepestOverlap d = deepest_overlap(p, neighbours_->pairs(), neighbours_->wall_pairs(), state_.domain.walls);
+  if (d.fraction <= settings_.max_overlap) return;
+  const std::string with = d.tag_b >= 0 ? fmt::format("particle {}", d.tag_b) : fmt::format("wall {}", d.wall);
+  throw RunDiverged(fmt::format(
+      "a contact overlaps by {:.3g} of its radii sum, more than /run/check/max_overlap = {:.3g}, at t = {:.6g} s (DEM step {})\n"
+      "  particle {} and {}: overlap {:.4g} m; kinetic energy {:.4g} J\n"
+      "  the time step {:.4g} s is likely too large for the contact stiffness: lower /run/dem/time_step or /run/dem/rayleigh_fraction",
+      d.fraction, settings_.max_overlap, state_.step.time, state_.step.dem_step, d.tag_a, with, d.overlap,
+      total_kinetic_energy(p), steps_.dem));
 }
 
 void CoupledLoop::finalize() {

@@ -9,12 +9,36 @@
 
 namespace quicksand {
 
+namespace {
+// Refuses a plate region that is empty along an axis or that overlaps an earlier plate's.
+void check_plate_region(const PlateSpec& spec, const std::vector<PlateSpec>& earlier, std::size_t k) {
+  const std::string pointer = fmt::format("/plates/{}/region", k);
+  for (int a = 0; a < 3; ++a)
+    if (!(spec.upper[a] > spec.lower[a]))
+      throw ParameterError({pointer + "/upper", fmt::format("the region is empty along {}: upper {} m <= lower {} m", "xyz"[a],
+                                                            spec.upper[a], spec.lower[a]),
+                            {"allowed: upper > lower along every axis"}});
+  for (std::size_t j = 0; j < earlier.size(); ++j) {
+    bool apart = false;
+    for (int a = 0; a < 3; ++a) apart = apart || spec.lower[a] >= earlier[j].upper[a] || earlier[j].lower[a] >= spec.upper[a];
+    if (!apart)
+      throw ParameterError({pointer, fmt::format("the region overlaps that of /plates/{} ('{}')", j, earlier[j].plate.name),
+                            {"plate regions must be disjoint: a particle belongs to one plate"}});
+  }
+}
+}  // namespace
+
 Domain read_domain(const nlohmann::json& resolved, const MaterialTable& materials) {
   Domain d;
   const auto& box = resolved.at("domain");
   d.box.lower = box.at("lower").get<std::array<double, 3>>();
   d.box.upper = box.at("upper").get<std::array<double, 3>>();
   d.box.periodic = box.at("periodic").get<std::array<bool, 3>>();
+  for (int k = 0; k < 3; ++k)
+    if (d.box.upper[k] < d.box.lower[k])
+      throw ParameterError({"/domain/upper", fmt::format("the box is inverted along {}: upper {} m < lower {} m", "xyz"[k],
+                                                         d.box.upper[k], d.box.lower[k]),
+                            {"allowed: upper >= lower along every axis (upper > lower along a periodic one)"}});
   for (int k = 0; k < 3; ++k)
     if (d.box.periodic[k] && !(d.box.length(k) > 0))
       throw ParameterError({"/domain/upper", fmt::format("the box is periodic along {} but has no length there", "xyz"[k]),
@@ -50,6 +74,7 @@ Domain read_domain(const nlohmann::json& resolved, const MaterialTable& material
     if (!(spec.plate.area > 0))
       throw ParameterError({fmt::format("/plates/{}/area", k), "the plate has no area for its stress",
                             {"set /domain/lower and /domain/upper (the default area is the box's x-y footprint) or /area"}});
+    check_plate_region(spec, d.plates, k);
     d.plates.push_back(spec);
   }
   if (resolved.contains("grid")) d.grid = read_grid(resolved["grid"]);

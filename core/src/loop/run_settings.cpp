@@ -10,6 +10,7 @@ RunSettings RunSettings::from_json(const nlohmann::json& run) {
   const auto& dem = run.at("dem");
   if (dem.contains("time_step")) s.dem_time_step = dem["time_step"].get<double>();
   s.rayleigh_fraction = dem.at("rayleigh_fraction").get<double>();
+  s.allow_unstable_time_step = dem.at("allow_unstable_time_step").get<bool>();
   if (dem.contains("skin")) s.skin = dem["skin"].get<double>();
   s.skin_fraction = dem.at("skin_fraction").get<double>();
   s.reorder_every = dem.at("reorder_every").get<std::size_t>();
@@ -27,6 +28,9 @@ RunSettings RunSettings::from_json(const nlohmann::json& run) {
   s.progress = output.at("progress").get<std::string>();
   s.log_every = output.at("log_every").get<double>();
   s.check_every = run.at("check").at("every_steps").get<std::size_t>();
+  s.max_steps = run.at("check").at("max_steps").get<double>();
+  s.max_overlap = run.at("check").at("max_overlap").get<double>();
+  s.max_travel = run.at("check").at("max_travel_per_step").get<double>();
   const auto& stop = run.at("stop");
   if (stop.contains("kinetic_energy_per_particle")) s.stop_kinetic_energy = stop["kinetic_energy_per_particle"].get<double>();
   s.stop_after = stop.at("after").get<double>();

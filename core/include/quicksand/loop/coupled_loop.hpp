@@ -95,10 +95,19 @@ class CoupledLoop {
   void sample_due();
   void resume_schedules(double t, double dt);  // due times (s) for the probes and writers a checkpoint lacks
   void check_finite() const;
+  /// check_finite(), and the deepest contact's overlap against /run/check/max_overlap (RunDiverged).
+  void check_blow_up() const;
+  /// Refuses a DEM step `dt` (s) above the contact law's stability bound (ParameterError).
+  void check_stable(double dt) const;
+  void check_initial_state() const;  // the blow-up checks on the prepared state, as ParameterError
+  void check_run_limits() const;  // settings that contradict each other
+  void insert_particles();        // the sources, each checked against memory, the box and the walls
   bool at_rest() const;
   std::string stop_due() const;
   /// The Rayleigh time of the smallest particle, s (refused where a material has no E and nu).
   double smallest_rayleigh_time() const;
+  /// The same, or none where a particle's material has no youngs_modulus and poisson_ratio.
+  std::optional<double> smallest_rayleigh_time_if_elastic() const;
   /// Rebuilds the neighbour lists if the particles moved far enough, and refreshes the ghosts.
   void update_neighbours();
   /// Adds the contact forces of a substep of `step` s (the springs' displacement interval: 0 for
@@ -110,7 +119,7 @@ class CoupledLoop {
   void form_plates();
   void load_stage();
   void carry_stage_history();
-  void check_models() const;
+  void check_models();
   void find_stop_plate();
   void checkpoint_due();
   void write_checkpoint_file() const;

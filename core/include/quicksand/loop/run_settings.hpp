@@ -13,6 +13,7 @@ struct RunSettings {
   double duration = 0;                    ///< simulated time to run, s
   std::optional<double> dem_time_step;    ///< fixed DEM step, s; else from the Rayleigh time
   double rayleigh_fraction = 0.2;         ///< DEM step = fraction x Rayleigh time of the smallest
+  bool allow_unstable_time_step = false;  ///< accept a fixed DEM step above the contact law's stability bound
   std::optional<double> skin;             ///< neighbour skin, m; else skin_fraction x mean diameter
   double skin_fraction = 0.2;             ///< skin as a fraction of the mean diameter
   std::size_t reorder_every = 20;         ///< neighbour builds between reorderings (0: never)
@@ -27,7 +28,10 @@ struct RunSettings {
   double output_every = 0;                ///< default sampling interval of probes and writers, s
   std::string progress = "auto";          ///< auto | bar | log | none
   double log_every = 10;                  ///< wall seconds between progress log lines
-  std::size_t check_every = 100;          ///< DEM substeps between checks for NaN
+  std::size_t check_every = 100;          ///< DEM substeps between checks for NaN and blow-ups
+  double max_steps = 1e9;                 ///< refuse a run projected to take more DEM steps
+  double max_overlap = 0.5;               ///< diverged once a contact's overlap exceeds this fraction of r_i + r_j
+  double max_travel = 1;                  ///< diverged once a particle moves this many radii in one DEM step
   std::optional<double> stop_kinetic_energy;  ///< stop below this mean kinetic energy per particle, J
   double stop_after = 0;                  ///< but not before this time, s
   std::optional<double> stop_base_pressure;  ///< stop once p_base reaches this, Pa
