@@ -44,7 +44,7 @@ TEST(CaseErrors, UnknownKey) {
                  "config error: case.json at /run/dem/rayleigh_fractoin\n"
                  "  unknown key \"rayleigh_fractoin\"\n"
                  "  did you mean \"rayleigh_fraction\"?\n"
-                 "  allowed keys: dashpot_velocity, rayleigh_fraction, reorder_every, skin, skin_fraction, time_step\n");
+                 "  allowed keys: allow_unstable_time_step, dashpot_velocity, rayleigh_fraction, reorder_every, skin, skin_fraction, time_step\n");
 }
 
 TEST(CaseErrors, WrongType) {
@@ -53,7 +53,7 @@ TEST(CaseErrors, WrongType) {
   expect_refused(run_case(c),
                  "config error: case.json at /run/output/every\n"
                  "  wrong type: got string \"often\"\n"
-                 "  allowed: a number >= 0 [s]\n");
+                 "  allowed: a number >= 0 and <= 1e+06 [s]\n");
 }
 
 TEST(CaseErrors, OutOfRange) {
@@ -114,7 +114,7 @@ TEST(CaseErrors, ParameterOfAPluginTypeOutOfRange) {
   expect_refused(run_case(c),
                  "config error: case.json at /sources/0/diameter\n"
                  "  value -0.001 is out of range\n"
-                 "  allowed: a number > 0 [m]\n");
+                 "  allowed: a number > 0 and <= 10000 [m]\n");
 }
 
 TEST(CaseErrors, UnknownKeyOfAPluginType) {
@@ -150,7 +150,7 @@ TEST(CaseErrors, SetToABadValue) {
   expect_refused(run_case(small_case(), "--set /run/duration=-1"),
                  "config error: case.json at /run/duration\n"
                  "  value -1 is out of range\n"
-                 "  allowed: a number > 0 [s]\n"
+                 "  allowed: a number > 0 and <= 1e+06 [s]\n"
                  "  set by --set /run/duration=-1\n");
 }
 
@@ -158,7 +158,7 @@ TEST(CaseErrors, SetTakesANonJsonValueAsAString) {
   expect_refused(run_case(small_case(), "--set /sources/0/counts/0=two"),
                  "config error: case.json at /sources/0/counts/0\n"
                  "  wrong type: got string \"two\"\n"
-                 "  allowed: an integer >= 1\n"
+                 "  allowed: an integer >= 1 and <= 1000000\n"
                  "  set by --set /sources/0/counts/0=two\n");
 }
 

@@ -117,11 +117,23 @@ TEST(PhysicsLimits, ASourceBeyondTheMachinesMemoryIsRefusedAtOnce) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_LT(seconds, 2.0) << "both commands together";
   EXPECT_EQ(r.run.exit_code, 2);
-  EXPECT_THAT(r.run.err, HasSubstr("config error: case.json at /sources/0/count\n"
+  EXPECT_THAT(r.run.err, HasSubstr("config error: case.json at /sources/0\n"
                                    "  1e+09 particles would need about 1e+03 GB of memory, more than this machine's"));
   EXPECT_THAT(r.run.err, HasSubstr("  1e+09 particles from this source, 0 before it; about 1000 bytes per particle\n"));
   EXPECT_EQ(r.validate.err, r.run.err);
   EXPECT_FALSE(r.output_exists);
+}
+
+TEST(PhysicsLimits, RandomSpheresThatCannotFitAreRefusedBeforePacking) {
+  // 1e6 spheres of 1 mm fill 5.236e-4 m^3, 524 times the 1e-6 m^3 box.
+  json c = small_case();
+  c["sources"] = {{{"type", "random_spheres"}, {"material", "glass"}, {"count", 1000000}, {"mean_diameter", 1e-3},
+                   {"lower", {0, 0, 0}}, {"upper", {0.01, 0.01, 0.01}}}};
+  expect_refused(c,
+                 "config error: case.json at /sources/0/count\n"
+                 "  1000000 spheres of mean diameter 0.001 m fill at least 524 of the box's volume\n"
+                 "  allowed: at most 0.64 (random close packing); random placement jams near 0.3\n"
+                 "  enlarge the box (lower/upper) or place fewer spheres\n");
 }
 
 TEST(PhysicsLimits, RandomSpheresBeyondTheMemoryAreRefusedBeforePacking) {
@@ -130,7 +142,7 @@ TEST(PhysicsLimits, RandomSpheresBeyondTheMemoryAreRefusedBeforePacking) {
                    {"lower", {0, 0, 0}}, {"upper", {10, 10, 10}}}};
   const Refusal r = refuse(c);
   EXPECT_EQ(r.run.exit_code, 2);
-  EXPECT_THAT(r.run.err, HasSubstr("at /sources/0/count\n  1e+09 particles would need about 1e+03 GB"));
+  EXPECT_THAT(r.run.err, HasSubstr("at /sources/0\n  1e+09 particles would need about 1e+03 GB"));
   EXPECT_FALSE(r.output_exists);
 }
 
@@ -142,13 +154,13 @@ TEST(PhysicsLimits, AstronomicalValuesAreRefusedByTheSchemas) {
   expect_refused(c,
                  "config error: case.json at /materials/glass/density\n"
                  "  value 1e+30 is out of range\n"
-                 "  allowed: a number > 0 and <= 100000.0 [kg/m^3]\n");
+                 "  allowed: a number > 0 and <= 100000 [kg/m^3]\n");
   c = small_case();
   c["sources"][0]["velocity"] = {0, 0, -1e9};
   expect_refused(c,
                  "config error: case.json at /sources/0/velocity/2\n"
                  "  value -1000000000.0 is out of range\n"
-                 "  allowed: a number >= -10000.0 and <= 10000.0\n");
+                 "  allowed: a number >= -10000 and <= 10000\n");
 }
 
 TEST(PhysicsLimits, AnInvertedBoxIsRefused) {

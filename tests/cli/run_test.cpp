@@ -99,16 +99,19 @@ TEST(Run, RefusesToOverwriteAnOutputFolderUnlessAsked) {
 TEST(Run, ABlownUpRunStopsWithADiagnosticAndKeepsWhatItWrote) {
   TempDir dir("run");
   dir.write("case.json", small_case());
-  // A time step of 1e300 s sends the first drift to infinity.
-  const auto o = run_shell(cli() + " run case.json --set /run/dem/time_step=1e300 --set /run/duration=1e301"
-                                   " --set /run/check/every_steps=1",
+  // Gravity of 1e4 m/s^2 and a step of 0.1 s: after one step the 1 mm spheres move at 1e3 m/s,
+  // 2e5 radii a step. (A non-finite state can no longer be reached through bounded inputs; the
+  // schemas refuse the time step of 1e300 s this test used.)
+  const auto o = run_shell(cli() + " run case.json --set /run/dem/time_step=0.1 --set /run/duration=1"
+                                   " --set '/run/gravity=[0,0,-1e4]' --set /run/check/every_steps=1",
                            dir.path());
   EXPECT_EQ(o.exit_code, 3);
-  EXPECT_THAT(o.err, HasSubstr("run stopped: particle 0 of 8 has a non-finite position or velocity"));
+  EXPECT_THAT(o.err, HasSubstr("run stopped: particle 0 moves 2e+05 radii in one DEM step, more than "
+                               "/run/check/max_travel_per_step = 1, at t = 0.1 s (DEM step 1)"));
   const fs::path out = dir.path() / "case_output";
   const auto resolved = json::parse(read_file(out / "resolved.json"));
   EXPECT_EQ(resolved["provenance"]["status"], "diverged");
-  EXPECT_THAT(read_file(out / "run.log"), HasSubstr("non-finite"));
+  EXPECT_THAT(read_file(out / "run.log"), HasSubstr("radii in one DEM step"));
   EXPECT_EQ(read_energy(out / "energy.csv").size(), 1u);  // the sample at t = 0 was kept
   EXPECT_TRUE(fs::exists(out / "timing.txt"));
 }
@@ -120,7 +123,7 @@ TEST(Run, DescribeShowsDefaultsUnitsRangesAndDescriptions) {
   EXPECT_THAT(o.out, HasSubstr("source.lattice: particle source"));
   EXPECT_THAT(o.out, HasSubstr("plugin \"sources_basic\""));
   EXPECT_THAT(o.out, HasSubstr("diameter"));
-  EXPECT_THAT(o.out, HasSubstr("a number > 0 [m]"));
+  EXPECT_THAT(o.out, HasSubstr("a number > 0 and <= 10000 [m]"));
   EXPECT_THAT(o.out, HasSubstr("[0,0,0]"));
   const auto bad = run_shell(cli() + " describe source.latice", dir.path());
   EXPECT_EQ(bad.exit_code, 2);

@@ -140,7 +140,8 @@ Diagnostic bad_value(const std::string& pointer, const json& value, const json& 
   return {pointer, fallback, {fmt::format("value: {}", shown), allowed}};
 }
 
-std::string number_text(const json& n) { return n.dump(); }
+// A bound as written in a schema: 1e+06, not 1000000.0.
+std::string number_text(const json& n) { return n.is_number_float() ? fmt::format("{:g}", n.get<double>()) : n.dump(); }
 
 }  // namespace
 

@@ -223,7 +223,7 @@ void CoupledLoop::insert_particles() {
     try {
       const std::size_t first = state_.particles.size();
       if (const double count = models_.sources[k]->count(); count >= 0)
-        check_particle_memory(static_cast<double>(first), count, memory, "/count");
+        check_particle_memory(static_cast<double>(first), count, memory, "");
       models_.sources[k]->insert(state_);
       check_inside_domain(state_.particles, first, state_.particles.size(), state_.domain, "");
       if (k < models_.source_freezes.size() && models_.source_freezes[k]) freeze(first, *models_.source_freezes[k]);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <numbers>
 #include <random>
 #include <unordered_map>
 
@@ -35,6 +36,15 @@ RandomSpheres::RandomSpheres(Parameters& params)
       attempts_(static_cast<std::size_t>(params.integer("attempts_per_sphere"))) {
   const auto lo = params.numbers("lower", 3), hi = params.numbers("upper", 3);
   for (int k = 0; k < 3; ++k) lower_[k] = lo[k], upper_[k] = hi[k];
+  // Jensen: the mean sphere volume is at least pi/6 mean^3, so this fraction is a lower bound.
+  double box = 1;
+  for (int k = 0; k < 3; ++k) box *= std::max(0.0, upper_[k] - lower_[k]);
+  const double fraction = static_cast<double>(count_) * std::numbers::pi / 6 * mean_ * mean_ * mean_ / box;
+  if (!(fraction <= random_close_packing))
+    throw ParameterError({"/count", fmt::format("{} spheres of mean diameter {} m fill at least {:.3g} of the box's volume", count_, mean_, fraction),
+                          {fmt::format("allowed: at most {} (random close packing); random placement jams near 0.3",
+                                       random_close_packing),
+                           "enlarge the box (lower/upper) or place fewer spheres"}});
   if (truncation_ * sd_ >= mean_)
     throw ParameterError({"/truncation", "the truncated distribution reaches zero or negative diameters",
                           {"lower relative_sd or truncation so that mean - truncation sd > 0"}});

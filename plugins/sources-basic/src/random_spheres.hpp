@@ -16,6 +16,8 @@ std::vector<double> truncated_gaussian_diameters(std::size_t count, double mean,
 /// Random non-overlapping spheres in a box (schemas/source/random_spheres.schema.json).
 class RandomSpheres final : public ParticleSource {
  public:
+  /// No packing of spheres at random reaches past this solid fraction.
+  static constexpr double random_close_packing = 0.64;
   explicit RandomSpheres(Parameters& params);
   /// Throws ParameterError when the box is too full to place every sphere.
   void insert(SimulationState& state) override;
