@@ -57,7 +57,8 @@ TEST(RandomSpheres, AnOverfullBoxIsRefusedBeforeTheRun) {
   const auto o = run_shell(cli() + " run full.json", dir.path());
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_NE(o.err.find("at /sources/0/count"), std::string::npos) << o.err;
-  EXPECT_NE(o.err.find("the box is too full"), std::string::npos) << o.err;
+  // Refused from the parameters, before any sphere is placed (above 0.64, no random packing).
+  EXPECT_NE(o.err.find("of the box's volume\n  allowed: at most 0.64 (random close packing)"), std::string::npos) << o.err;
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "full_output"));
 }
 
