@@ -28,6 +28,7 @@ add_library(quicksand_core SHARED
   src/loop/case_models.cpp
   src/loop/checkpoint.cpp
   src/loop/coupled_loop.cpp
+  src/loop/coupled_loop_checks.cpp
   src/loop/domain_reader.cpp
   src/loop/particle_stop_events.cpp
   src/loop/phase_timer.cpp
