@@ -25,10 +25,12 @@ add_library(quicksand_core SHARED
   src/fluid/fluid_measures.cpp
   src/fluid/grid_builder.cpp
   src/io/output_files.cpp
+  src/loop/case_limits.cpp
   src/loop/case_models.cpp
   src/loop/checkpoint.cpp
   src/loop/checkpoint_checks.cpp
   src/loop/coupled_loop.cpp
+  src/loop/coupled_loop_checks.cpp
   src/loop/domain_reader.cpp
   src/loop/particle_stop_events.cpp
   src/loop/phase_timer.cpp

@@ -86,9 +86,22 @@ TimeSteps CoupledLoop::choose_time_steps() const {
     if (t.dem <= 0) t.dem = settings_.rayleigh_fraction * smallest_rayleigh_time();
   }
   double fluid = settings_.fluid_time_step.value_or(t.dem);
-  t.substeps = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(fluid / t.dem - time_epsilon)));
+  const double substeps = std::ceil(fluid / t.dem - time_epsilon);
+  if (!(substeps <= settings_.max_steps))  // before the casts below, which would overflow
+    throw ParameterError({"/run/fluid/time_step",
+                          fmt::format("a fluid step of {:.4g} s holds {:.4g} DEM steps of {:.4g} s, more than /run/check/max_steps = {:.4g}",
+                                      fluid, substeps, t.dem, settings_.max_steps),
+                          {"choose a fluid step nearer the DEM step"}});
+  t.substeps = std::max<std::size_t>(1, static_cast<std::size_t>(substeps));
   t.fluid = fluid;
   t.dem = fluid / static_cast<double>(t.substeps);
+  check_stable(t.dem);
+  const double steps = settings_.duration / t.dem;
+  if (!(steps <= settings_.max_steps))
+    throw ParameterError({"/run/duration",
+                          fmt::format("the run would take {:.4g} DEM steps ({:.4g} s at {:.4g} s a step), more than /run/check/max_steps = {:.4g}",
+                                      steps, settings_.duration, t.dem, settings_.max_steps),
+                          {"shorten /run/duration, or raise /run/check/max_steps if you mean it"}});
   t.fluid_steps = static_cast<std::uint64_t>(std::ceil(settings_.duration / t.fluid - time_epsilon));
   return t;
 }
@@ -120,17 +133,8 @@ void CoupledLoop::prepare() {
   if (stage_ && !models_.sources.empty())
     throw ParameterError({"/sources", "a stage started from a checkpoint takes its particles from it",
                           {"remove /sources, or run without --from"}});
-  for (std::size_t k = 0; k < models_.sources.size(); ++k) {
-    try {
-      const std::size_t first = state_.particles.size();
-      models_.sources[k]->insert(state_);
-      if (k < models_.source_freezes.size() && models_.source_freezes[k]) freeze(first, *models_.source_freezes[k]);
-    } catch (const ParameterError& e) {  // a source refusing its parameters: say where it sits
-      Diagnostic d = e.diagnostic();
-      d.pointer = (k < models_.source_pointers.size() ? models_.source_pointers[k] : "") + d.pointer;
-      throw ParameterError(d);
-    }
-  }
+  check_run_limits();
+  insert_particles();
   if (stage_)
     load_stage();
   else
@@ -160,6 +164,7 @@ void CoupledLoop::prepare() {
       throw ParameterError({"/domain", e.what(), {"enlarge the periodic box or make that axis non-periodic"}});
     }
   }
+  check_initial_state();
 }
 
 namespace {
@@ -189,12 +194,17 @@ void CoupledLoop::find_stop_plate() {
                           {"name one of /plates"}});
 }
 
-void CoupledLoop::check_models() const {
+void CoupledLoop::check_models() {
   models_.contact->check(state_);  // its pointers start at the case's root
-  if (models_.fluid->has_fluid()) checked("/fluid", [&] { models_.fluid->check(state_, *models_.drag); });
-  for (const auto& w : models_.writers) checked(w.pointer, [&] { w.model->check(state_); });
   for (std::size_t k = 0; k < models_.controllers.size(); ++k)
     checked(models_.controller_pointers[k], [&] { models_.controllers[k]->check(state_); });
+  if (models_.fluid->has_fluid()) {
+    for (const auto& c : models_.controllers)
+      if (c->drives_base_pressure()) state_.fluid.base_pressure_controlled = true;
+    checked("/fluid", [&] { models_.fluid->check(state_, *models_.drag); });
+  }
+  for (const auto& p : models_.probes) checked(p.pointer, [&] { p.model->check(state_); });
+  for (const auto& w : models_.writers) checked(w.pointer, [&] { w.model->check(state_); });
 }
 
 void CoupledLoop::update_neighbours() {
@@ -476,19 +486,26 @@ void CoupledLoop::dem_substep() {
   }
   ++state_.step.dem_step;
   state_.step.time = static_cast<double>(state_.step.dem_step) * dt;
-  if (state_.step.dem_step % settings_.check_every == 0) {
-    check_finite();
+  // The checks run every check_every steps, at the step that reaches the duration, and when an
+  // event stops the run, so that no run ends "completed" with a state that has blown up.
+  const bool ends = state_.step.time + time_epsilon * dt >= settings_.duration &&
+                    static_cast<double>(state_.step.dem_step - 1) * dt + time_epsilon * dt < settings_.duration;
+  const bool due = state_.step.dem_step % settings_.check_every == 0 || ends;
+  if (due) {
+    check_blow_up();
     if (!stopped_) {
       stop_reason_ = stop_due();
       stopped_ = !stop_reason_.empty();
     }
   }
   event_stop_due();
+  if (stopped_ && !due) check_blow_up();
   sample_due();
 }
 
 void CoupledLoop::checkpoint_due() {
   if (!settings_.checkpoint_every || state_.step.time + time_epsilon * steps_.dem < next_checkpoint_) return;
+  check_blow_up();  // a checkpoint of a state that has blown up would resume nothing
   ScopedPhase timed(timer_, Phase::checkpoints);
   // The next due time first, so that the checkpoint carries it: a run resumed from it writes its
   // next checkpoint where the uninterrupted run does (it used to write one a fluid step later).
@@ -680,22 +697,26 @@ void CoupledLoop::resume_schedules(double t, double dt) {
 
 void CoupledLoop::sample_due() {
   const double t = state_.step.time;
-  bool sampled = false;
+  bool checked = false;  // the state is checked once before the first sample that is due
+  auto check_once = [&] {
+    if (!checked) check_blow_up();
+    checked = true;
+  };
   for (std::size_t i = 0; i < models_.probes.size(); ++i) {
     if (t + time_epsilon * steps_.dem < next_probe_[i]) continue;
+    check_once();
     ScopedPhase timed(timer_, Phase::probes);
     models_.probes[i].model->sample(state_);
     next_probe_[i] = next_due(models_.probes[i], next_probe_[i], t, steps_.dem);
-    sampled = true;
   }
   for (std::size_t i = 0; i < models_.writers.size(); ++i) {
     if (t + time_epsilon * steps_.dem < next_writer_[i]) continue;
+    check_once();
     ScopedPhase timed(timer_, Phase::writers);
     models_.writers[i].model->write(state_);
     next_writer_[i] = next_due(models_.writers[i], next_writer_[i], t, steps_.dem);
-    sampled = true;
   }
-  if (sampled) files_->check();  // a write the disk refused ends the run now, not at its end
+  if (checked) files_->check();  // something was sampled: a write the disk refused ends the run now
 }
 
 std::string CoupledLoop::stop_due() const {
@@ -725,17 +746,6 @@ bool CoupledLoop::at_rest() const {
   const KineticEnergy e = kinetic_energy(state_.particles);
   return e.particles > 0 &&
          (e.translational + e.rotational) / static_cast<double>(e.particles) < *settings_.stop_kinetic_energy;
-}
-
-void CoupledLoop::check_finite() const {
-  const auto& p = state_.particles;
-  const std::size_t i = dem::first_non_finite(p);
-  if (i == p.size()) return;
-  throw RunDiverged(fmt::format(
-      "particle {} of {} has a non-finite position or velocity at t = {:.6g} s (DEM step {})\n"
-      "  position ({}, {}, {}) m, velocity ({}, {}, {}) m/s\n"
-      "  the time step may be too large for the contact stiffness: lower /run/dem/rayleigh_fraction",
-      i, p.size(), state_.step.time, state_.step.dem_step, p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i]));
 }
 
 void CoupledLoop::finalize(RunEnding ending) {
