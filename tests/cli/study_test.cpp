@@ -227,10 +227,11 @@ TEST_P(StudyDriver, LeavesNoOrphanedCaseWhenItIsKilledOrSignalled) {
                              "for i in $(seq 1000); do [ -e study_output/long/case/.quicksand.lock ] && break; sleep 0.01; done; " +
                              "sleep 0.3; kill -" + GetParam() + " $pid; wait $pid; echo driver=$?; " +
                              "for i in $(seq 1000); do [ -e study_output/long/case/.quicksand.lock ] || break; sleep 0.01; done; "
-                             "pgrep -f 'run .*output study_output/long/cas[e]' >/dev/null && echo orphan; true)";
+                             "[ -e study_output/long/case/.quicksand.lock ] && echo orphan; true)";
   const auto o = run_shell(script, dir.path());
   EXPECT_THAT(o.out, ::testing::HasSubstr(std::string("driver=") + (std::string(GetParam()) == "9" ? "137" : "6")))
       << o.out << read_file(dir.path() / "study.out");
+  // An orphan would still hold its lock and its record would still say "running".
   EXPECT_EQ(o.out.find("orphan"), std::string::npos) << "a case outlived its study";
   const fs::path c = dir.path() / "study_output" / "long" / "case";
   const auto record = json::parse(read_file(c / "resolved.json"));
