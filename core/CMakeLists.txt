@@ -14,6 +14,7 @@ add_library(quicksand_core SHARED
   src/config/case_validator.cpp
   src/config/did_you_mean.cpp
   src/config/json_pointer.cpp
+  src/config/json_reader.cpp
   src/config/schema_check.cpp
   src/dem/contact_graph.cpp
   src/dem/neighbour_list.cpp

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "quicksand/config/json_reader.hpp"
 #include "quicksand/config/schema_check.hpp"
 #include "quicksand/errors.hpp"
 
@@ -41,6 +42,19 @@ std::vector<json> combinations(const json& matrix) {
   return out;
 }
 
+// A stage runs one case per combination: refuse a matrix whose product is absurd before building it.
+constexpr std::size_t most_cases_per_stage = 10000;
+void check_matrix_size(const json& matrix, const fs::path& file, const std::string& pointer) {
+  std::size_t cases = 1;
+  for (const auto& [key, values] : matrix.items()) {
+    const std::size_t n = values.is_array() ? values.size() : 1;
+    if (n != 0 && cases > most_cases_per_stage / n)
+      refuse(file, pointer, fmt::format("the matrix makes more than {} cases", most_cases_per_stage),
+             fmt::format("allowed: at most {} combinations per stage; split the study into stages", most_cases_per_stage));
+    cases *= n;
+  }
+}
+
 std::string case_name(const json& variables) {
   if (variables.empty()) return "case";
   std::string name;
@@ -49,14 +63,7 @@ std::string case_name(const json& variables) {
 }
 
 json read_validated(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw ConfigError(file.string(), {{"", "cannot open the study file", {}}});
-  json doc;
-  try {
-    doc = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw ConfigError(file.string(), {{"", "not valid JSON", {e.what()}}});
-  }
+  json doc = read_json_file(file, "study file");
   static const json schema = json::parse(cli_schemas::schema("study"));
   const auto problems = check_against_schema(schema, doc, "");
   if (!problems.empty()) throw ConfigError(file.string(), problems);
@@ -112,6 +119,7 @@ Stage read_stage(const json& j, const fs::path& dir, const fs::path& file, const
            "a checkpoint relative to the study file, or \"stage:NAME\"");
   for (const auto& r : j["reset"]) stage.resets.push_back(r.get<std::string>());
   stage.matrix = j["matrix"];
+  check_matrix_size(stage.matrix, file, at + "/matrix");
   stage.set = j["set"];
   stage.mohr_coulomb = j["mohr_coulomb"].get<bool>();
   for (const auto& variables : combinations(stage.matrix)) {

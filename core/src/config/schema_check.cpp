@@ -142,6 +142,37 @@ Diagnostic bad_value(const std::string& pointer, const json& value, const json& 
 
 std::string number_text(const json& n) { return n.dump(); }
 
+// valijson matches "pattern" with std::regex, whose matcher recurses once per character: a string
+// of some 50 000 characters overflows the stack. Such strings are refused before validation.
+constexpr std::size_t most_pattern_length = 255;  // the longest file name Linux allows
+
+void long_pattern_strings(const json& root, const json& schema_in, const json& instance, const std::string& pointer,
+                          std::vector<Diagnostic>& out, int depth = 0) {
+  const json& schema = resolve_ref(root, schema_in);
+  if (!schema.is_object() || depth > 64) return;
+  if (schema.contains("pattern") && instance.is_string() && instance.get_ref<const std::string&>().size() > most_pattern_length)
+    out.push_back({pointer, fmt::format("a string of {} characters is too long here", instance.get_ref<const std::string&>().size()),
+                   {fmt::format("allowed: at most {} characters matching {}", most_pattern_length, schema["pattern"].dump())}});
+  if (schema.contains("patternProperties") && instance.is_object())
+    for (const auto& [key, value] : instance.items())
+      if (key.size() > most_pattern_length)
+        out.push_back({pointer, fmt::format("a key of {} characters is too long here", key.size()),
+                       {fmt::format("allowed: keys of at most {} characters", most_pattern_length)}});
+  for (const char* alternatives : {"oneOf", "anyOf", "allOf"})
+    if (schema.contains(alternatives) && schema[alternatives].is_array())
+      for (const auto& alternative : schema[alternatives]) long_pattern_strings(root, alternative, instance, pointer, out, depth + 1);
+  if (instance.is_object())
+    for (const auto& [key, value] : instance.items()) {
+      const json* sub = nullptr;
+      if (schema.contains("properties") && schema["properties"].contains(key)) sub = &schema["properties"][key];
+      else if (schema.contains("additionalProperties") && schema["additionalProperties"].is_object()) sub = &schema["additionalProperties"];
+      if (sub) long_pattern_strings(root, *sub, value, pointer_append(pointer, key), out, depth + 1);
+    }
+  if (instance.is_array() && schema.contains("items") && schema["items"].is_object())
+    for (std::size_t i = 0; i < instance.size(); ++i)
+      long_pattern_strings(root, schema["items"], instance[i], pointer_append(pointer, std::to_string(i)), out, depth + 1);
+}
+
 }  // namespace
 
 std::string describe_allowed(const json& s) {
@@ -186,6 +217,9 @@ std::string describe_allowed(const json& s) {
 
 std::vector<Diagnostic> check_against_schema(const json& schema, const json& instance,
                                              const std::string& base_pointer) {
+  std::vector<Diagnostic> too_long;
+  long_pattern_strings(schema, schema, instance, base_pointer, too_long);
+  if (!too_long.empty()) return too_long;
   valijson::Schema compiled;
   valijson::SchemaParser parser;
   valijson::adapters::NlohmannJsonAdapter schema_adapter(schema);
