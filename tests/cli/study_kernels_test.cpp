@@ -21,6 +21,36 @@ TEST(StudyExpression, ArithmeticVariablesAndFunctions) {
   EXPECT_THROW(evaluate("(1 + 2", s), std::invalid_argument);           // unbalanced
 }
 
+// The message evaluate() throws for `expression` ("" when it evaluates).
+std::string refusal(const std::string& expression) {
+  try {
+    evaluate(expression, Scope{});
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(StudyExpression, NestingIsLimitedBeforeTheStackOverflows) {
+  // 1e5 nested parentheses overflowed the recursive-descent parser's stack (SIGSEGV). A level
+  // is a '(', a function call or a '-': 100 of them are allowed, the 101st is refused.
+  EXPECT_DOUBLE_EQ(evaluate(std::string(100, '(') + "2" + std::string(100, ')'), Scope{}), 2);
+  EXPECT_DOUBLE_EQ(evaluate(std::string(100, '-') + "2", Scope{}), 2);
+  EXPECT_NE(refusal(std::string(101, '(') + "2" + std::string(101, ')')), "");
+  const std::string deep = std::string(100000, '(') + "1" + std::string(100000, ')');
+  EXPECT_NE(refusal(deep).find(": parentheses, function calls and signs are nested more than 100 deep"), std::string::npos);
+  EXPECT_NE(refusal(std::string(100000, '-') + "1").find("nested more than 100 deep"), std::string::npos);
+  // The expression is shown cut to 80 characters.
+  const std::string shown = "in the expression \"" + std::string(80, '(') + "...\": parentheses, ";
+  EXPECT_EQ(refusal(deep).substr(0, shown.size()), shown);
+}
+
+TEST(StudyExpression, NonFiniteValuesAreRefused) {
+  // A value of inf or NaN would be written into the case as null.
+  EXPECT_EQ(refusal("1e400"), "in the expression \"1e400\": its value is not a finite number");
+  EXPECT_EQ(refusal("1 / 0"), "in the expression \"1 / 0\": its value is not a finite number");
+}
+
 TEST(MohrCoulombFit, ExactLineAndAResidual) {
   // tau = 150 + 0.45 sigma through four normal stresses: recovered exactly.
   const std::vector<double> sigma = {10000, 20000, 30000, 40000};
