@@ -83,16 +83,18 @@ int bench_command(const std::vector<std::string>& args) {
       "the fluid solver, the particle-grid coupling and the rest, the neighbour-list builds, and the final mean coordination number (centre\n"
       "distance < r_i + r_j, walls excluded: the proof of equal work beside the peers). Probes and\n"
       "writers of the case run too; for a clean figure leave them out.\n\noptions");
-  opts.add_options()("help,h", "show this help")("warmup", po::value<std::uint64_t>()->default_value(2000),
+  opts.add_options()("help,h", "show this help")("warmup", po::value<std::string>()->default_value("2000"),
                                                  "untimed fluid steps first")(
-      "steps", po::value<std::uint64_t>()->default_value(10000), "timed fluid steps")(
+      "steps", po::value<std::string>()->default_value("10000"), "timed fluid steps (at most 1e9)")(
       "set", po::value<std::vector<std::string>>()->composing(), "override a value: /json/pointer=VALUE; repeatable");
   return guarded([&] {
     const auto parsed = parse_arguments(args, opts, "case", 1);
     if (!parsed) return static_cast<int>(exit_ok);
     const auto& vm = *parsed;
     if (!vm.count("case")) throw po::error("missing the case file: quicksand bench CASE.json");
-    return bench(vm["case"].as<std::string>(), set_values(vm), vm["warmup"].as<std::uint64_t>(), vm["steps"].as<std::uint64_t>());
+    const std::uint64_t most_steps = 1'000'000'000;  // a day at 10 us a step: beyond it, a typo
+    const auto warmup = *count_option(vm, "warmup", 0, most_steps), steps = *count_option(vm, "steps", 1, most_steps);
+    return bench(vm["case"].as<std::string>(), set_values(vm), warmup, steps);
   });
 }
 

@@ -1,5 +1,7 @@
 #include "command_line.hpp"
 
+#include <fmt/format.h>
+
 #include <iostream>
 
 namespace quicksand::cli {
@@ -28,6 +30,18 @@ std::optional<po::variables_map> parse_arguments(const std::vector<std::string>&
     return std::nullopt;
   }
   return vm;
+}
+
+std::optional<std::uint64_t> count_option(const po::variables_map& vm, const std::string& name, std::uint64_t least,
+                                          std::uint64_t most) {
+  if (!vm.count(name)) return std::nullopt;
+  const auto& text = vm[name].as<std::string>();
+  const bool digits = !text.empty() && text.size() <= 19 && text.find_first_not_of("0123456789") == std::string::npos;
+  const std::uint64_t value = digits ? std::stoull(text) : 0;
+  if (!digits || value < least || value > most)
+    throw po::error(fmt::format("--{} {}: expected a whole number from {} to {}", name,
+                                text.size() > 40 ? text.substr(0, 40) + "..." : text, least, most));
+  return value;
 }
 
 std::vector<std::string> set_values(const po::variables_map& vm) {

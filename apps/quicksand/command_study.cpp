@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 
 #include "case_session.hpp"
 #include "command_line.hpp"
@@ -42,14 +43,17 @@ int study_command(const std::vector<std::string>& args) {
       "and interrupted ones continue from their last checkpoint. Writes study.log, each Mohr-Coulomb\n"
       "stage's mohr_coulomb.json, and summary.csv and summary.md. The study file (schemas/study.schema.json)\n"
       "and every case's file with its values are checked before the first case runs.\n\noptions");
-  opts.add_options()("help,h", "show this help")("jobs", po::value<std::size_t>(), "cases at once (default: the study's jobs)")(
-      "most-cases", po::value<std::size_t>(), "start at most this many case runs, then stop (a partial run)")(
+  opts.add_options()("help,h", "show this help")("jobs", po::value<std::string>(), "cases at once, 1 to 1024 (default: the study's jobs)")(
+      "most-cases", po::value<std::string>(), "start at most this many case runs, then stop (a partial run)")(
       "dry-run", "check the study file and print each case's command line; run nothing");
   return guarded([&] {
     const auto parsed = parse_arguments(args, opts, "study", 1);
     if (!parsed) return static_cast<int>(exit_ok);
     const auto& vm = *parsed;
     if (!vm.count("study")) throw po::error("missing the study file: quicksand study STUDY.json");
+    study::RunLimits limits;
+    limits.jobs = count_option(vm, "jobs", 1, 1024);
+    limits.most_cases = count_option(vm, "most-cases", 0, std::numeric_limits<std::uint32_t>::max());
     const auto plan = study::make_plan(vm["study"].as<std::string>());
     log_to_console(false);
     check_stage_cases(plan);
@@ -58,9 +62,6 @@ int study_command(const std::vector<std::string>& args) {
       study::print_plan(plan, self, std::cout);
       return static_cast<int>(exit_ok);
     }
-    study::RunLimits limits;
-    if (vm.count("jobs")) limits.jobs = vm["jobs"].as<std::size_t>();
-    if (vm.count("most-cases")) limits.most_cases = vm["most-cases"].as<std::size_t>();
     const std::size_t incomplete = study::run_study(plan, self, limits);
     std::cout << "study: " << plan.output.string() << "/summary.md; " << incomplete << " case(s) not complete"
               << (incomplete ? " (rerun the same command to resume)" : "") << "\n";

@@ -272,7 +272,9 @@ std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const Ru
       }
     };
     std::vector<std::thread> threads;
-    for (std::size_t w = 0; w < std::max<std::size_t>(1, jobs); ++w) threads.emplace_back(worker);
+    // No more threads than cases: a study's "jobs": 1e9 must not start a billion threads.
+    const std::size_t workers = std::clamp<std::size_t>(jobs, 1, std::max<std::size_t>(1, todo.size()));
+    for (std::size_t w = 0; w < workers; ++w) threads.emplace_back(worker);
     for (auto& t : threads) t.join();
     bool complete = true;
     for (const auto& c : stage.cases) {
