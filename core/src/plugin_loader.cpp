@@ -5,7 +5,11 @@
 
 #include <algorithm>
 #include <boost/dll/shared_library.hpp>
+#include <elf.h>
+
 #include <cstring>
+#include <fstream>
+#include <vector>
 
 #include "quicksand/errors.hpp"
 #include "quicksand/plugin_descriptor.hpp"
@@ -22,7 +26,60 @@ constexpr const char* rebuild_hint =
     "rebuild the plugin against this Quicksand: find_package(Quicksand) with "
     "CMAKE_PREFIX_PATH set to its install prefix, then quicksand_add_plugin()";
 
+// dlopen() maps a library's segments as its headers say: a truncated file (or any file whose
+// headers point past its end) then dies of SIGBUS on first touch, inside dlopen, for every
+// command. So the ELF header, the program and section header tables and every segment are
+// checked to lie inside the file first.
+[[noreturn]] void not_a_library(const fs::path& file, const std::string& why) {
+  throw PluginError(fmt::format("{} is not a loadable plugin library: {}\n  rebuild it, or remove it from the plugin folder",
+                                file.string(), why));
+}
+
+#if defined(__aarch64__)
+constexpr std::uint16_t host_machine = EM_AARCH64;
+constexpr const char* host_name = "aarch64";
+#else
+constexpr std::uint16_t host_machine = EM_X86_64;
+constexpr const char* host_name = "x86-64";
+#endif
+
+bool inside(std::uint64_t offset, std::uint64_t length, std::uint64_t size) {
+  return offset <= size && length <= size - offset;
+}
+
+void check_elf(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) not_a_library(file, "it cannot be opened");
+  in.seekg(0, std::ios::end);
+  const auto size = static_cast<std::uint64_t>(in.tellg());
+  in.seekg(0);
+  Elf64_Ehdr h{};
+  if (size < sizeof h || !in.read(reinterpret_cast<char*>(&h), sizeof h))
+    not_a_library(file, fmt::format("it is {} bytes long, shorter than an ELF header", size));
+  if (std::memcmp(h.e_ident, ELFMAG, SELFMAG) != 0) not_a_library(file, "it is not an ELF file");
+  if (h.e_ident[EI_CLASS] != ELFCLASS64 || h.e_ident[EI_DATA] != ELFDATA2LSB || h.e_machine != host_machine)
+    not_a_library(file, fmt::format("it is not a 64-bit little-endian {} ELF file", host_name));
+  if (h.e_type != ET_DYN) not_a_library(file, "it is not a shared library (ELF type is not ET_DYN)");
+  if (h.e_phentsize != sizeof(Elf64_Phdr) || h.e_phnum == 0 ||
+      !inside(h.e_phoff, std::uint64_t{h.e_phnum} * sizeof(Elf64_Phdr), size))
+    not_a_library(file, fmt::format("its program headers lie outside its {} bytes (truncated?)", size));
+  if (h.e_shnum != 0 && (h.e_shentsize != sizeof(Elf64_Shdr) ||
+                         !inside(h.e_shoff, std::uint64_t{h.e_shnum} * sizeof(Elf64_Shdr), size)))
+    not_a_library(file, fmt::format("its section headers lie outside its {} bytes (truncated?)", size));
+  std::vector<Elf64_Phdr> segments(h.e_phnum);
+  in.seekg(static_cast<std::streamoff>(h.e_phoff));
+  if (!in.read(reinterpret_cast<char*>(segments.data()), static_cast<std::streamsize>(segments.size() * sizeof(Elf64_Phdr))))
+    not_a_library(file, "its program headers cannot be read");
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    const auto& seg = segments[k];
+    if ((seg.p_type == PT_LOAD || seg.p_type == PT_DYNAMIC) && !inside(seg.p_offset, seg.p_filesz, size))
+      not_a_library(file, fmt::format("its segment {} (bytes {} to {}) lies outside its {} bytes (truncated?)", k,
+                                      seg.p_offset, seg.p_offset + seg.p_filesz, size));
+  }
+}
+
 std::shared_ptr<boost::dll::shared_library> open_library(const fs::path& file) {
+  check_elf(file);
   try {
     return std::make_shared<boost::dll::shared_library>(
         file.string(), boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
