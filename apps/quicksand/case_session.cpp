@@ -120,6 +120,9 @@ CaseSession open_case(Framework& framework, const fs::path& file, const std::vec
     throw ConfigError(source, {e.diagnostic()});
   } catch (const io::CheckpointError& e) {
     throw ConfigError("--from " + stage.checkpoint.string(), {{"", "cannot start a stage from this checkpoint", {e.what()}}});
+  } catch (const RunDiverged& e) {  // the first neighbour build found a non-finite particle
+    throw ConfigError(stage.checkpoint.empty() ? source : "--from " + stage.checkpoint.string(),
+                      {{stage.checkpoint.empty() ? "/sources" : "", "the initial particles cannot be used", {e.what()}}});
   }
   return session;
 }

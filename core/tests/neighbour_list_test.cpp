@@ -2,6 +2,8 @@
 // rebuilds, reorderings and periodic wraps.
 #include "quicksand/dem/neighbour_list.hpp"
 
+#include "quicksand/errors.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -137,6 +139,53 @@ TEST(NeighbourList, RefusesAPeriodicBoxSmallerThanTwoInteractionDistances) {
   const Domain d = periodic_box(2e-3, {true, false, false});
   NeighbourList list({0.2e-3, 0, 0});
   EXPECT_THROW(list.build(p, d), std::invalid_argument);
+}
+
+// Non-finite or huge positions: before, a NaN made the binning loop forever (its cell count never
+// fitted) and a span beyond the largest double made it loop with an infinite count.
+TEST(NeighbourList, RefusesNonFinitePositionsAndRadii) {
+  const Domain d = periodic_box(8e-3, {true, true, false});
+  for (const double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+    ParticleArrays p = random_spheres(20, 8e-3, 2);
+    p.z[11] = bad;
+    NeighbourList list({0.2e-3, 0, 0});
+    EXPECT_THROW(list.build(p, d), RunDiverged) << bad;
+  }
+  ParticleArrays p = random_spheres(20, 8e-3, 2);
+  p.radius[3] = std::nan("");
+  NeighbourList list({0.2e-3, 0, 0});
+  try {
+    list.build(p, d);
+    ADD_FAILURE() << "a NaN radius was accepted";
+  } catch (const RunDiverged& e) {
+    EXPECT_NE(std::string(e.what()).find("particle 3 (tag 3) is at ("), std::string::npos) << e.what();
+  }
+}
+
+TEST(NeighbourList, NaNDisplacementAsksForARebuild) {
+  ParticleArrays p = random_spheres(20, 8e-3, 2);
+  const Domain d = periodic_box(8e-3, {true, true, true});
+  NeighbourList list({0.2e-3, 0, 0});
+  list.build(p, d);
+  p.x[4] = std::nan("");  // NaN > limit is false: the old check never rebuilt, so never refused
+  EXPECT_TRUE(list.needs_rebuild(p, d));
+  EXPECT_THROW(list.build(p, d), RunDiverged);
+}
+
+TEST(NeighbourList, HugeFinitePositionsEndInTheBoxOrAreRefused) {
+  const Domain d = periodic_box(8e-3, {true, true, false});
+  ParticleArrays p = random_spheres(20, 8e-3, 2);
+  p.x[5] = 1e300;   // floor((x - lo) / len) * len loses every digit: wrapped with fmod instead
+  p.y[6] = -3e200;
+  p.z[7] = 1e300;   // a non-periodic axis: the cells grow (x1.5 each round) until they fit
+  NeighbourList list({0.2e-3, 0, 0});
+  list.build(p, d);
+  EXPECT_GE(p.x[5], 0);
+  EXPECT_LT(p.x[5], 8e-3);
+  EXPECT_GE(p.y[6], 0);
+  EXPECT_LT(p.y[6], 8e-3);
+  p.z[7] = 1.7e308, p.z[8] = -1.7e308;  // their difference overflows to inf
+  EXPECT_THROW(list.build(p, d), RunDiverged);
 }
 
 TEST(ParticleArrays, GhostsFollowTheirOwnersAndReturnTheirForces) {

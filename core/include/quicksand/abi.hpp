@@ -4,7 +4,7 @@
 /// descriptor, so it records how the plugin itself was compiled.
 
 /// Bump on any change to a public interface, the descriptor or the registrar.
-#define QUICKSAND_ABI_VERSION 4u  // 4 (issue 16): RunContext output files, AnalysisProbe::check; 2: AnalysisProbe::save/restore, PairList::generation; 3: ContactView::dashpot_velocity, ContactModel::check, FluidGrid::one_way and ::periodic, the pair lists' sliding flag and F_t vector
+#define QUICKSAND_ABI_VERSION 4u  // 4 (issue 16): RunContext output files, AnalysisProbe::check, config/json_reader.hpp (the one JSON reader), NeighbourList::build throws RunDiverged, grid_layout throws ParameterError; 2: AnalysisProbe::save/restore, PairList::generation; 3: ContactView::dashpot_velocity, ContactModel::check, FluidGrid::one_way and ::periodic, the pair lists' sliding flag and F_t vector
 
 #ifndef QUICKSAND_MARCH
 #define QUICKSAND_MARCH "unspecified"

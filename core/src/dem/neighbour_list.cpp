@@ -1,5 +1,7 @@
 #include "quicksand/dem/neighbour_list.hpp"
 
+#include "quicksand/errors.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -55,7 +57,7 @@ bool NeighbourList::needs_rebuild(const ParticleArrays& p, const Domain& domain)
   const double limit = 0.25 * settings_.skin * settings_.skin;  // (skin/2)^2
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double dx = p.x[i] - x0_[i], dy = p.y[i] - y0_[i], dz = p.z[i] - z0_[i];
-    if (dx * dx + dy * dy + dz * dz > limit) return true;
+    if (!(dx * dx + dy * dy + dz * dz <= limit)) return true;  // NaN too: build() refuses it
   }
   for (std::size_t w = 0; w < wall0_.size(); ++w) {  // only motion along the normal matters
     double along = 0;
@@ -73,6 +75,12 @@ void NeighbourList::wrap(ParticleArrays& p, const Box& box) const {
     for (std::size_t i = 0; i < p.size(); ++i) {
       double& v = (*pos[k])[i];
       if (v < lo || v >= lo + len) v -= std::floor((v - lo) / len) * len;
+      // Far outside (the formula above loses every digit at 1e17 periods): wrap exactly.
+      if (!(v >= lo && v < lo + len) && std::isfinite(v)) {
+        v = lo + std::fmod(v - lo, len);
+        if (v < lo) v += len;
+        if (!(v < lo + len)) v = lo;
+      }
     }
   }
 }
@@ -118,8 +126,12 @@ void NeighbourList::bin(const ParticleArrays& p, double cell) {
     hi[k] = *mx;
   }
   // Cells at least `cell` wide, and not more than a few per particle (a stray particle far away
-  // must not make the grid huge).
-  cell_ = cell;
+  // must not make the grid huge). Every span is finite here (check_finite), so this ends.
+  cell_ = cell > 0 ? cell : std::numeric_limits<double>::min();  // 0 / 0 would never fit
+  for (int k = 0; k < 3; ++k)
+    if (!std::isfinite(hi[k] - lo[k]))  // e.g. one particle at -1e308, another at +1e308
+      throw RunDiverged(fmt::format("the particles span more than the largest double along {} ({:.3g} to {:.3g} m)",
+                                    "xyz"[k], lo[k], hi[k]));
   for (;;) {
     double count = 1;
     for (int k = 0; k < 3; ++k) count *= std::floor((hi[k] - lo[k]) / cell_) + 1;
@@ -206,7 +218,20 @@ void NeighbourList::pair_walls(const ParticleArrays& p, const Domain& domain) {
   }
 }
 
+// A non-finite position or radius would make the binning loop forever (a NaN cell count never
+// fits) or index outside the cells: refused, naming the first such particle.
+void NeighbourList::check_finite(const ParticleArrays& p) const {
+  if (!std::isfinite(settings_.skin) || settings_.skin < 0)
+    throw RunDiverged(fmt::format("the neighbour skin is {} m, not a finite length", settings_.skin));
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(p.z[i]) || !std::isfinite(p.radius[i]) ||
+        !(p.radius[i] >= 0))
+      throw RunDiverged(fmt::format("particle {} (tag {}) is at ({}, {}, {}) m with radius {} m: not finite", i, p.tag[i],
+                                    p.x[i], p.y[i], p.z[i], p.radius[i]));
+}
+
 void NeighbourList::build(ParticleArrays& p, const Domain& domain) {
+  check_finite(p);
   const std::size_t h = settings_.history_size;
   // Remember the history of the current lists by tags, before indices change.
   old_keys_a_.clear();

@@ -71,6 +71,21 @@ FluidGrid make_fluid_grid(const GridSpec& spec, const SimulationState& state) {
 }
 
 GridLayout grid_layout(const GridSpec& spec, const std::array<double, 3>& lengths) {
+  static constexpr const char* spans[3] = {"the box's x length", "the box's y length", "the layer's height"};
+  // Counted in double first: a 1e20 m box over 1 mm cells must be refused, not rounded into an
+  // overflowing integer (llround of 1e23 is undefined) or a grid no index can address.
+  double total = 1;
+  for (std::size_t a = 0; a < 3; ++a) {
+    const double along = std::max(1.0, std::round(lengths[a] / spec.cell_size[a]));
+    if (!std::isfinite(along) || !(along <= max_grid_cells))
+      throw ParameterError({"/grid/cell_size", fmt::format("{} ({:.6g} m) over a cell edge of {:.6g} m is {:.6g} cells",
+                                                           spans[a], lengths[a], spec.cell_size[a], along),
+                            {fmt::format("allowed: at most {:.0e} cells in all", max_grid_cells)}});
+    total *= along;
+  }
+  if (!(total <= max_grid_cells))
+    throw ParameterError({"/grid/cell_size", fmt::format("the fluid grid would have {:.6g} cells", total),
+                          {fmt::format("allowed: at most {:.0e} cells in all; give a larger cell_size", max_grid_cells)}});
   GridLayout l;
   l.requested = spec.cell_size;
   for (std::size_t a = 0; a < 3; ++a) {

@@ -54,10 +54,12 @@ class NeighbourList {
   explicit NeighbourList(NeighbourSettings settings);
 
   /// True when a particle or a wall has moved more than skin / 2 since the last build (or
-  /// when nothing was built yet).
+  /// when nothing was built yet), and when a particle's displacement is NaN.
   bool needs_rebuild(const ParticleArrays& p, const Domain& domain) const;
   /// Rebuilds the lists for `p` in `domain` (wraps, ghosts, reorders when due). Throws
-  /// std::invalid_argument when a periodic length is below twice the interaction distance.
+  /// std::invalid_argument when a periodic length is below twice the interaction distance, and
+  /// RunDiverged for a non-finite position, radius or skin, or particles spanning more than the
+  /// largest double (so it never loops forever or indexes outside its cells).
   void build(ParticleArrays& p, const Domain& domain);
 
   PairList& pairs() { return pairs_; }
@@ -78,6 +80,8 @@ class NeighbourList {
   double skin() const { return settings_.skin; }
 
  private:
+  /// Throws RunDiverged for a non-finite position or radius of a local particle.
+  void check_finite(const ParticleArrays& p) const;
   void wrap(ParticleArrays& p, const Box& box) const;
   void make_ghosts(ParticleArrays& p, const Box& box, double reach) const;
   void bin(const ParticleArrays& p, double cell);

@@ -15,8 +15,13 @@ namespace quicksand {
 /// The grid's layout is in its `layout`.
 FluidGrid make_fluid_grid(const GridSpec& spec, const SimulationState& state);
 
+/// The most cells a fluid grid may have (about 14 GB of the core's cell fields alone; every
+/// cell index then fits a 32-bit integer).
+inline constexpr double max_grid_cells = 1e8;
+
 /// The cells of a domain of lengths {lx, ly, height} (m) for the targets in `spec`: per axis the
 /// whole number of cells nearest to length / target (at least 1), and the edges that gives.
+/// Throws ParameterError at /grid/cell_size for a non-finite count or more than max_grid_cells.
 GridLayout grid_layout(const GridSpec& spec, const std::array<double, 3>& lengths);
 
 /// One line per axis whose requested cell edge was rounded to fit (empty when none was), for
