@@ -4,6 +4,7 @@ add_subdirectory(cli)
 add_subdirectory(analytic)
 add_subdirectory(regression)
 add_subdirectory(io)
+add_subdirectory(fuzz)
 add_subdirectory(plugins)
 add_subdirectory(install)
 
