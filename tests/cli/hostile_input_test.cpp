@@ -205,6 +205,21 @@ TEST(HostileInput, DomainOf1e20MetresIsRefusedBeforeTheGridIsMade) {
       << o.err;
 }
 
+TEST(HostileInput, NonFiniteParticlePositionEndsInARefusalNotAnEndlessNeighbourSearch) {
+  // Before: the neighbour list's binning never ended on a NaN position (validate hung). The
+  // checkpoints slice may refuse the NaN in the file itself first (file and line): either way
+  // the refusal is at /sources.
+  TempDir dir("hostile");
+  text_file(dir, "spheres.csv", "x,y,z,diameter\nnan,0.001,0.001,0.001\n0.003,0.001,0.001,0.001\n");
+  json c = small_case();
+  c["sources"] = json::array({{{"type", "csv"}, {"file", "spheres.csv"}, {"material", "glass"}}});
+  c["contact"] = {{"type", "hertz_mindlin"}};
+  dir.write("case.json", c);
+  const auto o = refused_quickly("timeout 20 " + cli() + " run case.json", dir);
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("config error: case.json at /sources"), std::string::npos) << o.err;
+}
+
 // A plugin folder holding `bytes` as libquicksand_broken.so, searched through QUICKSAND_PLUGIN_PATH.
 Outcome with_broken_plugin(const TempDir& dir, const std::string& bytes) {
   fs::create_directories(dir.path() / "plugins");
