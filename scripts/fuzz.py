@@ -98,8 +98,8 @@ def new_value(rng, old):
         return [old, old]
     if choice == 11:
         return {"type": "nonexistent"}
-    if choice == 12 and isinstance(old, list):
-        return old * rng.choice([0, 3, 1000])
+    if choice == 12 and isinstance(old, list):  # not x1000: 1000 copies of a 1000-sphere source is a big run, not a bug
+        return old * rng.choice([0, 3, 10])
     if choice == 13 and isinstance(old, str):
         return old + rng.choice(["x", "\u0000", " ", "/", "~"])
     return rng.choice([None, 0, "x", [], {}])
