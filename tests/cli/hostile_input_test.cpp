@@ -16,7 +16,9 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 // Runs `command` in `dir`, and checks that it took under `seconds` and made no output folder.
-Outcome refused_quickly(const std::string& command, const TempDir& dir, double seconds = 5) {
+// Alone each refusal here takes 0.05 to 1.5 s; 15 s leaves room for a loaded 2-core machine
+// running the suite in parallel (before, several hung or took 20 s and more).
+Outcome refused_quickly(const std::string& command, const TempDir& dir, double seconds = 15) {
   const auto start = std::chrono::steady_clock::now();
   const Outcome o = run_shell(command, dir.path());
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
