@@ -191,20 +191,32 @@ TEST(HostileInput, StageMatrixOfAbsurdSizeIsRefused) {
   EXPECT_FALSE(fs::exists(dir.path() / "study_output"));
 }
 
-TEST(HostileInput, DomainOf1e20MetresIsRefusedBeforeTheGridIsMade) {
-  // Before: the cell counts overflowed; deposit_kernels and face_pressures crashed after the
-  // output folder was made.
+TEST(HostileInput, KilometreDomainIsRefusedBeforeTheGridIsMade) {
+  // Before: a huge box's cell counts overflowed; deposit_kernels and face_pressures crashed after
+  // the output folder was made. The schema now bounds each coordinate by 1e4 m, so a 1e20 m box
+  // is refused there; a box inside those bounds can still ask for a grid no memory holds.
+  TempDir dir("hostile");
+  const auto o = refused_quickly(cli() + " run " + std::string(QUICKSAND_EXAMPLES_DIR) +
+                                     "/fluidized_stack.json --output case_output --set /domain/upper=[9000,0.08,0.03]",
+                                 dir);
+  EXPECT_EQ(o.exit_code, 2);
+  // 9000 m x 0.08 m x 0.01 m (bottom plate top at 1 mm to the grid top at 11 mm) over 2 mm cells:
+  // 4.5e6 x 40 x 5 = 9e8 cells.
+  EXPECT_NE(o.err.find("at /grid/cell_size\n"
+                       "  the fluid grid would have 9e+08 cells\n"
+                       "  allowed: at most 1e+08 cells in all; give a larger cell_size\n"),
+            std::string::npos)
+      << o.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "case_output")) << "refused before the output folder is made";
+}
+
+TEST(HostileInput, DomainOf1e20MetresIsRefusedByTheSchema) {
   TempDir dir("hostile");
   const auto o = refused_quickly(cli() + " run " + std::string(QUICKSAND_EXAMPLES_DIR) +
                                      "/fluidized_stack.json --output case_output --set /domain/upper=[1e20,0.008,0.03]",
                                  dir);
   EXPECT_EQ(o.exit_code, 2);
-  // 1e20 m over the 2 mm cells of /grid/cell_size: 5e22 cells along x.
-  EXPECT_NE(o.err.find("at /grid/cell_size\n"
-                       "  the box's x length (1e+20 m) over a cell edge of 0.002 m is 5e+22 cells\n"
-                       "  allowed: at most 1e+08 cells in all\n"),
-            std::string::npos)
-      << o.err;
+  EXPECT_NE(o.err.find("/domain/upper/0"), std::string::npos) << o.err;
 }
 
 TEST(HostileInput, NonFiniteParticlePositionEndsInARefusalNotAnEndlessNeighbourSearch) {

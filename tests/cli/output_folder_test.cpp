@@ -126,5 +126,20 @@ TEST(OutputFolder, ASecondSignalEndsTheProcessAtOnce) {
   EXPECT_FALSE(fs::exists(dir.path() / "out")) << "it was still preparing: nothing written";
 }
 
+// A study's case ignores a repeat sent by its driver (QUICKSAND_STUDY_DRIVER): a dying driver
+// sends its death signal once per thread, and the repeat must not cut the case's clean end short.
+// Here the shell plays the driver: its two SIGINTs end the run cleanly (6), not by SIGINT (130).
+// (100 000 spheres: a second or two of packing, which then succeeds; 200 000 would not fit.)
+TEST(OutputFolder, ARepeatFromTheStudyDriverIsNotASecondSignal) {
+  TempDir dir("folder");
+  const std::string slow = cli() + " run " QUICKSAND_EXAMPLES_DIR "/deposition_10k.json --output out"
+                           " --set /sources/0/count=100000 --set /sources/0/upper=[0.11,0.11,0.36]";
+  const auto o = run_shell("sh -c 'QUICKSAND_STUDY_DRIVER=$$ env --default-signal=INT " + slow +
+                               " 2>/dev/null & pid=$!; sleep 0.5; kill -INT $pid; sleep 0.2; kill -INT $pid; wait $pid; echo rc=$?'",
+                           dir.path());
+  EXPECT_THAT(o.out, HasSubstr("rc=6")) << "the clean end of an interrupted run";
+  EXPECT_FALSE(fs::exists(dir.path() / "out")) << "it was still preparing: nothing written";
+}
+
 }  // namespace
 }  // namespace quicksand::test
