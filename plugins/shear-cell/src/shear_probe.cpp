@@ -2,11 +2,10 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <cmath>
-#include <limits>
 #include <nlohmann/json.hpp>
 
+#include "layer_measures.hpp"
 #include "plate_lookup.hpp"
 #include "quicksand/dem/contact_graph.hpp"
 #include "quicksand/state/particle_measures.hpp"
@@ -35,37 +34,15 @@ void ShearProbe::initialize(const SimulationState& state, const RunContext& run)
   files_ = run.files;
 }
 
-// Layer thickness: between the fluid grid's bounds, else between the plates' inner surfaces
-// (the top plate's lowest member bottom and the bottom plate's highest member top, or z = 0).
-double ShearProbe::thickness(const SimulationState& state) const {
-  if (state.fluid.active) return state.fluid.z_top - state.fluid.z_bottom;
-  const auto& p = state.particles;
-  double top = std::numeric_limits<double>::infinity(), bottom = bottom_ ? -std::numeric_limits<double>::infinity() : 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.body[i] == static_cast<std::int32_t>(top_)) top = std::min(top, p.z[i] - p.radius[i]);
-    if (bottom_ && p.body[i] == static_cast<std::int32_t>(*bottom_)) bottom = std::max(bottom, p.z[i] + p.radius[i]);
-  }
-  return top - bottom;
-}
-
 void ShearProbe::sample(const SimulationState& state) {
   const RigidPlate& plate = state.plates[top_];
-  const double area = plate.area;
-  const double tau = -plate.contact_force[0] / area;  // the layer resists the plate's motion along +x
-  const double sigma_c = plate.contact_force[2] / area;
-  const double sigma_n = (plate.contact_force[2] + plate.fluid_force[2]) / area;
-  double p_base = 0, p_mean = 0, p_top = 0;
-  if (state.fluid.active) {
-    const auto& g = state.fluid;
-    p_base = g.base_pressure;
-    p_top = g.top == TopCondition::drained ? 0.0 : g.top_pressure;
-    for (const double v : g.pressure) p_mean += v;
-    p_mean /= static_cast<double>(g.pressure.size());
-  }
-  const double p = pressure_choice_ == "base" ? p_base : pressure_choice_ == "top" ? p_top : p_mean;
-  const double mu_app = sigma_n - p != 0 ? tau / (sigma_n - p) : 0.0;
+  const auto [tau, sigma_n, sigma_c] = plate_stresses(plate);
+  const LayerPressures pressures = layer_pressures(state.fluid);
+  const double p_base = pressures.base, p_mean = pressures.mean, p_top = pressures.top;
+  const double p = pressures.chosen(pressure_choice_);
+  const double mu_app = apparent_friction(tau, sigma_n, p);
   const double mu_c = sigma_c != 0 ? tau / sigma_c : 0.0;
-  const double h = thickness(state);
+  const double h = layer_bounds(state, top_, bottom_).height();
   if (first_) h0_ = h, x0_ = plate.displacement[0], first_ = false;
   const double slip = plate.displacement[0] - x0_;
   const KineticEnergy e = kinetic_energy(state.particles);

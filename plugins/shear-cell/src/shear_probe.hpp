@@ -26,7 +26,6 @@ class ShearProbe final : public AnalysisProbe {
   void restore(io::BinaryReader& in) override;
 
  private:
-  double thickness(const SimulationState& state) const;
   void write_failure() const;
 
   std::string top_name_, bottom_name_, pressure_choice_, file_;
