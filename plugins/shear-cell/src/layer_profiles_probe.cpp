@@ -71,6 +71,15 @@ HeightBins LayerProfilesProbe::bins_of(const SimulationState& state) const {
   return {b.bottom, b.top, count};
 }
 
+// gamma of D: the plates' relative x displacement since the first sample over H0 (conventions.md)
+// with a top plate, else the height mean of the fitted gamma(z, t).
+double LayerProfilesProbe::layer_shear_strain(const SimulationState& state, double height, bool first) {
+  if (!top_) return history_.layer_shear();
+  const double x = state.plates[*top_].displacement[0] - (bottom_ ? state.plates[*bottom_].displacement[0] : 0.0);
+  if (first) x0_ = x, h0_ = height;
+  return (x - x0_) / h0_;
+}
+
 void LayerProfilesProbe::sample(const SimulationState& state) {
   const HeightBins bins = bins_of(state);
   count_ = bins.count;
@@ -81,13 +90,14 @@ void LayerProfilesProbe::sample(const SimulationState& state) {
   const LayerProfile prof = measure_profile(p, bins, area, contacts, fit_width_ * bins.width(), 0.05 * bins.width());
   std::vector<double> k(count_);
   for (std::size_t b = 0; b < count_; ++b) k[b] = kozeny_carman(prof.diameter[b], 1 - prof.solid_fraction[b], c_k_);
-  if (n0_.empty()) {
+  const bool first = n0_.empty();
+  if (first) {
     n0_.resize(count_);
     for (std::size_t b = 0; b < count_; ++b) n0_[b] = 1 - prof.solid_fraction[b];
     k_ref_ = finite_median(k);
   }
   history_.advance(state.step.time, prof.volumetric_rate, prof.shear_rate);
-  const double gamma = history_.layer_shear(), h = bins.top - bins.bottom;
+  const double h = bins.top - bins.bottom, gamma = layer_shear_strain(state, h, first);
   for (std::size_t b = 0; b < count_; ++b) {
     const double z = bins.centre(b), n = 1 - prof.solid_fraction[b];
     *out_ << fmt::format("{:.9e},{},{:.9e},{:.6f},{:.9g},{:.9g},{:.9g},{:.9e},{:.9e},{:.9e},{:.6f},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}",
@@ -105,12 +115,12 @@ void LayerProfilesProbe::sample(const SimulationState& state) {
 }
 
 void LayerProfilesProbe::save(io::BinaryWriter& out) const {
-  out.value(count_), out.vector(n0_), out.value(k_ref_);
+  out.value(count_), out.vector(n0_), out.value(k_ref_), out.value(x0_), out.value(h0_);
   history_.save(out);
 }
 
 void LayerProfilesProbe::restore(io::BinaryReader& in) {
-  in.value(count_), in.vector(n0_), in.value(k_ref_);
+  in.value(count_), in.vector(n0_), in.value(k_ref_), in.value(x0_), in.value(h0_);
   history_.restore(in);
   if (n0_.size() != (n0_.empty() ? 0 : count_) || history_.volumetric.size() != n0_.size())
     throw io::CheckpointError("damaged checkpoint: the layer profiles' bin counts disagree");

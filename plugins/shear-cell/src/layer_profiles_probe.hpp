@@ -31,6 +31,7 @@ class LayerProfilesProbe final : public AnalysisProbe {
 
  private:
   HeightBins bins_of(const SimulationState& state) const;
+  double layer_shear_strain(const SimulationState& state, double height, bool first);
   std::string header(const SimulationState& state) const;
 
   std::string top_name_, bottom_name_, material_, file_;
@@ -44,6 +45,7 @@ class LayerProfilesProbe final : public AnalysisProbe {
   std::size_t count_ = 0;
   std::vector<double> n0_;
   double k_ref_ = 0;
+  double x0_ = 0, h0_ = 0;  // m: the plates' relative x displacement and H at the first sample
   StrainHistory history_;
   std::ostream* out_ = nullptr;  // owned by the run's OutputFiles
 };
