@@ -128,5 +128,53 @@ TEST(LayerProbes, ARestartedRunWritesTheSameRows) {
     EXPECT_TRUE(read_file(whole / name) == read_file(dir.path() / "resumed" / name)) << name;
 }
 
+// docs/examples/fluidized_stack.json for 5 ms: 10 layers of 8 x 8 spheres on a plate in water
+// under a drained top, the base pressure ramped at 1 kPa/s, 5 grid layers of 2 mm.
+json fluid_stack() {
+  return {{"run", {{"duration", 0.005}, {"fluid", {{"time_step", 1e-4}}}, {"output", {{"progress", "none"}}}}},
+          {"domain", {{"lower", {0, 0, 0}}, {"upper", {0.008, 0.008, 0.03}}, {"periodic", {true, true, false}}}},
+          {"materials", {{"glass", {{"density", 2500}, {"youngs_modulus", 1e8}, {"poisson_ratio", 0.23}, {"friction", 0.5}, {"restitution", 0.5}}}}},
+          {"sources", {{{"type", "lattice"}, {"material", "glass"}, {"diameter", 1e-3}, {"counts", {8, 8, 11}}}}},
+          {"plates", {{{"name", "bottom"}, {"region", {{"lower", {-1, -1, 0}}, {"upper", {1, 1, 0.001}}}}}}},
+          {"contact", {{"type", "hertz_mindlin"}}},
+          {"grid", {{"cell_size", 0.002}, {"bottom", {{"plate", "bottom"}}}, {"top", {{"z", 0.011}}}}},
+          {"fluid", {{"type", "darcy_compressible"}, {"top", "drained"}, {"base_pressure", {{"type", "ramp"}, {"rate", 1000}}}}},
+          {"coupling", {{"type", "smoothed"}}},
+          {"writers", {{{"type", "fluid_profiles"}, {"every", 1e-3}}}},
+          {"probes", {{{"type", "layer_profiles"}, {"material", "glass"}, {"every", 1e-3}}}}};
+}
+
+TEST(LayerProbes, WithAFluidTheBinsAreTheGridsLayers) {
+  TempDir dir("profiles");
+  const auto out = run_case(dir, "fluid", fluid_stack());
+  const Csv prof(out / "layer_profiles.csv"), grid(out / "fluid_profiles.csv");
+  const auto t1 = prof.column("time_s"), t2 = grid.column("time_s"), z1 = prof.column("z_m"), z2 = grid.column("z_m");
+  const auto p1 = prof.column("pressure_Pa"), p2 = grid.column("pressure_Pa"), pe = prof.column("p_over_E");
+  const auto n1 = prof.column("porosity"), n2 = grid.column("porosity");
+  const auto k1 = prof.column("k_eff_m2"), k2 = grid.column("permeability_m2");
+  std::size_t matched = 0;
+  double worst_n = 0, worst_k = 0;
+  for (std::size_t a = 0; a < prof.rows(); ++a)
+    for (std::size_t b = 0; b < grid.rows(); ++b) {
+      if (std::abs(t1[a] - t2[b]) > 1e-9 || std::abs(z1[a] - z2[b]) > 1e-9) continue;
+      ++matched;
+      // The same layer means (pressure_at_height at a layer's centre), both printed to 9 digits.
+      EXPECT_NEAR(p1[a], p2[b], 1e-8 * std::abs(p2[b]) + 1e-9) << a;
+      EXPECT_NEAR(pe[a], p1[a] / 1e8, 1e-8 * std::abs(pe[a]) + 1e-18) << a;
+      worst_n = std::max(worst_n, std::abs(n1[a] - n2[b]));
+      worst_k = std::max(worst_k, std::abs(k1[a] / k2[b] - 1));
+    }
+  EXPECT_EQ(matched, 5u * 6u);  // 5 layers at t = 0, 1, ..., 5 ms
+  // The probe's exact slab volumes against the smoothed coupling's deposit (a hat kernel,
+  // reflected at the bounds): not the same weighting, so they differ where spheres straddle the
+  // layer faces as the stack compresses and rises. Measured: 3.8e-4 in porosity, and so 3.8e-3
+  // in the solver's own Kozeny-Carman (C_K = 180) permeability (dk/k = (3/n + 2/(1-n)) dn);
+  // bounds 2.5 times that.
+  RecordProperty("largest_porosity_difference", std::to_string(worst_n));
+  RecordProperty("largest_permeability_ratio_error", std::to_string(worst_k));
+  EXPECT_LT(worst_n, 1e-3);
+  EXPECT_LT(worst_k, 1e-2);
+}
+
 }  // namespace
 }  // namespace quicksand::test
