@@ -32,6 +32,9 @@ add_library(quicksand_core SHARED
   src/loop/checkpoint_checks.cpp
   src/loop/coupled_loop.cpp
   src/loop/coupled_loop_checks.cpp
+  src/loop/loop_checkpoints.cpp
+  src/loop/loop_schedules.cpp
+  src/loop/loop_stages.cpp
   src/loop/domain_reader.cpp
   src/loop/particle_stop_events.cpp
   src/loop/phase_timer.cpp

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <string_view>
 #include <cmath>
 #include <limits>
@@ -18,17 +17,12 @@
 #include "quicksand/errors.hpp"
 #include "quicksand/fluid/fluid_audit.hpp"
 #include "quicksand/fluid/grid_builder.hpp"
-#include "quicksand/io/binary_stream.hpp"
-#include "quicksand/loop/checkpoint.hpp"
-#include "checkpoint_checks.hpp"
+#include "loop_internal.hpp"
 #include "quicksand/state/particle_measures.hpp"
 
 namespace quicksand {
 
-namespace {
-// Tolerance on comparisons of simulated times that are sums of many steps.
-constexpr double time_epsilon = 1e-9;
-}  // namespace
+using loop_detail::time_epsilon;
 
 CoupledLoop::CoupledLoop(RunSettings settings, CaseModels models, SimulationState state, RunContext run)
     : settings_(std::move(settings)),
@@ -41,37 +35,6 @@ CoupledLoop::CoupledLoop(RunSettings settings, CaseModels models, SimulationStat
   run_.files = files_.get();
 }
 
-namespace {
-void save_plates(io::BinaryWriter& out, const std::vector<RigidPlate>& plates) {
-  out.value<std::uint64_t>(plates.size());
-  for (const auto& p : plates) {
-    out.string(p.name);
-    out.value(p.mass), out.value(p.area), out.value(p.gravity), out.value(p.axis), out.value(p.velocity);
-    out.value(p.displacement), out.value(p.external_force), out.value(p.contact_force), out.value(p.fluid_force);
-  }
-}
-
-void restore_plates(io::BinaryReader& in, std::vector<RigidPlate>& plates) {
-  const RigidPlate q;  // the bytes of one plate without its name's characters
-  constexpr std::size_t name_bytes = sizeof(std::uint64_t);
-  const std::size_t bytes = name_bytes + sizeof q.mass + sizeof q.area + 1 + sizeof q.axis + 5 * sizeof q.velocity;
-  plates.resize(in.count(bytes, "the plate list"));
-  for (auto& p : plates) {
-    in.string(p.name);
-    in.value(p.mass), in.value(p.area);
-    p.gravity = in.flag("a plate's 'gravity'");
-    in.value(p.axis), in.value(p.velocity);
-    in.value(p.displacement), in.value(p.external_force), in.value(p.contact_force), in.value(p.fluid_force);
-  }
-  check_restored_plates(plates);
-}
-
-// Writes a checkpoint's bytes with their trailer (length and checksum).
-void write_sealed(std::ostream& stream, std::string bytes) {
-  seal_checkpoint(bytes);
-  stream.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-}
-}  // namespace
 
 TimeSteps CoupledLoop::choose_time_steps() const {
   TimeSteps t;
@@ -259,66 +222,6 @@ void CoupledLoop::form_plates() {
   }
 }
 
-// The particles and plates of a stage checkpoint (the format of save_checkpoint()); each plate
-// the case names takes the case's motion, loads and area; the rest of the file is read by
-// carry_stage_history().
-void CoupledLoop::load_stage() {
-  const std::string_view bytes = check_checkpoint(stage_->checkpoint, oldest_stage_format_version).state;
-  io::BinaryReader in(bytes);
-  in.value<std::uint64_t>();  // another case's fingerprint: a new stage may change its physics
-  StepInfo step;
-  TimeSteps steps;
-  in.value(step), in.value(steps);
-  state_.particles.restore(in);
-  std::vector<RigidPlate> plates;
-  restore_plates(in, plates);
-  check_restored_particles(state_.particles, state_.materials.size(), plates.size());
-  std::vector<Wall> walls;
-  std::vector<double> next;
-  in.vector(walls), in.vector(next), in.vector(next);
-  in.value<double>();
-  stage_has_neighbours_ = in.flag("the neighbour-list flag");
-  stage_rest_ = bytes.substr(in.offset());
-  stage_walls_ = walls.size();
-  for (const auto& spec : state_.domain.plates) {
-    auto it = std::find_if(plates.begin(), plates.end(), [&](const RigidPlate& p) { return p.name == spec.plate.name; });
-    if (it == plates.end())
-      throw io::CheckpointError(fmt::format("the checkpoint has no plate named '{}'", spec.plate.name));
-    it->axis = spec.plate.axis, it->external_force = spec.plate.external_force, it->gravity = spec.plate.gravity;
-    it->area = spec.plate.area;
-    if (spec.plate.mass > 0) it->mass = spec.plate.mass;
-    for (int k = 0; k < 3; ++k)
-      if (spec.plate.axis[k] == PlateAxis::prescribed) it->velocity[k] = spec.plate.velocity[k];
-  }
-  auto& p = state_.particles;
-  if (stage_->reset_rotation)
-    for (auto* v : {&p.rx, &p.ry, &p.rz, &p.turned}) std::fill(v->begin(), v->end(), 0.0);
-  for (auto& plate : plates) {
-    if (stage_->reset_shear) plate.displacement[0] = 0;
-    for (int k = 0; k < 3; ++k)  // members move with their plate's (new) velocity
-      for (std::size_t i = 0; i < p.size(); ++i)
-        if (p.body[i] >= 0 && &plates[static_cast<std::size_t>(p.body[i])] == &plate)
-          (k == 0 ? p.vx : k == 1 ? p.vy : p.vz)[i] = plate.velocity[k];
-  }
-  state_.plates = std::move(plates);
-}
-
-// The stage checkpoint's neighbour lists, so that the first build carries their contact history
-// over by particle tags; then its fluid pressure and velocity where the grids agree.
-void CoupledLoop::carry_stage_history() {
-  if (!stage_ || !stage_has_neighbours_) return;
-  io::BinaryReader in(stage_rest_);
-  neighbours_->restore(in, state_.particles.total(), stage_walls_);
-  if (neighbours_->pairs().history.size() != neighbours_->pairs().size() * models_.contact->history_size())
-    throw io::CheckpointError("the checkpoint's contact model keeps another history than this case's");
-  FluidGrid saved;
-  saved.restore(in);
-  if (state_.fluid.active && saved.active && saved.cells == state_.fluid.cells) {
-    state_.fluid.pressure = saved.pressure;
-    state_.fluid.fluid_vx = saved.fluid_vx, state_.fluid.fluid_vy = saved.fluid_vy, state_.fluid.fluid_vz = saved.fluid_vz;
-  }
-}
-
 namespace {
 // The grid as built, and a warning for each requested cell edge that was rounded to fit.
 void log_fluid_grid(const FluidGrid& g) {
@@ -503,221 +406,12 @@ void CoupledLoop::dem_substep() {
   sample_due();
 }
 
-void CoupledLoop::checkpoint_due() {
-  if (!settings_.checkpoint_every || state_.step.time + time_epsilon * steps_.dem < next_checkpoint_) return;
-  check_blow_up();  // a checkpoint of a state that has blown up would resume nothing
-  ScopedPhase timed(timer_, Phase::checkpoints);
-  // The next due time first, so that the checkpoint carries it: a run resumed from it writes its
-  // next checkpoint where the uninterrupted run does (it used to write one a fluid step later).
-  next_checkpoint_ += *settings_.checkpoint_every;
-  write_checkpoint_file();
-}
-
 void CoupledLoop::request_stop(std::string reason) {
   if (stopped_) return;
   stopped_ = true;
   stop_reason_ = std::move(reason);
 }
 
-// Every row sampled so far reaches the disk before the checkpoint that resumes after it, and the
-// checkpoint appears whole under its name (written under a temporary one, synced, renamed).
-void CoupledLoop::write_checkpoint_file() const {
-  files_->flush();
-  std::ostringstream bytes;
-  save_checkpoint(bytes);
-  files_->write_file(fmt::format("checkpoints/step_{:09d}.qsc", state_.step.dem_step), bytes.str(), true);
-}
-
-
-void CoupledLoop::save_header(io::BinaryWriter& out) const {
-  out.value(checkpoint_magic);
-  out.value(checkpoint_format_version);
-  out.value(settings_.case_fingerprint);
-  out.value(state_.step);
-  out.value(steps_);
-}
-
-void CoupledLoop::save_fluid_tail(io::BinaryWriter& out) const {
-  state_.fluid.save(out);
-  models_.fluid->save(out);
-  out.value(next_audit_);
-  out.value(stop_plate_x0_);
-}
-
-void CoupledLoop::save_probe_states(io::BinaryWriter& out) const {
-  out.value<std::uint64_t>(models_.probes.size());
-  for (const auto& p : models_.probes) {
-    std::ostringstream bytes;
-    io::BinaryWriter blob(bytes);
-    p.model->save(blob);
-    out.string(p.type);
-    out.string(bytes.str());
-  }
-}
-
-void CoupledLoop::restore_probe_states() {
-  for (std::size_t i = 0; i < models_.probes.size(); ++i) {
-    auto& p = models_.probes[i];
-    if (i >= probe_states_.size() || probe_states_[i].first != p.type) {
-      spdlog::warn("{} ({}) was not in the checkpoint at that place: it starts afresh (its references from now)", p.pointer, p.type);
-      continue;
-    }
-    io::BinaryReader blob(probe_states_[i].second);
-    p.model->restore(blob);
-  }
-}
-
-void CoupledLoop::save_checkpoint(std::ostream& stream) const {
-  std::ostringstream buffer;  // the trailer needs the length and checksum of the whole
-  io::BinaryWriter out(buffer);
-  save_header(out);
-  state_.particles.save(out);
-  save_plates(out, state_.plates);
-  out.vector(state_.domain.walls);
-  out.vector(next_probe_);
-  out.vector(next_writer_);
-  out.value(next_checkpoint_);
-  out.value<std::uint8_t>(neighbours_ ? 1 : 0);
-  if (neighbours_) neighbours_->save(out);
-  save_fluid_tail(out);
-  save_probe_states(out);
-  stop_events_.save(out);
-  write_sealed(stream, std::move(buffer).str());
-}
-
-void CoupledLoop::save_stage_checkpoint(std::ostream& stream) const {
-  std::ostringstream buffer;
-  io::BinaryWriter out(buffer);
-  save_header(out);
-  ParticleArrays particles = state_.particles;
-  particles.clear_ghosts();
-  particles.clear_forces();
-  for (auto* v : {&particles.fluid_fx, &particles.fluid_fy, &particles.fluid_fz}) std::fill(v->begin(), v->end(), 0.0);
-  particles.save(out);
-  save_plates(out, state_.plates);
-  out.vector(state_.domain.walls);
-  out.vector(std::vector<double>{});
-  out.vector(std::vector<double>{});
-  out.value(0.0);
-  out.value<std::uint8_t>(neighbours_ ? 1 : 0);
-  if (neighbours_) neighbours_->save_contacts(out, state_.particles);
-  save_fluid_tail(out);
-  out.value<std::uint64_t>(0);  // no probe states: a new stage's probes start afresh
-  out.value<std::uint8_t>(0), out.value<std::uint8_t>(0);  // nor its stop events
-  write_sealed(stream, std::move(buffer).str());
-}
-
-// The whole file is read and its trailer checked before anything is parsed; every part is then
-// checked as it is read (counts against the bytes left, indices in range, values finite) and
-// nothing may be left over.
-void CoupledLoop::restore_checkpoint(std::istream& stream) {
-  const std::string file(std::istreambuf_iterator<char>(stream), {});
-  io::BinaryReader in(check_checkpoint(file, checkpoint_format_version).state);
-  if (in.value<std::uint64_t>() != settings_.case_fingerprint)
-    throw io::CheckpointError(
-        "the checkpoint was written by a case with other materials, contact model, domain, walls, plates or DEM settings\n"
-        "  resume it with the case that wrote it (its resolved.json)");
-  in.value(state_.step);
-  TimeSteps saved;
-  in.value(saved);
-  check_restored_steps(state_.step, saved);
-  state_.particles.restore(in);
-  const std::size_t plates = state_.plates.size(), walls = state_.domain.walls.size();
-  restore_plates(in, state_.plates);
-  in.vector(state_.domain.walls);
-  if (state_.plates.size() != plates || state_.domain.walls.size() != walls)
-    throw io::CheckpointError(fmt::format("damaged checkpoint: it has {} plates and {} walls, the case {} and {}",
-                                          state_.plates.size(), state_.domain.walls.size(), plates, walls));
-  check_restored_particles(state_.particles, state_.materials.size(), plates);
-  check_restored_walls(state_.domain.walls, state_.materials.size());
-  in.vector(next_probe_);
-  in.vector(next_writer_);
-  resume_schedules(state_.step.time, saved.dem);
-  in.value(next_checkpoint_);
-  const bool had_neighbours = in.flag("the neighbour-list flag");
-  if (had_neighbours != (neighbours_ != nullptr))
-    throw io::CheckpointError("the checkpoint's contact model needs other neighbour lists than this case's");
-  if (neighbours_) neighbours_->restore(in, state_.particles.total(), walls);
-  const bool fluid_case = state_.fluid.active;
-  state_.fluid.restore(in);
-  if (state_.fluid.active != fluid_case)
-    throw io::CheckpointError("the checkpoint was written with another fluid setting (with or without a fluid solver)");
-  check_restored_grid(state_.fluid, plates);
-  models_.fluid->restore(in);
-  in.value(next_audit_);
-  in.value(stop_plate_x0_);
-  probe_states_.resize(in.count(2 * sizeof(std::uint64_t), "the probe list"));
-  for (auto& [type, bytes] : probe_states_) in.string(type), in.string(bytes);
-  stop_events_.restore(in);
-  if (in.remaining() != 0)
-    throw io::CheckpointError(fmt::format("damaged checkpoint: {} bytes are left after its last part", in.remaining()));
-  // The run may be longer than the one that wrote the checkpoint; the steps themselves are equal.
-  saved.fluid_steps = steps_.fluid_steps;
-  steps_ = saved;
-  restored_ = true;
-}
-
-namespace {
-// The first time at or after t (s) at which a scheduled model that has not sampled yet is due:
-// as if it had run from t = 0 (its grid of multiples of `every`, or its listed times), or now
-// when every = 0.
-template <class I>
-double first_due(const Scheduled<I>& s, double t, double dt) {
-  if (s.at.empty()) return s.every > 0 ? std::ceil((t - time_epsilon * dt) / s.every) * s.every : t;
-  const auto next = std::lower_bound(s.at.begin(), s.at.end(), t - time_epsilon * dt);
-  return next == s.at.end() ? std::numeric_limits<double>::infinity() : *next;
-}
-
-// The time a scheduled model is next due after sampling at time t (s) with DEM step dt (s): the
-// next listed time after this step (infinity when none is left), the next step (every = 0), or
-// the next multiple of `every` (kept on the grid from t = 0). Only times are kept, no index, so
-// that a checkpoint's next times resume any schedule.
-template <class I>
-double next_due(const Scheduled<I>& s, double next, double t, double dt) {
-  if (!s.at.empty()) {
-    const auto later = std::upper_bound(s.at.begin(), s.at.end(), t + time_epsilon * dt);
-    return later == s.at.end() ? std::numeric_limits<double>::infinity() : *later;
-  }
-  if (s.every == 0) return t + 0.5 * dt;  // due at the next step, not again at this one after a restart
-  return next + s.every;
-}
-}  // namespace
-
-// A case resumed with other probes or writers than the checkpoint's (allowed: the outputs may
-// differ): the checkpoint's due times go to the models at their places, models beyond them
-// start at their first due time from now (first_due()).
-void CoupledLoop::resume_schedules(double t, double dt) {
-  for (std::size_t i = next_probe_.size(); i < models_.probes.size(); ++i)
-    next_probe_.push_back(first_due(models_.probes[i], t, dt));
-  for (std::size_t i = next_writer_.size(); i < models_.writers.size(); ++i)
-    next_writer_.push_back(first_due(models_.writers[i], t, dt));
-  next_probe_.resize(models_.probes.size());
-  next_writer_.resize(models_.writers.size());
-}
-
-void CoupledLoop::sample_due() {
-  const double t = state_.step.time;
-  bool checked = false;  // the state is checked once before the first sample that is due
-  auto check_once = [&] {
-    if (!checked) check_blow_up();
-    checked = true;
-  };
-  for (std::size_t i = 0; i < models_.probes.size(); ++i) {
-    if (t + time_epsilon * steps_.dem < next_probe_[i]) continue;
-    check_once();
-    ScopedPhase timed(timer_, Phase::probes);
-    models_.probes[i].model->sample(state_);
-    next_probe_[i] = next_due(models_.probes[i], next_probe_[i], t, steps_.dem);
-  }
-  for (std::size_t i = 0; i < models_.writers.size(); ++i) {
-    if (t + time_epsilon * steps_.dem < next_writer_[i]) continue;
-    check_once();
-    ScopedPhase timed(timer_, Phase::writers);
-    models_.writers[i].model->write(state_);
-    next_writer_[i] = next_due(models_.writers[i], next_writer_[i], t, steps_.dem);
-  }
-  if (checked) files_->check();  // something was sampled: a write the disk refused ends the run now
-}
 
 std::string CoupledLoop::stop_due() const {
   if (state_.step.time < settings_.stop_after) return "";
