@@ -35,6 +35,7 @@ add_library(quicksand_core SHARED
   src/loop/loop_checkpoints.cpp
   src/loop/loop_schedules.cpp
   src/loop/loop_stages.cpp
+  src/loop/snapshot_triggers.cpp
   src/loop/domain_reader.cpp
   src/loop/particle_stop_events.cpp
   src/loop/phase_timer.cpp

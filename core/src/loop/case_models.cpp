@@ -10,9 +10,16 @@ namespace quicksand {
 namespace {
 template <class I>
 Scheduled<I> scheduled(std::shared_ptr<I> model, const ModelSelection& m) {
-  Scheduled<I> s{std::move(model), m.common.at("every").get<double>(), {}, m.pointer, m.type};
+  Scheduled<I> s{std::move(model), m.common.at("every").get<double>(), {}, m.pointer, m.type, std::nullopt};
   if (m.common.contains("at")) s.at = m.common["at"].get<std::vector<double>>();
   std::sort(s.at.begin(), s.at.end());
+  if (m.common.contains("failure_snapshots")) {  // its defaults filled from the case schema
+    const auto& f = m.common["failure_snapshots"];
+    FailureSnapshots snapshots{std::nullopt, f.at("lead").get<double>(), f.at("lag").get<double>(),
+                               f.at("buffer").get<std::size_t>(), f.at("regular").get<bool>()};
+    if (f.contains("probe")) snapshots.probe = f["probe"].get<std::size_t>();
+    s.failure = snapshots;
+  }
   return s;
 }
 

@@ -33,6 +33,7 @@ CoupledLoop::CoupledLoop(RunSettings settings, CaseModels models, SimulationStat
       stop_events_(settings_) {
   state_.gravity = settings_.gravity;
   run_.files = files_.get();
+  run_.events = &events_;
 }
 
 
@@ -168,6 +169,7 @@ void CoupledLoop::check_models() {
   }
   for (const auto& p : models_.probes) checked(p.pointer, [&] { p.model->check(state_); });
   for (const auto& w : models_.writers) checked(w.pointer, [&] { w.model->check(state_); });
+  triggers_.setup(models_);
 }
 
 void CoupledLoop::update_neighbours() {

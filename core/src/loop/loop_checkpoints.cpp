@@ -108,6 +108,7 @@ void CoupledLoop::restore_probe_states() {
     }
     io::BinaryReader blob(probe_states_[i].second);
     p.model->restore(blob);
+    pass_failure_news(i, state_.step.time);  // what it saw before the checkpoint
   }
 }
 

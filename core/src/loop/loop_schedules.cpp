@@ -62,15 +62,28 @@ void CoupledLoop::sample_due() {
     ScopedPhase timed(timer_, Phase::probes);
     models_.probes[i].model->sample(state_);
     next_probe_[i] = next_due(models_.probes[i], next_probe_[i], t, steps_.dem);
+    pass_failure_news(i, t);
+    if (triggers_.is_source(i)) triggers_.keep(state_);
   }
   for (std::size_t i = 0; i < models_.writers.size(); ++i) {
-    if (t + time_epsilon * steps_.dem < next_writer_[i]) continue;
+    if (t + time_epsilon * steps_.dem < next_writer_[i] || !triggers_.regular(i)) continue;
     check_once();
     ScopedPhase timed(timer_, Phase::writers);
     models_.writers[i].model->write(state_);
     next_writer_[i] = next_due(models_.writers[i], next_writer_[i], t, steps_.dem);
   }
+  if (triggers_.active()) {
+    ScopedPhase timed(timer_, Phase::writers);
+    if (triggers_.write_due(state_, models_, *files_)) checked = true;
+  }
   if (checked) files_->check();  // something was sampled: a write the disk refused ends the run now
+}
+
+void CoupledLoop::pass_failure_news(std::size_t probe, double now) {
+  for (FailureNews& news : events_.take_failure_news()) {
+    news.source = probe;
+    triggers_.observe(news, now);
+  }
 }
 
 }  // namespace quicksand

@@ -1,4 +1,6 @@
 #pragma once
+#include <string>
+
 #include "quicksand/family.hpp"
 #include "quicksand/io/binary_stream.hpp"
 #include "quicksand/interfaces/pluggable.hpp"
@@ -26,6 +28,15 @@ class AnalysisProbe : public Pluggable {
   virtual void save(io::BinaryWriter&) const {}
   /// Reads what save() wrote, after initialize() on a restart: the probe goes on as if never stopped.
   virtual void restore(io::BinaryReader&) {}
+  /// Whether the probe publishes FailureNews (RunContext::events): snapshot triggers may name it.
+  virtual bool publishes_failure_windows() const { return false; }
+  /// Whether the probe has snapshot outputs (histograms, maps) that snapshot() writes: only such
+  /// a probe may take "failure_snapshots".
+  virtual bool has_snapshots() const { return false; }
+  /// Writes the snapshot outputs only (no series row, no running state changed) for `state`,
+  /// labelled "pre_failure", "during_failure" or "post_failure"; `state` may be an earlier one
+  /// kept by the loop (its step.time says when).
+  virtual void snapshot(const SimulationState&, const std::string& /*label*/) {}
 };
 
 }  // namespace quicksand

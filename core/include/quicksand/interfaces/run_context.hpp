@@ -1,6 +1,7 @@
 #pragma once
 #include <filesystem>
 
+#include "quicksand/interfaces/run_events.hpp"
 #include "quicksand/io/output_files.hpp"
 
 namespace quicksand {
@@ -12,6 +13,9 @@ struct RunContext {
   /// The run's output files: open series and streams and write whole files through it, so that
   /// every write is checked, series are flushed at checkpoints and resume whole on a restart.
   io::OutputFiles* files = nullptr;
+  /// Where models publish events (failure news) for the loop and the other models; null outside
+  /// a run (a model must accept that).
+  RunEvents* events = nullptr;
 };
 
 }  // namespace quicksand

@@ -19,6 +19,16 @@
 
 namespace quicksand {
 
+/// A sampled model's "failure_snapshots" (schemas/case.schema.json): snapshots before, during
+/// and after the run's first failure window (docs/snapshot_triggers.md).
+struct FailureSnapshots {
+  std::optional<std::size_t> probe;  ///< index in /probes of the probe whose windows count; none: the first that publishes them
+  double lead = 0;         ///< pre-failure: this long before the window's start (its local maximum), s
+  double lag = 0;          ///< post-failure: this long after the window's end (its local minimum), s
+  std::size_t buffer = 0;  ///< most states kept for the pre-failure snapshot
+  bool regular = false;    ///< also write on the model's every/at schedule (writers; probes always sample)
+};
+
 /// A model sampled at a fixed interval of simulated time, at every DEM step (every = 0), or at
 /// listed times only (`at` not empty).
 template <class I>
@@ -28,6 +38,7 @@ struct Scheduled {
   std::vector<double> at;  ///< listed sampling times, s, ascending (replaces `every` when not empty)
   std::string pointer;  ///< where it sits in the case, for messages
   std::string type;     ///< its registered type name
+  std::optional<FailureSnapshots> failure;  ///< its "failure_snapshots", if any
 };
 
 /// The box whose particles a source inserts frozen (its "freeze" key), m; unbounded where the

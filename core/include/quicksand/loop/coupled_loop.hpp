@@ -19,6 +19,7 @@
 #include "quicksand/loop/particle_stop_events.hpp"
 #include "quicksand/loop/phase_timer.hpp"
 #include "quicksand/loop/run_settings.hpp"
+#include "quicksand/loop/snapshot_triggers.hpp"
 #include "quicksand/state/simulation_state.hpp"
 
 namespace quicksand {
@@ -109,6 +110,8 @@ class CoupledLoop {
   void fluid_audit_due();
   void dem_substep();
   void sample_due();
+  /// Hands the failure news probe `probe` published to the snapshot triggers, at time `now` (s).
+  void pass_failure_news(std::size_t probe, double now);
   void resume_schedules(double t, double dt);  // due times (s) for the probes and writers a checkpoint lacks
   void check_finite() const;
   /// check_finite(), and the deepest contact's overlap against /run/check/max_overlap (RunDiverged).
@@ -159,6 +162,8 @@ class CoupledLoop {
   double next_checkpoint_ = 0;
   double next_audit_ = 0;
   std::unique_ptr<io::OutputFiles> files_;
+  RunEvents events_;           // what the models publish (RunContext::events)
+  SnapshotTriggers triggers_;  // the models' failure_snapshots
   std::ostream* audit_ = nullptr;  // fluid_audit.csv
   bool restored_ = false;
   std::vector<std::pair<std::string, std::string>> probe_states_;  // read from a checkpoint: type, bytes
