@@ -1,5 +1,5 @@
 quicksand_add_plugin(shear_cell
-  SOURCES src/plugin.cpp src/servo_normal_stress.cpp src/shear_probe.cpp src/shear_velocity.cpp
+  SOURCES src/failure_windows.cpp src/plugin.cpp src/servo_normal_stress.cpp src/shear_probe.cpp src/shear_velocity.cpp
   SCHEMAS ${PROJECT_SOURCE_DIR}/schemas/controller/servo_normal_stress.schema.json
           ${PROJECT_SOURCE_DIR}/schemas/controller/shear_velocity.schema.json
           ${PROJECT_SOURCE_DIR}/schemas/controller/shear_stress.schema.json

@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 
+#include "failure_window_log.hpp"
 #include "friction_drop.hpp"
 #include "quicksand/interfaces/analysis_probe.hpp"
 #include "quicksand/parameters.hpp"
@@ -12,8 +13,10 @@ namespace quicksand::shear {
 /// What every shear run reports (conventions.md, shear-cell quantities), as CSV at its
 /// interval: tau, sigma_n, sigma'_c, pore pressure at the base, layer mean and top, mu_app and
 /// mu_c, plate velocity, layer thickness, shear displacement and strain, eps_v, kinetic energy,
-/// contact count; and the failure onset (failure.json): the first friction drop, and the
-/// slip onset (the plate faster than slip_speed along x). Schemas/probe/shear.schema.json.
+/// contact count, bulk porosity; and the failure onset (failure.json): the first friction drop,
+/// the slip onset (the plate faster than slip_speed along x) and every failure window
+/// (failure_windows.hpp), whose news it publishes through the run's events for snapshot
+/// triggers. schemas/probe/shear.schema.json.
 class ShearProbe final : public AnalysisProbe {
  public:
   explicit ShearProbe(Parameters& params);
@@ -24,15 +27,21 @@ class ShearProbe final : public AnalysisProbe {
   void finalize() override;
   void save(io::BinaryWriter& out) const override;
   void restore(io::BinaryReader& in) override;
+  bool publishes_failure_windows() const override { return true; }
 
  private:
   double thickness(const SimulationState& state) const;
+  /// Bulk porosity (1): the fluid grid's (1 - deposited solid / grid volume) when a fluid is
+  /// active, else 1 - the non-plate particles' volume / (plate area x thickness h, m).
+  double porosity(const SimulationState& state, double h) const;
   void write_failure() const;
+  void publish(double time, bool restored) const;  // the failure news of the sample at `time` (s)
 
   std::string top_name_, bottom_name_, pressure_choice_, file_;
   std::size_t top_ = 0;
   std::optional<std::size_t> bottom_;
   FrictionDropDetector detector_;
+  FailureWindowLog windows_;
   double slip_speed_;
   double after_;  // s: no onset is detected before
   struct SlipOnset {
@@ -43,6 +52,7 @@ class ShearProbe final : public AnalysisProbe {
   bool first_ = true;
   std::ostream* out_ = nullptr;  // owned by the run's OutputFiles
   io::OutputFiles* files_ = nullptr;  // the run's: failure.json is written whole through it
+  RunEvents* events_ = nullptr;       // the run's: where the failure news goes (may be null)
 };
 
 }  // namespace quicksand::shear

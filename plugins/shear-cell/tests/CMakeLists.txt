@@ -1,4 +1,4 @@
-add_executable(shear_cell_tests shear_kernels_test.cpp)
+add_executable(shear_cell_tests shear_kernels_test.cpp failure_windows_test.cpp ../src/failure_windows.cpp)
 target_include_directories(shear_cell_tests PRIVATE ../src ${PROJECT_SOURCE_DIR}/core/include)
 target_link_libraries(shear_cell_tests PRIVATE GTest::gtest_main)
 quicksand_set_warnings(shear_cell_tests)
