@@ -4,3 +4,6 @@ find_program(QUICKSAND_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQU
 add_test(NAME io.vtk_read_by_vtk
          COMMAND ${QUICKSAND_DEBIAN_PYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/vtk_output_test.py" "$<TARGET_FILE:quicksand>"
                  "${CMAKE_CURRENT_BINARY_DIR}/vtk_work")
+add_test(NAME io.vtk_fields
+         COMMAND ${QUICKSAND_DEBIAN_PYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/vtk_fields_test.py" "$<TARGET_FILE:quicksand>"
+                 "${CMAKE_CURRENT_BINARY_DIR}/vtk_fields_work")

@@ -2,10 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "quicksand/dem/contact_graph.hpp"
+#include "chain_forces.hpp"
 #include "vtp_format.hpp"
 
 namespace quicksand::io {
@@ -28,7 +31,12 @@ void VtkWriter::initialize(const SimulationState&, const RunContext& run) {
 }
 
 void VtkWriter::write(const SimulationState& state) {
-  const std::size_t k = times_.size();
+  // The next number not yet in the collection (after a restart the collection may hold a
+  // pre-failure snapshot numbered after snapshots it no longer lists).
+  std::size_t k = times_.size();
+  while (std::find(particle_files_.begin(), particle_files_.end(), fmt::format("{}/particles_{:06d}.vtp", folder_, k)) !=
+         particle_files_.end())
+    ++k;
   const std::string particles = fmt::format("{}/particles_{:06d}.vtp", folder_, k);
   write_particles(state, particles);
   times_.push_back(state.step.time);
@@ -50,7 +58,7 @@ void VtkWriter::write(const SimulationState& state) {
 void VtkWriter::write_particles(const SimulationState& state, const std::string& file) const {
   const auto& p = state.particles;
   const std::size_t n = p.size();
-  std::vector<double> points(3 * n), radius(n), v(3 * n), w(3 * n), f(3 * n), turned(n);
+  std::vector<double> points(3 * n), radius(n), v(3 * n), w(3 * n), f(3 * n), turned(n), angle(n);
   std::vector<std::int64_t> tag(n), motion(n), coordination(n, 0), connectivity(n), offsets(n);
   for (const auto& [a, b] : dem::touching_contacts(state)) ++coordination[a], ++coordination[b];
   for (std::size_t i = 0; i < n; ++i) {
@@ -64,6 +72,7 @@ void VtkWriter::write_particles(const SimulationState& state, const std::string&
     }
     radius[i] = p.radius[i];
     turned[i] = p.turned[i];
+    angle[i] = std::sqrt(p.rx[i] * p.rx[i] + p.ry[i] * p.ry[i] + p.rz[i] * p.rz[i]);
     tag[i] = static_cast<std::int64_t>(p.tag[i]);
     motion[i] = static_cast<std::int64_t>(p.motion[i]);
     connectivity[i] = static_cast<std::int64_t>(i);
@@ -72,7 +81,8 @@ void VtkWriter::write_particles(const SimulationState& state, const std::string&
   std::ostringstream out;
   write_polydata(out, points, {Cells::verts, connectivity, offsets},
                  {float64_array("radius", radius), float64_array("velocity", v, 3), float64_array("angular_velocity", w, 3),
-                  float64_array("rotation", turned), int64_array("coordination", coordination),
+                  float64_array("rotation", turned), float64_array("rotation_angle", angle),
+                  int64_array("coordination", coordination),
                   float64_array("force", f, 3), int64_array("motion", motion), int64_array("tag", tag)},
                  {});
   files_->write_file(file, out.str());
@@ -95,9 +105,11 @@ void VtkWriter::write_contacts(const SimulationState& state, const std::string& 
       tangential.push_back(pairs.tangential_force[k]);
     }
   }
+  const ChainForces chains = chain_forces(normal);
   std::ostringstream out;
   write_polydata(out, points, {Cells::lines, connectivity, offsets}, {},
-                 {float64_array("normal_force", normal), float64_array("tangential_force", tangential)});
+                 {float64_array("normal_force", normal), float64_array("tangential_force", tangential),
+                  float64_array("normal_force_ratio", chains.ratio), float64_array("log10_normal_force_ratio", chains.log10)});
   files_->write_file(file, out.str());
 }
 

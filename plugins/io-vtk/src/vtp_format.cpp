@@ -1,5 +1,7 @@
 #include "vtp_format.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include <cstdlib>
@@ -90,7 +92,11 @@ Collection read_collection(const std::filesystem::path& file, double before) {
 
 void write_collection(std::ostream& out, const std::vector<double>& times, const std::vector<std::string>& files) {
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
-  for (std::size_t k = 0; k < files.size(); ++k)
+  // In time order: a pre-failure snapshot (failure_snapshots) is written after later ones.
+  std::vector<std::size_t> order(files.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return times[a] < times[b]; });
+  for (const std::size_t k : order)
     out << fmt::format("<DataSet timestep=\"{:.9e}\" part=\"0\" file=\"{}\"/>\n", times[k], files[k]);
   out << "</Collection>\n</VTKFile>\n";
 }
