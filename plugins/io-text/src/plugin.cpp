@@ -1,9 +1,10 @@
 // Plugin "io_text": text outputs (LAMMPS data files, CSV time series, fluid profiles and monitors,
-// contacts).
+// contacts, pressure slices).
 #include "contacts_writer.hpp"
 #include "fluid_monitor_writer.hpp"
 #include "fluid_profiles_writer.hpp"
 #include "lammps_data_writer.hpp"
+#include "pressure_slice_writer.hpp"
 #include "quicksand/plugin_descriptor.hpp"
 #include "quicksand/plugin_schemas.hpp"
 #include "quicksand/registrar.hpp"
@@ -23,6 +24,8 @@ void register_into(Registrar& r) {
                                      plugin_schemas::schema("writer/fluid_monitor"), {}});
   r.add<Writer, ContactsWriter>({"contacts", "one row per touching contact: forces, spring, sliding (CSV)",
                                  plugin_schemas::schema("writer/contacts"), {}});
+  r.add<Writer, PressureSliceWriter>({"pressure_slice", "excess pore pressure and p/E on a vertical x-z section (CSV)",
+                                      plugin_schemas::schema("writer/pressure_slice"), {}});
 }
 
 const PluginDescriptor descriptor = make_plugin_descriptor("io_text", QUICKSAND_PLUGIN_VERSION, &register_into);

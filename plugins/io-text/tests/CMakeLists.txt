@@ -1,0 +1,5 @@
+add_executable(io_text_tests pressure_slice_test.cpp)
+target_include_directories(io_text_tests PRIVATE ../src)
+target_link_libraries(io_text_tests PRIVATE Quicksand::core GTest::gtest_main)
+quicksand_set_warnings(io_text_tests)
+gtest_discover_tests(io_text_tests DISCOVERY_MODE PRE_TEST)
