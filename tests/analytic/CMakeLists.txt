@@ -5,3 +5,9 @@ add_executable(analytic_tests contact_impact_test.cpp contact_motion_test.cpp pl
 target_link_libraries(analytic_tests PRIVATE quicksand_test_support GTest::gtest_main)
 quicksand_set_warnings(analytic_tests)
 gtest_discover_tests(analytic_tests DISCOVERY_MODE PRE_TEST)
+
+# probe.fabric and probe.stress through the CLI (issue 17).
+add_executable(micromechanics_tests micromechanics_test.cpp micromechanics_box_test.cpp analytic_cases.cpp)
+target_link_libraries(micromechanics_tests PRIVATE quicksand_test_support GTest::gtest_main)
+quicksand_set_warnings(micromechanics_tests)
+gtest_discover_tests(micromechanics_tests DISCOVERY_MODE PRE_TEST)
