@@ -24,8 +24,8 @@ void register_into(Registrar& r) {
       {"packing_fraction", "solid fraction of a box (CSV)", plugin_schemas::schema("probe/packing_fraction"), {}});
   r.add<AnalysisProbe, FabricProbe>({"fabric", "fabric anisotropy of the contact network: a_c, a_F, a_s, 3-D tensors, rose histograms (CSV)",
                                      plugin_schemas::schema("probe/fabric"),
-                                     {"Rothenburg & Bathurst (1989) Geotechnique 39:601", "Ouadfel & Rothenburg (2001) Comput. Geotech. 28:625",
-                                      "Radjai et al. (1998) Phys. Rev. Lett. 80:61", "Guo & Zhao (2013) Geotechnique 63, doi 10.1680/geot.12.P.040"}});
+                                     {"Rothenburg & Bathurst (1989) Geotechnique 39:601", "Ouadfel & Rothenburg (2001) Mech. Mater. 33:201",
+                                      "Radjai et al. (1998) Phys. Rev. Lett. 80:61", "Zhao & Guo (2013) Geotechnique 63:695, doi 10.1680/geot.12.P.040"}});
   r.add<AnalysisProbe, StressProbe>({"stress", "Love-Weber average stress of the layer or a box (CSV)", plugin_schemas::schema("probe/stress"),
                                      {"Love (1927); Weber (1966) Bull. Liaison Ponts Chauss. 20:1"}});
 }
