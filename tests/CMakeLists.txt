@@ -24,6 +24,12 @@ add_test(NAME example.sheared_layer
 '$<TARGET_FILE:quicksand>' run '${sheared_layer}/pressurize.json' --from '${CMAKE_CURRENT_BINARY_DIR}/layer.qsc' \
 --reset shear --reset rotation --output '${CMAKE_CURRENT_BINARY_DIR}/examples/sheared_layer' --overwrite \
 --set /run/duration=2e-4 --set /run/output/progress=none")
+# The micromechanics check case (docs/plugins/probe/stress.md) from the same layer, a few steps.
+add_test(NAME example.sheared_layer_steady_shear
+         COMMAND bash -c "xz -dc '${sheared_layer}/layer.qsc.xz' > '${CMAKE_CURRENT_BINARY_DIR}/layer_steady.qsc' && \
+'$<TARGET_FILE:quicksand>' run '${sheared_layer}/steady_shear.json' --from '${CMAKE_CURRENT_BINARY_DIR}/layer_steady.qsc' \
+--reset shear --output '${CMAKE_CURRENT_BINARY_DIR}/examples/steady_shear' --overwrite \
+--set /run/duration=2e-4 --set /run/output/progress=none")
 if(EXISTS "${PROJECT_SOURCE_DIR}/../shared/peers/data/settled_10k_mu0.5.data.gz")
   add_test(NAME example.sheared_layer_preshear
            COMMAND bash -c "gunzip -c '${PROJECT_SOURCE_DIR}/../shared/peers/data/settled_10k_mu0.5.data.gz' > '${CMAKE_CURRENT_BINARY_DIR}/bed10k.data' && \

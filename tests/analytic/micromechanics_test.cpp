@@ -116,5 +116,17 @@ TEST(FabricProbe, ColumnsAlongZGiveTheStatedTensor) {
   EXPECT_NEAR(h.column("force_fraction")[2], 1.0, 1e-6);
 }
 
+TEST(StressProbe, RefusesAnUnknownPlateAndARegionBesideAPlate) {
+  // Refused before the run, at the probe's key, with the plates there are (exit 2: the case).
+  TempDir dir("stress");
+  Outcome o;
+  json c = column_stack({{{"type", "stress"}, {"plate", "lid"}}});
+  EXPECT_THROW(run_case(dir, "lid", c, &o), std::runtime_error);
+  EXPECT_NE(o.err.find("at /probes/0/plate\n  there is no plate named 'lid'\n  one of: bottom, top"), std::string::npos) << o.err;
+  c["probes"][0] = {{"type", "stress"}, {"plate", "top"}, {"region", {{"lower", {0, 0, 0}}, {"upper", {1, 1, 1}}}}};
+  EXPECT_THROW(run_case(dir, "both", c, &o), std::runtime_error);
+  EXPECT_NE(o.err.find("at /probes/0/region\n  a region and a plate were both given"), std::string::npos) << o.err;
+}
+
 }  // namespace
 }  // namespace quicksand::test
