@@ -126,7 +126,7 @@ TEST(StressProbe, PeriodicBoxInMotionEqualsTheContactVirial) {
   // tangential forces build up: the probe's sigma over the whole box equals sum_c f l / V summed
   // here from the contacts writer's rows, f = F_n n - F_t (the writer's F_t acts on i),
   // l = (r_i + r_j - overlap) n, with no periodic image of our own. The probe writes 10
-  // significant digits: tolerance 1e-7 of p. Measured: p = 36.1 kPa at t = 0 (914 contacts), 2.08
+  // significant digits: tolerance 1e-7 of p. Measured: p = 36.9 kPa at t = 0 (914 contacts), 2.08
   // kPa at 41 us (297 contacts: the overlaps relax into motion).
   const Packing p = compressed_packing(1500, 0.93, true);
   const json probes = {

@@ -122,10 +122,17 @@ TEST(StressProbe, RefusesAnUnknownPlateAndARegionBesideAPlate) {
   Outcome o;
   json c = column_stack({{{"type", "stress"}, {"plate", "lid"}}});
   EXPECT_THROW(run_case(dir, "lid", c, &o), std::runtime_error);
-  EXPECT_NE(o.err.find("at /probes/0/plate\n  there is no plate named 'lid'\n  one of: bottom, top"), std::string::npos) << o.err;
-  c["probes"][0] = {{"type", "stress"}, {"plate", "top"}, {"region", {{"lower", {0, 0, 0}}, {"upper", {1, 1, 1}}}}};
+  EXPECT_NE(
+      o.err.find("at /probes/0/plate\n  there is no plate named 'lid'\n  one of: bottom, top"),
+      std::string::npos)
+      << o.err;
+  c["probes"][0] = {{"type", "stress"},
+                    {"plate", "top"},
+                    {"region", {{"lower", {0, 0, 0}}, {"upper", {1, 1, 1}}}}};
   EXPECT_THROW(run_case(dir, "both", c, &o), std::runtime_error);
-  EXPECT_NE(o.err.find("at /probes/0/region\n  a region and a plate were both given"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("at /probes/0/region\n  a region and a plate were both given"),
+            std::string::npos)
+      << o.err;
 }
 
 }  // namespace
