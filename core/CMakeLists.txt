@@ -42,7 +42,7 @@ add_library(quicksand_core SHARED
   src/loop/run_settings.cpp
   src/state/material_table.cpp
   src/state/particle_arrays.cpp
-  src/state/particle_measures.cpp)
+  src/state/particle_measures.cpp src/state/layer_measures.cpp src/state/height_bins.cpp)
 add_library(Quicksand::core ALIAS quicksand_core)
 set_target_properties(quicksand_core PROPERTIES EXPORT_NAME core OUTPUT_NAME quicksand_core
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})

@@ -1,6 +1,6 @@
 quicksand_add_plugin(shear_cell
   SOURCES src/plugin.cpp src/servo_normal_stress.cpp src/shear_probe.cpp src/shear_velocity.cpp src/failure_windows.cpp
-          src/layer_measures.cpp src/height_bins.cpp src/velocity_fit.cpp src/layer_profile.cpp
+          src/velocity_fit.cpp src/layer_profile.cpp
           src/layer_profiles_probe.cpp src/rheology_probe.cpp
   SCHEMAS ${PROJECT_SOURCE_DIR}/schemas/controller/servo_normal_stress.schema.json
           ${PROJECT_SOURCE_DIR}/schemas/controller/shear_velocity.schema.json

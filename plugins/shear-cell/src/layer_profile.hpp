@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "height_bins.hpp"
+#include "quicksand/state/height_bins.hpp"
 #include "quicksand/io/binary_stream.hpp"
 #include "quicksand/state/particle_arrays.hpp"
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "layer_measures.hpp"
+#include "quicksand/state/layer_measures.hpp"
 #include "plate_lookup.hpp"
 #include "quicksand/dem/contact_graph.hpp"
 #include "quicksand/errors.hpp"

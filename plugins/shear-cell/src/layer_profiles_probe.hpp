@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "height_bins.hpp"
+#include "quicksand/state/height_bins.hpp"
 #include "layer_profile.hpp"
 #include "quicksand/interfaces/analysis_probe.hpp"
 #include "quicksand/parameters.hpp"

@@ -4,7 +4,7 @@
 
 #include <numbers>
 
-#include "layer_measures.hpp"
+#include "quicksand/state/layer_measures.hpp"
 #include "plate_lookup.hpp"
 #include "quicksand/errors.hpp"
 #include "rheology_numbers.hpp"

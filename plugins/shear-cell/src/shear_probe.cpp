@@ -5,7 +5,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "layer_measures.hpp"
+#include "quicksand/state/layer_measures.hpp"
 #include "plate_lookup.hpp"
 #include "quicksand/dem/contact_graph.hpp"
 #include "quicksand/state/particle_measures.hpp"

@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "height_bins.hpp"
+#include "quicksand/state/height_bins.hpp"
 #include "quicksand/state/particle_arrays.hpp"
 
 namespace quicksand::shear {

@@ -7,7 +7,7 @@
 #include <numbers>
 #include <random>
 
-#include "height_bins.hpp"
+#include "quicksand/state/height_bins.hpp"
 #include "layer_profile.hpp"
 #include "rheology_numbers.hpp"
 

@@ -7,7 +7,7 @@
 
 namespace quicksand::shear {
 
-// What the shear cell's probes (shear, rheology, layer_profiles) read off the plates and the
+// What the shear cell's probes (shear, rheology, layer_profiles, stress) read off the plates and the
 // fluid, defined once (conventions.md, shear-cell quantities). SI units, stresses
 // compression-positive.
 

@@ -1,4 +1,4 @@
-#include "height_bins.hpp"
+#include "quicksand/state/height_bins.hpp"
 
 namespace quicksand::shear {
 

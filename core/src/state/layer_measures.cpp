@@ -1,9 +1,9 @@
-#include "layer_measures.hpp"
+#include "quicksand/state/layer_measures.hpp"
 
 #include <algorithm>
 #include <limits>
 
-#include "height_bins.hpp"
+#include "quicksand/state/height_bins.hpp"
 
 namespace quicksand::shear {
 
