@@ -22,6 +22,7 @@ add_executable(core_tests
   loader_test.cpp
   neighbour_list_test.cpp
   parameters_test.cpp
+  particle_measures_test.cpp
   rayleigh_time_test.cpp
   schema_check_test.cpp
   time_function_test.cpp

@@ -41,7 +41,7 @@ void CoordinationProbe::sample(const SimulationState& state) {
   if (region_) {
     std::size_t inside = 0, sum = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
-      if (p.motion[i] == ParticleMotion::free && centre_inside(p, i, region_->lower, region_->upper))
+      if (p.motion[i] == ParticleMotion::free && centre_inside(p, i, state.domain.box, region_->lower, region_->upper))
         ++inside, sum += count[i];
     }
     *out_ << fmt::format(",{},{:.6f}", inside, inside ? static_cast<double>(sum) / static_cast<double>(inside) : 0.0);

@@ -9,10 +9,11 @@
 
 namespace quicksand::probes {
 
-double packing_fraction(const ParticleArrays& p, const std::array<double, 3>& lower, const std::array<double, 3>& upper) {
+double packing_fraction(const ParticleArrays& p, const Box& domain, const std::array<double, 3>& lower,
+                        const std::array<double, 3>& upper) {
   double solid = 0;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (centre_inside(p, i, lower, upper)) solid += 4.0 / 3.0 * std::numbers::pi * p.radius[i] * p.radius[i] * p.radius[i];
+    if (centre_inside(p, i, domain, lower, upper)) solid += 4.0 / 3.0 * std::numbers::pi * p.radius[i] * p.radius[i] * p.radius[i];
   return solid / ((upper[0] - lower[0]) * (upper[1] - lower[1]) * (upper[2] - lower[2]));
 }
 
@@ -32,7 +33,7 @@ void PackingFraction::initialize(const SimulationState&, const RunContext& run) 
 }
 
 void PackingFraction::sample(const SimulationState& state) {
-  *out_ << fmt::format("{:.9e},{:.6f}\n", state.step.time, packing_fraction(state.particles, lower_, upper_));
+  *out_ << fmt::format("{:.9e},{:.6f}\n", state.step.time, packing_fraction(state.particles, state.domain.box, lower_, upper_));
 }
 
 void PackingFraction::finalize() { out_ = nullptr; }

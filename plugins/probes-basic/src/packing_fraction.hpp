@@ -22,7 +22,9 @@ class PackingFraction final : public AnalysisProbe {
   std::ostream* out_ = nullptr;  // owned by the run's OutputFiles
 };
 
-/// Volume of the spheres of `p` whose centres lie in [lower, upper], divided by the box volume.
-double packing_fraction(const ParticleArrays& p, const std::array<double, 3>& lower, const std::array<double, 3>& upper);
+/// Volume of the spheres of `p` whose centres (wrapped into the periodic `domain`) lie in
+/// [lower, upper], divided by the box volume.
+double packing_fraction(const ParticleArrays& p, const Box& domain, const std::array<double, 3>& lower,
+                        const std::array<double, 3>& upper);
 
 }  // namespace quicksand::probes

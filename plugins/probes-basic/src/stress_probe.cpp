@@ -9,6 +9,7 @@
 #include "plate_lookup.hpp"  // plugins/shear-cell/src: the plate names as probe.shear reads them
 #include "quicksand/errors.hpp"
 #include "quicksand/state/layer_measures.hpp"
+#include "quicksand/state/particle_measures.hpp"
 #include "stress_kernel.hpp"
 
 namespace quicksand::probes {
@@ -24,16 +25,6 @@ std::array<double, 3> position(const ParticleArrays& p, std::size_t i) {
   return {p.x[i], p.y[i], p.z[i]};
 }
 }  // namespace
-
-// Whether centre x lies in the region (bounds included), x wrapped into the domain along its
-// periodic axes first: between neighbour builds a particle may sit just past a periodic face.
-bool StressProbe::inside(const Box& box, const Region& r, std::array<double, 3> x) {
-  for (int k = 0; k < 3; ++k) {
-    if (box.periodic[k]) x[k] -= box.length(k) * std::floor((x[k] - box.lower[k]) / box.length(k));
-    if (x[k] < r.lower[k] || x[k] > r.upper[k]) return false;
-  }
-  return true;
-}
 
 StressProbe::StressProbe(Parameters& params)
     : top_name_(params.has("plate") ? params.string("plate") : ""),
@@ -150,7 +141,7 @@ void StressProbe::sample(const SimulationState& state) {
   double mass = 0;
   std::array<double, 3> momentum{};
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.motion[i] != ParticleMotion::free || !inside(state.domain.box, r, position(p, i)))
+    if (p.motion[i] != ParticleMotion::free || !centre_inside(p, i, state.domain.box, r.lower, r.upper))
       continue;
     counted[i] = 1, ++particles;
     mass += p.mass[i], momentum[0] += p.mass[i] * p.vx[i], momentum[1] += p.mass[i] * p.vy[i],

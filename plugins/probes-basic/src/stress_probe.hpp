@@ -29,7 +29,6 @@ class StressProbe final : public AnalysisProbe {
     double volume;                       // m^3
   };
   Region region(const SimulationState& state) const;
-  static bool inside(const Box& box, const Region& r, std::array<double, 3> x);
   Tensor3 contact_sum(const SimulationState& state, const std::vector<std::uint8_t>& counted,
                       std::size_t& contacts) const;
 
