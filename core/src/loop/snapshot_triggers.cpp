@@ -18,6 +18,33 @@ ParameterError refused(const std::string& pointer, const std::string& what, cons
 }
 }  // namespace
 
+namespace {
+// The pairs of `from` whose spheres overlap (centre distance < r_i + r_j, as
+// dem::touching_contacts), with their forces and history, into `to` (its memory reused). The
+// generation is changed so that no cache of pair indices takes `to` for `from`.
+void copy_touching_pairs(const dem::PairList& from, const ParticleArrays& p, dem::PairList& to) {
+  const std::size_t stride = from.stride;
+  to.stride = stride, to.generation = ~from.generation;
+  to.i.clear(), to.j.clear(), to.history.clear(), to.normal_force.clear(), to.tangential_force.clear();
+  to.tangential_vector.clear(), to.sliding.clear();
+  for (std::size_t k = 0; k < from.size(); ++k) {
+    const std::uint32_t i = from.i[k], j = from.j[k];
+    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
+    const double reach = p.radius[i] + p.radius[j];
+    if (dx * dx + dy * dy + dz * dz >= reach * reach) continue;
+    to.i.push_back(i), to.j.push_back(j);
+    to.history.insert(to.history.end(), from.history.begin() + static_cast<std::ptrdiff_t>(k * stride),
+                      from.history.begin() + static_cast<std::ptrdiff_t>((k + 1) * stride));
+    if (k < from.normal_force.size()) to.normal_force.push_back(from.normal_force[k]);
+    if (k < from.tangential_force.size()) to.tangential_force.push_back(from.tangential_force[k]);
+    if (3 * k + 2 < from.tangential_vector.size())
+      to.tangential_vector.insert(to.tangential_vector.end(), from.tangential_vector.begin() + static_cast<std::ptrdiff_t>(3 * k),
+                                  from.tangential_vector.begin() + static_cast<std::ptrdiff_t>(3 * k + 3));
+    if (k < from.sliding.size()) to.sliding.push_back(from.sliding[k]);
+  }
+}
+}  // namespace
+
 void SnapshotTriggers::setup(const CaseModels& models) {
   std::optional<std::size_t> named;
   const auto add = [&](bool writer, std::size_t i, const auto& s) {
@@ -78,22 +105,34 @@ void SnapshotTriggers::observe(const FailureNews& news, double now) {
 
 void SnapshotTriggers::keep(const SimulationState& state) {
   if (!active() || (news_ && news_->first)) return;  // the pre-failure snapshots are written
-  Kept& k = kept_.emplace_back(Kept{state, state.pairs ? *state.pairs : dem::PairList{},
-                                    state.wall_pairs ? *state.wall_pairs : dem::WallPairList{}});
+  // A state dropped earlier is reused (assigning into its arrays keeps their memory), and only the
+  // touching pairs are kept: the snapshots' writers and probes see no other, and the candidate
+  // list is several times longer (on the reduced study's 10k-sphere layer a kept state costs
+  // about 2 ms for the particles and 5 ms for the touching pairs; docs/benchmarks.md).
+  Kept& k = kept_.emplace_back();
+  if (!spare_.empty()) k = std::move(spare_.back()), spare_.pop_back();
+  k.state = state;
+  if (state.pairs) copy_touching_pairs(*state.pairs, state.particles, k.pairs);
+  if (state.wall_pairs) k.wall_pairs = *state.wall_pairs;
   k.state.pairs = state.pairs ? &k.pairs : nullptr;
   k.state.wall_pairs = state.wall_pairs ? &k.wall_pairs : nullptr;
   // The pre-failure target of any window to come is at least the candidate maximum minus the
   // longest lead: keep the last state at or before it and everything after.
   const double target = (news_ ? news_->candidate_time : state.step.time) - most_lead_;
-  while (kept_.size() >= 2 && kept_[1].state.step.time <= target + same_time) kept_.pop_front();
+  while (kept_.size() >= 2 && kept_[1].state.step.time <= target + same_time) drop_oldest();
   if (kept_.size() > most_kept_) {
-    kept_.pop_front();
+    drop_oldest();
     if (!warned_)
       spdlog::warn("failure_snapshots: more than {} states to keep (a long fall before a window opens); the "
                    "pre-failure snapshot may come later than its lead asks (failure_snapshots.json says when)",
                    most_kept_);
     warned_ = true;
   }
+}
+
+void SnapshotTriggers::drop_oldest() {
+  if (spare_.empty()) spare_.push_back(std::move(kept_.front()));  // one spare is all keep() needs
+  kept_.pop_front();
 }
 
 const SimulationState& SnapshotTriggers::pre_failure_state(double target, const SimulationState& now) const {

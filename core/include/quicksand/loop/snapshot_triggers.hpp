@@ -66,6 +66,7 @@ class SnapshotTriggers {
     dem::WallPairList wall_pairs;
   };
   const SimulationState& pre_failure_state(double target, const SimulationState& now) const;
+  void drop_oldest();  // the oldest kept state goes (to spare_, for its memory)
   void write(Trigger& t, std::size_t label, const SimulationState& state, double target, CaseModels& models);
 
   std::vector<Trigger> triggers_;
@@ -74,6 +75,7 @@ class SnapshotTriggers {
   std::size_t most_kept_ = 0;
   std::optional<FailureNews> news_;  // the source's latest
   std::deque<Kept> kept_;
+  std::vector<Kept> spare_;  // a dropped state whose memory keep() reuses
   bool warned_ = false;
   nlohmann::json record_ = nlohmann::json::array();
 };
