@@ -48,7 +48,10 @@ def log_bin_edges(iv, bins=PAPER_BINS):
     lo, hi = math.log10(iv.min()), math.log10(iv.max())
     if hi == lo:  # one value: a bin of a tenth of a decade around it
         lo, hi = lo - 0.05, hi + 0.05
-    return np.logspace(lo, hi, bins + 1)
+    edges = np.logspace(lo, hi, bins + 1)
+    if iv.max() > iv.min():  # the end edges exactly at the data, whatever the round-off of 10**x
+        edges[0], edges[-1] = iv.min(), iv.max()
+    return edges
 
 
 def bin_samples(iv, mu, drained, bins=PAPER_BINS, min_samples=PAPER_MIN_SAMPLES, edges=None):

@@ -1,0 +1,93 @@
+"""Reading a case's output files for the figures, and writing a figure's side-car caption.
+
+A missing file raises MissingInput naming the probe or writer that writes it and the case key
+that adds it, so the figures' framework can say what to add instead of printing a traceback."""
+import csv
+import json
+import pathlib
+
+import numpy as np
+
+from .missing import MissingInput
+
+#: Which probe or writer writes each file of a case's output folder, and the case key adding it.
+PRODUCERS = {
+    "rheology.csv": ("probe.rheology", '/probes: {"type": "rheology"}'),
+    "layer_profiles.csv": ("probe.layer_profiles", '/probes: {"type": "layer_profiles"}'),
+    "shear.csv": ("probe.shear", '/probes: {"type": "shear"}'),
+    "failure.json": ("probe.shear", '/probes: {"type": "shear"}'),
+    "fabric.csv": ("probe.fabric", '/probes: {"type": "fabric"}'),
+    "fabric_histogram.csv": ("probe.fabric", '/probes: {"type": "fabric"} with histogram_bins > 0'),
+    "coordination.csv": ("probe.coordination", '/probes: {"type": "coordination"}'),
+    "particles.pvd": ("writer.vtk", '/writers: {"type": "vtk"}'),
+    "contacts.pvd": ("writer.vtk", '/writers: {"type": "vtk", "contacts": true}'),
+    "failure_snapshots.json": ("writer.vtk", '/writers/N/failure_snapshots: {"lead": 0.01, "lag": 0.01}'),
+}
+
+
+def need(folder, name):
+    """The path of file `name` in case folder `folder`; MissingInput when it does not exist."""
+    path = pathlib.Path(folder) / name
+    if not path.is_file():
+        probe, key = PRODUCERS.get(name, ("(unknown)", name))
+        raise MissingInput(probe, key, f"no {path}")
+    return path
+
+
+def read_csv(path, text_columns=("label",)):
+    """A CSV with a header as a dict of column -> numpy array (float, or str for text_columns).
+    An empty file (header only) gives empty arrays."""
+    with open(path, newline="") as f:
+        reader = csv.reader(f)
+        header = next(reader, None)
+        if header is None:
+            return {}
+        rows = [r for r in reader if r]
+    out = {}
+    for j, name in enumerate(header):
+        values = [r[j] if j < len(r) else "nan" for r in rows]
+        if name in text_columns:
+            out[name] = np.array(values, dtype=str)
+        else:
+            out[name] = np.array([float(v) if v != "" else np.nan for v in values], dtype=float)
+    return out
+
+
+def case_csv(folder, name, columns=()):
+    """read_csv of `name` in case folder `folder`, checking it has `columns` (MissingInput)."""
+    path = need(folder, name)
+    data = read_csv(path)
+    absent = [c for c in columns if c not in data]
+    if absent:
+        probe, key = PRODUCERS.get(name, ("(unknown)", name))
+        raise MissingInput(probe, key, f"{path} has no column {', '.join(absent)} (an older probe?)")
+    return data
+
+
+def case_json(folder, name):
+    """The parsed JSON file `name` of case folder `folder` (MissingInput when absent)."""
+    with open(need(folder, name)) as f:
+        return json.load(f)
+
+
+def write_caption(figure_path, caption, inputs):
+    """Writes `<figure>.txt` beside figure_path: the caption line, then 'inputs:' and one input
+    file a line. Returns the side-car's path."""
+    figure_path = pathlib.Path(figure_path)
+    side = figure_path.with_suffix(".txt")
+    lines = [caption.strip(), "inputs:"] + [f"  {p}" for p in inputs]
+    side.write_text("\n".join(lines) + "\n")
+    return side
+
+
+def case_label(case):
+    """The paper's label of a case (R1-R3 for 462/798/3360 Pa/s, T1-T3 for 0.90/0.68/0.46)."""
+    label = getattr(case, "label", None)
+    if label:
+        return label
+    key = getattr(case, "key", {}) or {}
+    rates = {462: "R1", 798: "R2", 3360: "R3"}
+    ratios = {0.9: "T1", 0.68: "T2", 0.46: "T3"}
+    r = rates.get(int(round(float(key.get("rate", 0)))), f"rate {key.get('rate')}")
+    t = ratios.get(round(float(key.get("ratio", 0)), 2), f"ratio {key.get('ratio')}")
+    return f"{r} {t} {key.get('top', '')}".strip()
