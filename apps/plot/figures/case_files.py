@@ -91,3 +91,17 @@ def case_label(case):
     r = rates.get(int(round(float(key.get("rate", 0)))), f"rate {key.get('rate')}")
     t = ratios.get(round(float(key.get("ratio", 0)), 2), f"ratio {key.get('ratio')}")
     return f"{r} {t} {key.get('top', '')}".strip()
+
+
+def configured(folder, family, type_name):
+    """(index, entry) of the first `type_name` model of `family` ("writers", "probes") in the
+    case's resolved.json, or (None, None) when it has none (or no resolved.json)."""
+    path = pathlib.Path(folder) / "resolved.json"
+    if not path.is_file():
+        return None, None
+    with open(path) as f:
+        entries = json.load(f).get(family) or []
+    for k, e in enumerate(entries):
+        if isinstance(e, dict) and e.get("type") == type_name:
+            return k, e
+    return None, None

@@ -12,7 +12,7 @@ import pathlib
 import numpy as np
 
 from . import failure_times as ft
-from .case_files import case_csv, case_json, case_label, write_caption
+from .case_files import case_csv, case_json, case_label, configured, write_caption
 from .missing import MissingInput
 
 NAME = "fig5_fabric_roses"
@@ -60,6 +60,10 @@ def load_case(folder, label=""):
         targets, reason = ft.reference_times(failure)
         scheduled = hist["time_s"][labels == "scheduled"] if labels.size else np.array([])
         picked = ft.nearest(scheduled, targets)
+        k, probe = configured(folder, "probes", "fabric")
+        if not picked and probe is not None and probe.get("failure_snapshots"):
+            raise MissingInput("probe.fabric", f"/probes/{k}/histogram_times: times around the slip onset",
+                               f"{folder}: only failure snapshots were asked for, and none was written ({reason})")
         if not picked:
             raise MissingInput("probe.fabric", MISSING_KEY,
                                f"{folder}: no histogram labelled pre/during/post_failure, and no scheduled one "
@@ -72,6 +76,7 @@ def load_case(folder, label=""):
 
 
 def _rose(ax, state, column, a_key, theta_key):
+    import matplotlib.ticker
     lo, hi = state["lo"], state["hi"]
     width = hi - lo
     density = 0.5 * state[column] / width  # half of each fraction on each of the mirrored bins
@@ -83,6 +88,7 @@ def _rose(ax, state, column, a_key, theta_key):
     ax.set_xticks(np.radians([0, 45, 90, 135, 180, 225, 270, 315]))
     ax.set_xticklabels(["x", "", "z", "", "", "", "", ""], fontsize=6)
     ax.tick_params(axis="y", labelsize=5)
+    ax.yaxis.set_major_locator(matplotlib.ticker.MaxNLocator(3))
 
 
 def draw(cases, out_dir, fmt="png", skipped=()):
