@@ -105,3 +105,18 @@ def configured(folder, family, type_name):
         if isinstance(e, dict) and e.get("type") == type_name:
             return k, e
     return None, None
+
+
+def stage_cases(study, stage="pressurization"):
+    """The study's cases of `stage` (study.cases(stage=...), or positionally for an older API)."""
+    try:
+        return list(study.cases(stage=stage))
+    except TypeError:
+        return list(study.cases(stage))
+
+
+def fastest(cases, ratio, top):
+    """The case at shear-stress ratio `ratio` with top boundary `top` at the fastest rate, or None."""
+    same = [c for c in cases if abs(float(c.key.get("ratio", -1)) - ratio) < 1e-6
+            and str(c.key.get("top", "")).lower() == top]
+    return max(same, key=lambda c: float(c.key.get("rate", 0))) if same else None

@@ -12,7 +12,7 @@ import pathlib
 import numpy as np
 
 from . import failure_times as ft
-from .case_files import case_csv, case_json, case_label, configured, write_caption
+from .case_files import case_csv, case_json, case_label, configured, fastest, stage_cases, write_caption
 from .missing import MissingInput
 
 NAME = "fig5_fabric_roses"
@@ -132,14 +132,8 @@ def draw(cases, out_dir, fmt="png", skipped=()):
 
 def pick_cases(study, ratios=(0.9, 0.46), top="undrained"):
     """The cases at `ratios` with the given top, each at the fastest rate there is (T1, T3)."""
-    cases = study.cases(stage="pressurization")
-    chosen = []
-    for ratio in ratios:
-        same = [c for c in cases if abs(float(c.key.get("ratio", -1)) - ratio) < 1e-6
-                and str(c.key.get("top", "")).lower() == top]
-        if same:
-            chosen.append(max(same, key=lambda c: float(c.key.get("rate", 0))))
-    return chosen
+    cases = stage_cases(study)
+    return [c for c in (fastest(cases, r, top) for r in ratios) if c is not None]
 
 
 def make(study, out_dir, fmt="png"):

@@ -13,7 +13,8 @@ import pathlib
 import numpy as np
 
 from . import failure_times as ft
-from .case_files import case_csv, case_json, case_label, configured, need, read_csv, write_caption
+from .case_files import (case_csv, case_json, case_label, configured, fastest, need, read_csv, stage_cases,
+                         write_caption)
 from .missing import MissingInput
 from .vtp_read import line_segments, read_collection, read_polydata
 
@@ -63,7 +64,8 @@ def _no_snapshots(folder):
     """MissingInput for a case without vtk collections, saying why when the writer is there."""
     k, writer = configured(folder, "writers", "vtk")
     if writer is None:
-        return MissingInput("writer.vtk", '/writers: {"type": "vtk", "failure_snapshots": {}}', f"{folder}: no vtk writer")
+        return MissingInput("writer.vtk", '/writers: {"type": "vtk", "failure_snapshots": {}}',
+                            f"{folder}: no vtk writer")
     if writer.get("failure_snapshots") and not (writer["failure_snapshots"].get("regular")):
         _, reason = ft.reference_times(case_json(folder, "failure.json"))
         return MissingInput("writer.vtk", f'/writers/{k}/failure_snapshots/regular: true (or /writers/{k}/at: '
@@ -239,14 +241,8 @@ def draw(cases, out_dir, fmt="png", skipped=()):
 
 def pick_cases(study, ratios=(0.9, 0.46), top="undrained"):
     """The cases at `ratios` with the given top, each at the fastest rate there is (T1, T3)."""
-    cases = study.cases(stage="pressurization")
-    chosen = []
-    for ratio in ratios:
-        same = [c for c in cases if abs(float(c.key.get("ratio", -1)) - ratio) < 1e-6
-                and str(c.key.get("top", "")).lower() == top]
-        if same:
-            chosen.append(max(same, key=lambda c: float(c.key.get("rate", 0))))
-    return chosen
+    cases = stage_cases(study)
+    return [c for c in (fastest(cases, r, top) for r in ratios) if c is not None]
 
 
 def make(study, out_dir, fmt="png"):

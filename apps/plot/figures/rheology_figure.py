@@ -11,7 +11,7 @@ import pathlib
 import numpy as np
 
 from . import rheology_fit as rf
-from .case_files import case_csv, case_label, write_caption
+from .case_files import case_csv, case_label, stage_cases, write_caption
 from .missing import MissingInput
 
 NAME = "fig10_rheology"
@@ -115,7 +115,7 @@ def draw(runs, out_dir, fmt="png", skipped=()):
 def make(study, out_dir, fmt="png"):
     """Figure 10 over all cases of the study's pressurization stage."""
     runs, skipped, first = [], [], None
-    for c in study.cases(stage="pressurization"):
+    for c in stage_cases(study):
         try:
             runs.append(run_samples(c.folder, str(c.key.get("top", "")).lower() == "drained", case_label(c)))
         except MissingInput as e:  # one run without its rheology: the figure goes on without it

@@ -9,7 +9,7 @@ import pathlib
 
 import numpy as np
 
-from .case_files import case_csv, case_json, case_label, write_caption
+from .case_files import case_csv, case_json, case_label, fastest, stage_cases, write_caption
 from .missing import MissingInput
 
 NAME = "fig7_zt_maps"
@@ -125,14 +125,8 @@ def draw(cases, out_dir, fmt="png"):
 
 def pick_cases(study, ratio=0.9):
     """The cases at `ratio`, undrained then drained, each at the fastest rate there is."""
-    chosen = []
-    cases = study.cases(stage="pressurization")
-    for top in ("undrained", "drained"):
-        same = [c for c in cases if abs(float(c.key.get("ratio", -1)) - ratio) < 1e-6
-                and str(c.key.get("top", "")).lower() == top]
-        if same:
-            chosen.append(max(same, key=lambda c: float(c.key.get("rate", 0))))
-    return chosen
+    cases = stage_cases(study)
+    return [c for c in (fastest(cases, ratio, top) for top in ("undrained", "drained")) if c is not None]
 
 
 def make(study, out_dir, fmt="png"):
