@@ -131,6 +131,25 @@ class VtpRead(unittest.TestCase):
             np.testing.assert_array_equal(line_segments(poly), [[pts[0], pts[1]], [pts[1], pts[2]]])
             self.assertEqual([t for t, _ in read_collection(pathlib.Path(tmp) / "c.pvd")], [0.0, 0.25])
 
+    @unittest.skipUnless(__import__("importlib").util.find_spec("vtk"), "python3-vtk9 not installed")
+    def test_vtk_reads_the_fixture_as_the_reader_does(self):
+        # VTK's own XML reader takes the fixture's files (so they are the format writer.vtk
+        # writes, io.vtk_read_by_vtk's check), and finds the same arrays as vtp_read, exactly.
+        import vtk
+        from vtk.util.numpy_support import vtk_to_numpy
+        with tempfile.TemporaryDirectory() as tmp:
+            folder = fixture.make_case(tmp, 3360, 0.9, "undrained", seed=4)
+            for name, data, field in (("particles_000001.vtp", "point_data", "coordination"),
+                                      ("contacts_000001.vtp", "cell_data", "log10_normal_force_ratio")):
+                reader = vtk.vtkXMLPolyDataReader()
+                reader.SetFileName(str(folder / "vtk" / name))
+                reader.Update()
+                out = reader.GetOutput()
+                arrays = out.GetPointData() if data == "point_data" else out.GetCellData()
+                ours = read_polydata(folder / "vtk" / name)
+                np.testing.assert_array_equal(vtk_to_numpy(out.GetPoints().GetData()), ours["points"])
+                np.testing.assert_array_equal(vtk_to_numpy(arrays.GetArray(field)), ours[data][field])
+
 
 if __name__ == "__main__":
     unittest.main()
