@@ -115,6 +115,21 @@ class Figures(unittest.TestCase):
             (self.folders[2] / "moved.csv").rename(self.folders[2] / "layer_profiles.csv")
 
 
+class CaseFiles(unittest.TestCase):
+    def test_a_file_being_written_and_a_case_not_run(self):
+        from figures.case_files import need, read_csv
+        with tempfile.TemporaryDirectory() as tmp:
+            path = pathlib.Path(tmp) / "r.csv"
+            path.write_text("time_s,mu_app,label\n0,0.3,a\n0.001,x,b\n0.002,0.3")  # last line cut short
+            data = read_csv(path)
+            self.assertEqual(len(data["time_s"]), 2)
+            self.assertTrue(np.isnan(data["mu_app"][1]))
+            self.assertEqual(list(data["label"]), ["a", "b"])
+            with self.assertRaises(MissingInput) as e:
+                need(pathlib.Path(tmp) / "rate-462_ratio-0.9_top-drained", "rheology.csv")
+            self.assertEqual(e.exception.probe, "study")
+
+
 class VtpRead(unittest.TestCase):
     def test_reads_what_the_io_vtk_encoding_holds(self):
         # The fixture writes the plugin's encoding (base64 of a UInt64 byte count and the

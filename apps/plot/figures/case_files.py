@@ -28,6 +28,8 @@ PRODUCERS = {
 def need(folder, name):
     """The path of file `name` in case folder `folder`; MissingInput when it does not exist."""
     path = pathlib.Path(folder) / name
+    if not path.parent.is_dir():
+        raise MissingInput("study", "run this case", f"no folder {path.parent} (not run yet?)")
     if not path.is_file():
         probe, key = PRODUCERS.get(name, ("(unknown)", name))
         raise MissingInput(probe, key, f"no {path}")
@@ -36,21 +38,26 @@ def need(folder, name):
 
 def read_csv(path, text_columns=("label",)):
     """A CSV with a header as a dict of column -> numpy array (float, or str for text_columns).
-    An empty file (header only) gives empty arrays."""
+    An empty file (header only) gives empty arrays. A row with another number of fields (the
+    last line of a file being written) is left out, and a value that is not a number is NaN."""
     with open(path, newline="") as f:
         reader = csv.reader(f)
         header = next(reader, None)
         if header is None:
             return {}
-        rows = [r for r in reader if r]
+        rows = [r for r in reader if len(r) == len(header)]
     out = {}
     for j, name in enumerate(header):
-        values = [r[j] if j < len(r) else "nan" for r in rows]
-        if name in text_columns:
-            out[name] = np.array(values, dtype=str)
-        else:
-            out[name] = np.array([float(v) if v != "" else np.nan for v in values], dtype=float)
+        values = [r[j] for r in rows]
+        out[name] = np.array(values, dtype=str) if name in text_columns else np.array([_number(v) for v in values])
     return out
+
+
+def _number(text):
+    try:
+        return float(text)
+    except ValueError:
+        return np.nan
 
 
 def case_csv(folder, name, columns=()):
