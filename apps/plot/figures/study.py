@@ -1,0 +1,201 @@
+"""A study's output folder as the figures read it.
+
+The API a figure module uses (`make(study, out_dir, fmt)` receives a `Study`):
+
+    study.root                  the output folder of `quicksand study` (holds summary.csv)
+    study.stages()              stage names in the order of summary.csv (or of the folders)
+    study.cases(stage)          the stage's cases (list of Case), in summary.csv order
+    study.failure_cases()       cases whose key has ratio, rate and top (the pressurization)
+    study.json(relative_path)   a JSON file under root (recorded as read), or MissingInput
+    study.files_read()          the files read since study.start_figure(), relative to root
+
+    case.stage, case.name       e.g. "pressurization", "rate-3360_ratio-0.9_top-undrained"
+    case.key                    the matrix values: {"ratio": 0.9, "rate": 3360.0, "top": "undrained"}
+    case.folder                 the case's output folder (absolute path)
+    case.label                  the paper's label, "R3 T1 undrained" (R1-R3: 462/798/3360 Pa/s,
+                                T1-T3: 0.90/0.68/0.46 tau_ss; other values as "rate 1000")
+    case.csv(name)              {column: numpy array} of CASE/name, or MissingInput when the file is
+                                absent or has no rows (the probe that writes it and the key to add)
+    case.json(name)             a JSON file of the case (failure.json, resolved.json), or MissingInput
+    case.has(name)              whether CASE/name exists
+
+A figure that cannot be drawn raises MissingInput (an input absent) or NothingToPlot (no case of
+the kind it needs); the CLI prints either as one line, never a traceback.
+"""
+import csv
+import json
+import math
+import os
+import re
+
+import numpy as np
+
+from figures.sources import source_of
+
+RATE_LABELS = {462.0: "R1", 798.0: "R2", 3360.0: "R3"}
+RATIO_LABELS = {0.90: "T1", 0.68: "T2", 0.46: "T3"}
+
+
+class MissingInput(Exception):
+    """An input file is absent or empty: names the file, the probe that writes it and the key to add."""
+
+    def __init__(self, path, case_name=None):
+        self.path = path
+        self.case_name = case_name
+        self.probe, self.key_to_add = source_of(os.path.basename(path))
+        where = f" of case {case_name}" if case_name else ""
+        super().__init__(f"no data in {path}{where}: it is written by {self.probe}; add {self.key_to_add}")
+
+
+class NothingToPlot(Exception):
+    """The study has no case of the kind a figure needs."""
+
+
+def number_or_text(text):
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return text
+
+
+def parse_case_name(name):
+    """'rate-3360_ratio-0.9_top-drained' -> {'rate': 3360.0, 'ratio': 0.9, 'top': 'drained'}."""
+    pairs = re.findall(r"([A-Za-z][A-Za-z0-9_]*?)-([^_]+)(?:_|$)", name)
+    return {k: number_or_text(v) for k, v in pairs}
+
+
+def rate_label(rate):
+    for value, label in RATE_LABELS.items():
+        if isinstance(rate, float) and math.isclose(rate, value, rel_tol=1e-6):
+            return label
+    return f"rate {rate:g}" if isinstance(rate, float) else f"rate {rate}"
+
+
+def ratio_label(ratio):
+    for value, label in RATIO_LABELS.items():
+        if isinstance(ratio, float) and math.isclose(ratio, value, abs_tol=1e-6):
+            return label
+    return f"{ratio:g} tau_ss" if isinstance(ratio, float) else f"ratio {ratio}"
+
+
+def case_label(key):
+    parts = []
+    if "rate" in key:
+        parts.append(rate_label(key["rate"]))
+    if "ratio" in key:
+        parts.append(ratio_label(key["ratio"]))
+    if "top" in key:
+        parts.append(str(key["top"]))
+    if "sigma_n" in key:
+        parts.append(f"sigma_n = {key['sigma_n'] / 1e3:g} kPa" if isinstance(key["sigma_n"], float) else str(key["sigma_n"]))
+    return " ".join(parts) or "case"
+
+
+def read_columns(path):
+    """The CSV's columns as float arrays (non-numbers become NaN); an empty dict when it has no rows."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    if len(rows) < 2:
+        return {}
+    header, body = rows[0], [r for r in rows[1:] if len(r) == len(rows[0])]
+    columns = {}
+    for j, name in enumerate(header):
+        columns[name] = np.array([as_float(r[j]) for r in body])
+    return columns
+
+
+def as_float(text):
+    try:
+        return float(text)
+    except ValueError:
+        return math.nan
+
+
+class Case:
+    """One case's output folder (see the module docstring)."""
+
+    def __init__(self, study, stage, name, key):
+        self.study = study
+        self.stage = stage
+        self.name = name
+        self.key = key
+        self.folder = os.path.join(study.root, stage, name)
+        self.label = case_label(key)
+        self._csv = {}
+
+    def path(self, name):
+        return os.path.join(self.folder, name)
+
+    def has(self, name):
+        return os.path.exists(self.path(name))
+
+    def csv(self, name):
+        if name not in self._csv:
+            path = self.path(name)
+            if not os.path.exists(path):
+                raise MissingInput(self.study.relative(path), self.name)
+            self.study.record(path)
+            self._csv[name] = read_columns(path)
+        if not self._csv[name]:
+            raise MissingInput(self.study.relative(self.path(name)), self.name)
+        return self._csv[name]
+
+    def json(self, name):
+        return self.study.json(os.path.join(self.stage, self.name, name))
+
+
+class Study:
+    """A study's output folder (see the module docstring)."""
+
+    def __init__(self, root):
+        self.root = os.path.abspath(root)
+        self._read = []
+        self._cases = self._find_cases()
+
+    def _find_cases(self):
+        summary = os.path.join(self.root, "summary.csv")
+        cases = {}
+        if os.path.exists(summary):
+            with open(summary, newline="") as f:
+                for row in csv.DictReader(f):
+                    cases.setdefault(row["stage"], []).append(row["case"])
+        else:
+            for stage in sorted(os.listdir(self.root)):
+                folder = os.path.join(self.root, stage)
+                if os.path.isdir(folder):
+                    cases[stage] = sorted(n for n in os.listdir(folder) if os.path.isdir(os.path.join(folder, n)))
+        return {stage: [Case(self, stage, n, parse_case_name(n)) for n in names
+                        if os.path.isdir(os.path.join(self.root, stage, n))]
+                for stage, names in cases.items()}
+
+    def stages(self):
+        return list(self._cases)
+
+    def cases(self, stage):
+        return list(self._cases.get(stage, []))
+
+    def failure_cases(self):
+        return [c for stage in self._cases for c in self._cases[stage]
+                if all(k in c.key for k in ("ratio", "rate", "top"))]
+
+    def relative(self, path):
+        return os.path.relpath(path, self.root)
+
+    def record(self, path):
+        relative = self.relative(path)
+        if relative not in self._read:
+            self._read.append(relative)
+
+    def json(self, relative_path):
+        path = os.path.join(self.root, relative_path)
+        if not os.path.exists(path):
+            raise MissingInput(relative_path)
+        self.record(path)
+        with open(path) as f:
+            return json.load(f)
+
+    def start_figure(self):
+        self._read = []
+
+    def files_read(self):
+        return list(self._read)
