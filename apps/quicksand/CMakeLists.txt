@@ -5,6 +5,7 @@ add_executable(quicksand
   command_bench.cpp
   command_line.cpp
   command_describe.cpp
+  command_figures.cpp
   command_plugins.cpp
   command_run.cpp
   command_schema.cpp
@@ -31,3 +32,13 @@ quicksand_set_warnings(quicksand)
 set_target_properties(quicksand PROPERTIES BUILD_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}"
                                           INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS quicksand RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The figures package (Python): installed under share/quicksand/figures; `quicksand figures` finds it
+# there beside the executable, in this source tree (a build tree), or at the install prefix.
+set(QUICKSAND_FIGURES_SUBDIR "${CMAKE_INSTALL_DATADIR}/quicksand/figures")
+target_compile_definitions(quicksand PRIVATE
+  QUICKSAND_FIGURES_SUBDIR="${QUICKSAND_FIGURES_SUBDIR}"
+  QUICKSAND_INSTALL_FIGURES_DIR="${CMAKE_INSTALL_PREFIX}/${QUICKSAND_FIGURES_SUBDIR}"
+  QUICKSAND_SOURCE_FIGURES_DIR="${PROJECT_SOURCE_DIR}/apps/plot/figures")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/apps/plot/figures/ DESTINATION ${QUICKSAND_FIGURES_SUBDIR}
+        FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)

@@ -12,5 +12,7 @@ int describe_command(const std::vector<std::string>& args);
 int schema_command(const std::vector<std::string>& args);
 int bench_command(const std::vector<std::string>& args);
 int study_command(const std::vector<std::string>& args);
+/// Runs the figures package's cli.py (Python) with the arguments; returns only if it cannot start.
+int figures_command(const std::vector<std::string>& args);
 
 }  // namespace quicksand::cli

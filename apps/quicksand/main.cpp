@@ -26,6 +26,8 @@ commands:
                       time the DEM substep: particle-steps per second, memory, phase split
   study STUDY.json [--jobs N]
                       run (or resume) a study: stages of cases over a parameter matrix
+  figures STUDY_OUTPUT [--out DIR] [--only fig1,...] [--format png|pdf|svg]
+                      the reference paper's figures from a study's output (Python, matplotlib)
   --version           print the version and source revision
 )";
 
@@ -52,6 +54,7 @@ int main(int argc, char** argv) {
   if (command == "schema") return schema_command(args);
   if (command == "bench") return bench_command(args);
   if (command == "study") return study_command(args);
+  if (command == "figures") return figures_command(args);
   std::cerr << "usage error: unknown command \"" << command << "\"\n" << usage;
   return exit_usage;
 }

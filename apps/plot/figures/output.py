@@ -45,7 +45,7 @@ def write_figure(fig, study, out_dir, name, fmt, caption):
 
 
 def label_panel(ax, letter):
-    ax.text(0.01, 0.98, letter, transform=ax.transAxes, va="top", ha="left", fontweight="bold")
+    ax.text(-0.02, 1.02, letter, transform=ax.transAxes, va="bottom", ha="right", fontweight="bold")
 
 
 def shade_windows(ax, windows, label_first="failure window"):

@@ -7,7 +7,12 @@ from figures.output import new_figure
 from figures.selection import drained_first_undrained, ratios_high_to_low
 from figures.study import NothingToPlot
 
-DENSITY_BINS = 40
+MAX_BINS = 40
+
+
+def bin_count(samples):
+    """About 1.5 sqrt(N) bins a side, 8 to 40: a few samples a bin, whatever the run's length."""
+    return int(np.clip(1.5 * np.sqrt(samples), 8, MAX_BINS))
 
 
 def panels(study, width_in=5, height_in=3.2):
@@ -32,13 +37,14 @@ def draw_density(ax, x, y, log_x):
     x, y = x[keep], y[keep]
     if len(x) < 2:
         return
+    bins = bin_count(len(x))
     if log_x:
-        x_bins = np.logspace(np.log10(x.min()), np.log10(x.max()) + 1e-9, DENSITY_BINS)
+        x_bins = np.logspace(np.log10(x.min()), np.log10(x.max()) + 1e-9, bins)
         ax.set_xscale("log")
     else:
-        x_bins = np.linspace(x.min(), x.max() + 1e-12, DENSITY_BINS)
-    y_bins = np.linspace(y.min(), y.max() + 1e-12, DENSITY_BINS)
+        x_bins = np.linspace(x.min(), x.max() + 1e-12, bins)
+    y_bins = np.linspace(y.min(), y.max() + 1e-12, bins)
     counts, _, _ = np.histogram2d(x, y, bins=[x_bins, y_bins])
     counts[counts == 0] = np.nan
-    mesh = ax.pcolormesh(x_bins, y_bins, counts.T, cmap="Greys", norm=LogNorm(vmin=1, vmax=max(np.nanmax(counts), 2)))
+    mesh = ax.pcolormesh(x_bins, y_bins, counts.T, cmap="Greys", norm=LogNorm(vmin=0.5, vmax=max(np.nanmax(counts), 2)))
     ax.figure.colorbar(mesh, ax=ax, label="samples per bin")

@@ -23,7 +23,7 @@ def plate_gap(resolved):
     return plates["bottom"]["upper"][2], plates["top"]["lower"][2]
 
 
-def draw_schematic(ax, resolved, top):
+def draw_schematic(ax, resolved, top, thickness_m):
     lower, upper = resolved["domain"]["lower"], resolved["domain"]["upper"]
     length_mm = (upper[0] - lower[0]) * 1e3
     width_mm = (upper[1] - lower[1]) * 1e3
@@ -45,7 +45,8 @@ def draw_schematic(ax, resolved, top):
     ax.set_ylim(z0 - 2 * band, z1 + 4 * band)
     ax.set_xlabel("x (mm), periodic")
     ax.set_ylabel("z (mm)")
-    ax.set_title(f"layer L = {length_mm:.1f} mm, W = {width_mm:.1f} mm, H = {z1 - z0:.1f} mm (plate gap)", fontsize=8)
+    ax.set_title(f"L = {length_mm:.1f} mm, W = {width_mm:.1f} mm, plate gap {z1 - z0:.1f} mm, "
+                 f"H = {thickness_m * 1e3:.2f} mm at t = 0", fontsize=8)
 
 
 def stress_levels(cases):
@@ -115,7 +116,8 @@ def make(study, out_dir, fmt):
     if not cases:
         raise NothingToPlot("no pressurization case (ratio, rate, top) in the study")
     fig, axes = new_figure(11, 8, 2, 2)
-    draw_schematic(axes[0][0], cases[-1].json("resolved.json"), cases[-1].key["top"])
+    draw_schematic(axes[0][0], cases[-1].json("resolved.json"), cases[-1].key["top"],
+                   cases[-1].csv("shear.csv")["thickness_m"][0])
     source = draw_envelope(axes[0][1], study, stress_levels(study.failure_cases()))
     draw_stress_history(axes[1][0], cases[-1])
     draw_ramps(axes[1][1], cases)

@@ -134,8 +134,8 @@ class Case:
             path = self.path(name)
             if not os.path.exists(path):
                 raise MissingInput(self.study.relative(path), self.name)
-            self.study.record(path)
             self._csv[name] = read_columns(path)
+        self.study.record(self.path(name))
         if not self._csv[name]:
             raise MissingInput(self.study.relative(self.path(name)), self.name)
         return self._csv[name]
