@@ -37,14 +37,15 @@ RATIO_LABELS = {0.90: "T1", 0.68: "T2", 0.46: "T3"}
 
 
 class MissingInput(Exception):
-    """An input file is absent or empty: names the file, the probe that writes it and the key to add."""
+    """An input file is absent or has no rows: names it, the probe that writes it and the key to add."""
 
-    def __init__(self, path, case_name=None):
+    def __init__(self, path, case_name=None, empty=False):
         self.path = path
         self.case_name = case_name
         self.probe, self.key_to_add = source_of(os.path.basename(path))
-        where = f" of case {case_name}" if case_name else ""
-        super().__init__(f"no data in {path}{where}: it is written by {self.probe}; add {self.key_to_add}")
+        state = "has no rows" if empty else "is missing"
+        where = f" to the case file of {case_name}" if case_name else ""
+        super().__init__(f"{path} {state}: it is written by {self.probe}; add {self.key_to_add}{where}")
 
 
 class NothingToPlot(Exception):
@@ -137,7 +138,7 @@ class Case:
             self._csv[name] = read_columns(path)
         self.study.record(self.path(name))
         if not self._csv[name]:
-            raise MissingInput(self.study.relative(self.path(name)), self.name)
+            raise MissingInput(self.study.relative(self.path(name)), self.name, empty=True)
         return self._csv[name]
 
     def json(self, name):

@@ -1,0 +1,135 @@
+"""`quicksand figures` on a tiny synthetic study (tiny_study.py): every figure is a PNG of the size
+its side-car states, the side-car names the files it read, a missing or empty probe output gives
+one line naming the probe and the key to add (exit 5, no traceback), and a bad --only is refused.
+
+    figures_test.py QUICKSAND_EXECUTABLE WORK_DIR
+"""
+import os
+import shutil
+import struct
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import tiny_study  # noqa: E402
+
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+# Each figure and input files its side-car must list (by file name).
+EXPECTED_INPUTS = {
+    "fig1": ["mohr_coulomb.json", "resolved.json", "shear.csv"],
+    "fig2": ["shear.csv", "failure.json", "pressure_slice.csv"],
+    "fig3": ["shear.csv", "failure.json", "layer_profiles.csv"],
+    "fig6": ["coordination.csv"],
+    "fig8": ["rheology.csv"],
+    "fig9": ["rheology.csv", "failure.json"],
+}
+failures = []
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+        print(f"FAIL: {message}")
+
+
+def run_figures(quicksand, *args):
+    done = subprocess.run([quicksand, "figures", *args], capture_output=True, text=True, timeout=300)
+    return done.returncode, done.stdout, done.stderr
+
+
+def png_size(path):
+    """(width, height) from the IHDR chunk, or None when the file is not a PNG."""
+    with open(path, "rb") as f:
+        head = f.read(24)
+    if head[:8] != PNG_SIGNATURE or head[12:16] != b"IHDR":
+        return None
+    return struct.unpack(">II", head[16:24])
+
+
+def read_side_car(path):
+    """(caption line, [input files], (width, height) or None)."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    inputs = [l.strip() for l in lines if l.startswith("  ")]
+    size = next((l for l in lines if l.startswith("size: ")), None)
+    stated = tuple(int(v) for v in size[len("size: "):-len(" px")].split(" x ")) if size else None
+    return lines[0] if lines else "", inputs, stated
+
+
+def check_figure(study, out, name):
+    png, side_car = os.path.join(out, f"{name}.png"), os.path.join(out, f"{name}.txt")
+    check(os.path.exists(png), f"{name}.png written")
+    check(os.path.exists(side_car), f"{name}.txt written")
+    if not (os.path.exists(png) and os.path.exists(side_car)):
+        return
+    caption, inputs, stated = read_side_car(side_car)
+    actual = png_size(png)
+    check(actual is not None, f"{name}.png has the PNG signature and an IHDR chunk")
+    check(stated is not None and actual == stated, f"{name}.png is {actual}, its side-car states {stated}")
+    check(caption.startswith(f"{name}: ") and len(caption) > 40, f"{name}.txt starts with a caption line: {caption!r}")
+    check(all(os.path.exists(os.path.join(study, i)) for i in inputs), f"{name}.txt lists existing files: {inputs}")
+    names = {os.path.basename(i) for i in inputs}
+    for expected in EXPECTED_INPUTS[name]:
+        check(expected in names, f"{name}.txt lists a {expected} (it lists {sorted(names)})")
+
+
+def test_every_figure(quicksand, study, out):
+    rc, stdout, stderr = run_figures(quicksand, study, "--out", out)
+    check(rc == 0, f"figures exit 0 (got {rc}): {stdout}{stderr}")
+    for name in EXPECTED_INPUTS:
+        check(f"wrote {name}:" in stdout, f"the CLI says it wrote {name}")
+        check_figure(study, out, name)
+    check("first window" in read_side_car(os.path.join(out, "fig2.txt"))[0], "fig2's caption: times from the window")
+    check("slip onset" in read_side_car(os.path.join(out, "fig3.txt"))[0], "fig3's caption: no window, the onset")
+
+
+def test_missing_probe(quicksand, study, work, file_name, figure, probe, key_fragment, empty):
+    broken = os.path.join(work, f"missing_{file_name}")
+    shutil.rmtree(broken, ignore_errors=True)
+    shutil.copytree(study, broken)
+    case = "rate-3360_ratio-0.68_top-drained"
+    path = os.path.join(broken, "pressurization", case, file_name)
+    if empty:
+        with open(path) as f:
+            header = f.readline()
+        with open(path, "w") as f:
+            f.write(header)
+    else:
+        os.remove(path)
+    rc, stdout, stderr = run_figures(quicksand, broken, "--out", os.path.join(work, "out_missing"), "--only", figure)
+    lines = [l for l in stdout.splitlines() if "could not write" in l]
+    check(rc == 5, f"a missing {file_name}: exit 5 (got {rc})")
+    check(len(lines) == 1, f"a missing {file_name}: one 'could not write' line: {stdout!r}")
+    line = lines[0] if lines else ""
+    for fragment in (figure, probe, key_fragment, case, file_name):
+        check(fragment in line, f"a missing {file_name}: the line names {fragment!r}: {line!r}")
+    check("Traceback" not in stdout + stderr, f"a missing {file_name}: no traceback: {stderr!r}")
+
+
+def test_other_format_and_bad_name(quicksand, study, work):
+    out = os.path.join(work, "out_pdf")
+    rc, _, _ = run_figures(quicksand, study, "--out", out, "--only", "fig6", "--format", "pdf")
+    check(rc == 0, "--format pdf: exit 0")
+    with open(os.path.join(out, "fig6.pdf"), "rb") as f:
+        check(f.read(5) == b"%PDF-", "fig6.pdf is a PDF")
+    rc, stdout, stderr = run_figures(quicksand, study, "--only", "fig99")
+    check(rc == 1 and "unknown figure fig99" in stderr, f"--only fig99 refused with exit 1 (got {rc}: {stderr!r})")
+
+
+def main():
+    quicksand, work = sys.argv[1], sys.argv[2]
+    shutil.rmtree(work, ignore_errors=True)
+    study = os.path.join(work, "study_output")
+    tiny_study.write_study(study)
+    test_every_figure(quicksand, study, os.path.join(work, "out"))
+    test_missing_probe(quicksand, study, work, "coordination.csv", "fig6", "probe.coordination",
+                       '{"type": "coordination"}', empty=False)
+    test_missing_probe(quicksand, study, work, "rheology.csv", "fig8", "probe.rheology",
+                       '"type": "rheology"', empty=True)
+    test_other_format_and_bad_name(quicksand, study, work)
+    print(f"{len(failures)} failure(s)")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
