@@ -1,8 +1,12 @@
-"""`quicksand figures` on a tiny synthetic study (tiny_study.py): every figure is a PNG of the size
-its side-car states, the side-car names the files it read, a missing or empty probe output gives
-one line naming the probe and the key to add (exit 5, no traceback), and a bad --only is refused.
+"""`quicksand figures` on a tiny study: every figure is a PNG of the size its side-car states and
+the side-car names the files it read.
 
-    figures_test.py QUICKSAND_EXECUTABLE WORK_DIR
+    figures_test.py QUICKSAND_EXECUTABLE WORK_DIR synthetic
+        the synthetic study of tiny_study.py (failure windows, a slice in one case), and also: a
+        missing or empty probe output gives one line naming the probe and the key to add (exit 5,
+        no traceback), --format pdf, and a bad --only refused
+    figures_test.py QUICKSAND_EXECUTABLE WORK_DIR real
+        a study run by `quicksand study` from tiny_real_study.py's files (about a second)
 """
 import os
 import shutil
@@ -11,6 +15,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import tiny_real_study  # noqa: E402
 import tiny_study  # noqa: E402
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
@@ -56,7 +61,7 @@ def read_side_car(path):
     return lines[0] if lines else "", inputs, stated
 
 
-def check_figure(study, out, name):
+def check_figure(study, out, name, expected_inputs):
     png, side_car = os.path.join(out, f"{name}.png"), os.path.join(out, f"{name}.txt")
     check(os.path.exists(png), f"{name}.png written")
     check(os.path.exists(side_car), f"{name}.txt written")
@@ -69,16 +74,19 @@ def check_figure(study, out, name):
     check(caption.startswith(f"{name}: ") and len(caption) > 40, f"{name}.txt starts with a caption line: {caption!r}")
     check(all(os.path.exists(os.path.join(study, i)) for i in inputs), f"{name}.txt lists existing files: {inputs}")
     names = {os.path.basename(i) for i in inputs}
-    for expected in EXPECTED_INPUTS[name]:
+    for expected in expected_inputs:
         check(expected in names, f"{name}.txt lists a {expected} (it lists {sorted(names)})")
 
 
-def test_every_figure(quicksand, study, out):
+def test_every_figure(quicksand, study, out, expected_inputs):
     rc, stdout, stderr = run_figures(quicksand, study, "--out", out)
     check(rc == 0, f"figures exit 0 (got {rc}): {stdout}{stderr}")
-    for name in EXPECTED_INPUTS:
+    for name, inputs in expected_inputs.items():
         check(f"wrote {name}:" in stdout, f"the CLI says it wrote {name}")
-        check_figure(study, out, name)
+        check_figure(study, out, name, inputs)
+
+
+def test_captions_say_where_the_times_come_from(out):
     check("first window" in read_side_car(os.path.join(out, "fig2.txt"))[0], "fig2's caption: times from the window")
     check("slip onset" in read_side_car(os.path.join(out, "fig3.txt"))[0], "fig3's caption: no window, the onset")
 
@@ -116,17 +124,32 @@ def test_other_format_and_bad_name(quicksand, study, work):
     check(rc == 1 and "unknown figure fig99" in stderr, f"--only fig99 refused with exit 1 (got {rc}: {stderr!r})")
 
 
-def main():
-    quicksand, work = sys.argv[1], sys.argv[2]
-    shutil.rmtree(work, ignore_errors=True)
+def synthetic(quicksand, work):
     study = os.path.join(work, "study_output")
     tiny_study.write_study(study)
-    test_every_figure(quicksand, study, os.path.join(work, "out"))
+    test_every_figure(quicksand, study, os.path.join(work, "out"), EXPECTED_INPUTS)
+    test_captions_say_where_the_times_come_from(os.path.join(work, "out"))
     test_missing_probe(quicksand, study, work, "coordination.csv", "fig6", "probe.coordination",
                        '{"type": "coordination"}', empty=False)
     test_missing_probe(quicksand, study, work, "rheology.csv", "fig8", "probe.rheology",
                        '"type": "rheology"', empty=True)
     test_other_format_and_bad_name(quicksand, study, work)
+
+
+def real(quicksand, work):
+    study_file = tiny_real_study.write_study_files(work)
+    done = subprocess.run([quicksand, "study", study_file], capture_output=True, text=True, timeout=600, cwd=work)
+    check(done.returncode == 0, f"the tiny study runs (exit {done.returncode}): {done.stdout}{done.stderr}")
+    # Every case samples the pressure slice regularly, so Fig. 3 reads a slice, not the profiles.
+    expected = dict(EXPECTED_INPUTS, fig3=["shear.csv", "failure.json", "pressure_slice.csv"])
+    test_every_figure(quicksand, os.path.join(work, "study_output"), os.path.join(work, "out"), expected)
+
+
+def main():
+    quicksand, work, which = sys.argv[1], sys.argv[2], sys.argv[3]
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    {"synthetic": synthetic, "real": real}[which](quicksand, work)
     print(f"{len(failures)} failure(s)")
     return 1 if failures else 0
 
