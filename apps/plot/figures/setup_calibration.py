@@ -70,6 +70,8 @@ def draw_envelope(ax, study, levels):
         line = np.array([0, top])
         ax.plot(line, fit["cohesion_Pa"] / 1e3 + fit["mu_mc"] * line, "k-",
                 label=f"fit: c = {fit['cohesion_Pa']:.0f} Pa, mu_MC = {fit['mu_mc']:.3f}, R^2 = {fit['r2']:.3f}")
+    else:
+        ax.text(0.5, 0.5, "one normal stress: no fit", transform=ax.transAxes, ha="center", fontsize=8)
     for ratio, s, t in levels:
         name = ratio_label(ratio)
         ax.plot(s / 1e3, t / 1e3, "s", color=RATIO_COLOURS.get(name, "k"), label=f"{name}: tau = {t:.0f} Pa")
