@@ -114,6 +114,21 @@ def test_missing_probe(quicksand, study, work, file_name, figure, probe, key_fra
     check("Traceback" not in stdout + stderr, f"a missing {file_name}: no traceback: {stderr!r}")
 
 
+def test_missing_column(quicksand, study, work):
+    broken = os.path.join(work, "missing_column")
+    shutil.rmtree(broken, ignore_errors=True)
+    shutil.copytree(study, broken)
+    path = os.path.join(broken, "pressurization", "rate-3360_ratio-0.9_top-drained", "coordination.csv")
+    with open(path) as f:
+        text = f.read()
+    with open(path, "w") as f:
+        f.write(text.replace("Z_m", "Zm", 1))
+    rc, stdout, stderr = run_figures(quicksand, broken, "--out", os.path.join(work, "out_column"), "--only", "fig6")
+    check(rc == 5 and "has no column 'Z_m'" in stdout and "probe.coordination" in stdout,
+          f"a missing column: exit 5 and a line naming it and the probe (got {rc}: {stdout!r})")
+    check("Traceback" not in stdout + stderr, "a missing column: no traceback")
+
+
 def test_other_format_and_bad_name(quicksand, study, work):
     out = os.path.join(work, "out_pdf")
     rc, _, _ = run_figures(quicksand, study, "--out", out, "--only", "fig6", "--format", "pdf")
@@ -133,6 +148,7 @@ def synthetic(quicksand, work):
                        '{"type": "coordination"}', empty=False)
     test_missing_probe(quicksand, study, work, "rheology.csv", "fig8", "probe.rheology",
                        '"type": "rheology"', empty=True)
+    test_missing_column(quicksand, study, work)
     test_other_format_and_bad_name(quicksand, study, work)
 
 

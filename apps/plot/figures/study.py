@@ -48,6 +48,26 @@ class MissingInput(Exception):
         super().__init__(f"{path} {state}: it is written by {self.probe}; add {self.key_to_add}{where}")
 
 
+class MissingColumn(MissingInput):
+    """An input file lacks a column a figure reads (an older or differently configured probe)."""
+
+    def __init__(self, path, column, case_name=None):
+        super().__init__(path, case_name)
+        self.args = (f"{path} has no column {column!r}: it is written by {self.probe} "
+                     f"(docs/plugins/{self.probe.replace('.', '/')}.md lists its columns)",)
+
+
+class Columns(dict):
+    """A CSV's columns by name; a missing name raises MissingColumn instead of KeyError."""
+
+    def __init__(self, columns, path, case_name):
+        super().__init__(columns)
+        self.path, self.case_name = path, case_name
+
+    def __missing__(self, column):
+        raise MissingColumn(self.path, column, self.case_name)
+
+
 class NothingToPlot(Exception):
     """The study has no case of the kind a figure needs."""
 
@@ -135,7 +155,7 @@ class Case:
             path = self.path(name)
             if not os.path.exists(path):
                 raise MissingInput(self.study.relative(path), self.name)
-            self._csv[name] = read_columns(path)
+            self._csv[name] = Columns(read_columns(path), self.study.relative(path), self.name)
         self.study.record(self.path(name))
         if not self._csv[name]:
             raise MissingInput(self.study.relative(self.path(name)), self.name, empty=True)
