@@ -15,9 +15,14 @@ The API a figure module uses (`make(study, out_dir, fmt)` receives a `Study`):
     case.label                  the paper's label, "R3 T1 undrained" (R1-R3: 462/798/3360 Pa/s,
                                 T1-T3: 0.90/0.68/0.46 tau_ss; other values as "rate 1000")
     case.csv(name)              {column: numpy array} of CASE/name, or MissingInput when the file is
-                                absent or has no rows (the probe that writes it and the key to add)
+                                absent or has no rows (the probe that writes it and the key to add);
+                                a column it lacks raises MissingColumn (a MissingInput)
     case.json(name)             a JSON file of the case (failure.json, resolved.json), or MissingInput
     case.has(name)              whether CASE/name exists
+
+Beside it: figures.selection picks cases (fastest_rate_cases(study, top), one_per_rate(study),
+ratios_high_to_low(cases), drained_first_undrained(cases)); figures.output writes a figure and its
+side-car (new_figure, write_figure, shade_windows, the colours of R1-R3 and T1-T3).
 
 A figure that cannot be drawn raises MissingInput (an input absent) or NothingToPlot (no case of
 the kind it needs); the CLI prints either as one line, never a traceback.
