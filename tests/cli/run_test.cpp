@@ -132,7 +132,7 @@ TEST(Run, DescribeShowsDefaultsUnitsRangesAndDescriptions) {
 
 TEST(Run, HelpIsAvailableEverywhere) {
   TempDir dir("run");
-  for (const char* command : {"", "run ", "validate ", "plugins ", "describe ", "schema "}) {
+  for (const char* command : {"", "run ", "validate ", "plugins ", "describe ", "schema ", "figures "}) {
     const auto o = run_shell(cli() + " " + command + "--help", dir.path());
     EXPECT_EQ(o.exit_code, 0) << command;
     EXPECT_THAT(o.out, HasSubstr("usage: quicksand")) << command;
