@@ -33,7 +33,7 @@ def draw_maps(axes, columns, wanted):
         ax.set_ylabel("z (mm)")
         ax.set_title(f"p/E at t = {t:.4g} s", fontsize=8)
     axes[-1].figure.colorbar(image, ax=axes[-1], label="p/E (-)")
-    return "maps in x-z from pressure_slice.csv"
+    return "maps in x-z from pressure_slice.csv at the nearest snapshots, " + ", ".join(f"{t:.4g}" for t in times) + " s"
 
 
 def draw_profiles(axes, columns, wanted):
@@ -46,7 +46,8 @@ def draw_profiles(axes, columns, wanted):
         ax.set_xlabel("p/E (-), mean over x and y")
         ax.set_ylabel("z/H (-)")
         ax.set_title(f"t = {t:.4g} s (no x-z slice)", fontsize=8)
-    return "profiles against z/H from layer_profiles.csv (pressure_slice.csv has no snapshot)"
+    return ("profiles against z/H from layer_profiles.csv at " + ", ".join(f"{t:.4g}" for t in times)
+            + " s (pressure_slice.csv has no snapshot)")
 
 
 def draw(axes, case, wanted):
