@@ -96,15 +96,22 @@ def draw_stress_history(ax, case):
     ax.legend(fontsize=7)
 
 
+def basal_ramp(resolved):
+    """The base pressure's ramp {rate, start}: the pore_pressure controller's, else the fluid's; or None."""
+    control = controller(resolved, "pore_pressure")
+    pressure = control["pressure"] if control else resolved.get("fluid", {}).get("base_pressure", {})
+    return pressure if pressure.get("type") == "ramp" else None
+
+
 def draw_ramps(ax, cases):
     for c in cases:
         shear = c.csv("shear.csv")
-        ramp = controller(c.json("resolved.json"), "pore_pressure")
+        ramp = basal_ramp(c.json("resolved.json"))
         name = rate_label(c.key["rate"])
         colour = RATE_COLOURS.get(name, None)
         t = np.linspace(0, shear["time_s"][-1], 200)
-        if ramp and ramp["pressure"].get("type") == "ramp":
-            p = ramp["pressure"]
+        if ramp:
+            p = ramp
             ax.plot(t, p["rate"] * np.clip(t - p.get("start", 0), 0, None) / 1e3, color=colour,
                     label=f"{name}: {c.key['rate']:g} Pa/s (paper), run at {p['rate']:g} Pa/s")
         ax.plot(shear["time_s"], shear["p_base_Pa"] / 1e3, ".", ms=2, color=colour)
