@@ -36,7 +36,8 @@ std::vector<fs::path> candidate_scripts() {
   return list;
 }
 
-/// $QUICKSAND_PYTHON, else Debian's /usr/bin/python3 (where python3-matplotlib installs), else python3.
+/// $QUICKSAND_PYTHON, else Debian's /usr/bin/python3 (where python3-matplotlib installs), else
+/// python3.
 std::string python_interpreter() {
   if (const char* env = std::getenv("QUICKSAND_PYTHON"); env && *env) return env;
   std::error_code ec;
@@ -56,7 +57,8 @@ int figures_command(const std::vector<std::string>& args) {
     }
   if (script.empty()) {
     std::cerr << "error: the figures package (figures/cli.py) is not installed; looked in:\n";
-    for (const auto& candidate : candidate_scripts()) std::cerr << "  " << candidate.string() << "\n";
+    for (const auto& candidate : candidate_scripts())
+      std::cerr << "  " << candidate.string() << "\n";
     return exit_failure;
   }
   const std::string python = python_interpreter();
@@ -66,8 +68,10 @@ int figures_command(const std::vector<std::string>& args) {
   for (auto& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);
   execvp(python.c_str(), argv.data());
-  std::cerr << "error: could not start " << python << " for " << script.string() << ": " << std::strerror(errno)
-            << "\n  install python3 (with python3-matplotlib and python3-numpy) or set QUICKSAND_PYTHON\n";
+  std::cerr << "error: could not start " << python << " for " << script.string() << ": "
+            << std::strerror(errno)
+            << "\n  install python3 (with python3-matplotlib and python3-numpy) or set "
+               "QUICKSAND_PYTHON\n";
   return exit_failure;
 }
 
