@@ -33,8 +33,9 @@ def calibration_case():
 
 
 def pressurization_case():
-    case = stack(0.003, [servo(SIGMA_N), {"type": "shear_stress", "plate": "top", "stress": {"type": "constant", "value": 0}},
-                         {"type": "pore_pressure", "pressure": {"type": "ramp", "rate": 1e6, "start": 5e-4}}])
+    hold = {"type": "shear_stress", "plate": "top", "stress": {"type": "constant", "value": 0}}
+    ramp = {"type": "pore_pressure", "pressure": {"type": "ramp", "rate": 1e6, "start": 5e-4}}
+    case = stack(0.003, [servo(SIGMA_N), hold, ramp])
     case["grid"] = {"cell_size": 0.001, "bottom": {"plate": "bottom"}, "top": {"plate": "top"}}
     case["fluid"] = {"type": "darcy_compressible", "top": "undrained"}
     case["coupling"] = {"type": "smoothed"}

@@ -63,7 +63,8 @@ def resolved(rate, ratio, top):
             {"type": "servo_normal_stress", "plate": "top", "stress": {"type": "constant", "value": SIGMA_N}},
             {"type": "shear_stress", "plate": "top", "stress": {"type": "constant", "value": ratio * TAU_SS}},
             {"type": "pore_pressure", "pressure": {"type": "ramp", "rate": rate * 50.0, "start": 0.01}}],
-        "writers": [{"type": "pressure_slice", "material": "glass", "failure_snapshots": {"lead": 0.005, "lag": 0.005}}],
+        "writers": [{"type": "pressure_slice", "material": "glass",
+                     "failure_snapshots": {"lead": 0.005, "lag": 0.005}}],
     }
 
 
@@ -74,7 +75,8 @@ def failure(has_window, ratio):
                         "mu_app_end": mu_at(50, ratio, True), "friction_drop": 0.03, "closed": True,
                         "porosity_min": 0.41 + 0.0001 * 40, "porosity_max": 0.41 + 0.0001 * 50})
     return {"failed": has_window, "pressure": "mean",
-            "slip_onset": {"time_s": 42 * DT, "p_Pa": 5000.0, "mu_app": mu_at(42, ratio, has_window), "speed_m_s": 0.01},
+            "slip_onset": {"time_s": 42 * DT, "p_Pa": 5000.0, "mu_app": mu_at(42, ratio, has_window),
+                           "speed_m_s": 0.01},
             "windows": windows}
 
 

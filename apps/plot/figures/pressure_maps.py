@@ -33,7 +33,8 @@ def draw_maps(axes, columns, wanted):
         ax.set_ylabel("z (mm)")
         ax.set_title(f"p/E at t = {t:.4g} s", fontsize=8)
     axes[-1].figure.colorbar(image, ax=axes[-1], label="p/E (-)")
-    return "maps in x-z from pressure_slice.csv at the nearest snapshots, " + ", ".join(f"{t:.4g}" for t in times) + " s"
+    listed = ", ".join(f"{t:.4g}" for t in times)
+    return f"maps in x-z from pressure_slice.csv at the nearest snapshots, {listed} s"
 
 
 def draw_profiles(axes, columns, wanted):

@@ -132,9 +132,10 @@ def make(study, out_dir, fmt):
     draw_ramps(axes[1][1], cases)
     for ax, letter in zip([axes[0][0], axes[0][1], axes[1][0], axes[1][1]], "abcd"):
         label_panel(ax, letter)
-    caption = ("Set-up and calibration: (a) the layer and plates of " + cases[-1].label + " (resolved.json: domain "
-               "and plate regions; H, shear.csv thickness_m); (b) tau_ss against sigma_n of the calibration (" + source + "), the stress "
-               "levels T1-T3 at their sigma_n and the effective-stress path to the envelope (dotted arrows); "
-               "(c) sigma_n and tau of " + cases[-1].label + " (shear.csv); (d) the basal pore pressure of each "
-               "rate, the resolved ramp (lines) and the measured p_base (dots, shear.csv).")
+    shown = cases[-1].label
+    caption = (f"Set-up and calibration: (a) the layer and plates of {shown} (resolved.json: domain and "
+               f"plate regions; H, shear.csv thickness_m); (b) tau_ss against sigma_n of the calibration "
+               f"({source}), the stress levels T1-T3 at their sigma_n and the effective-stress path to the "
+               f"envelope (dotted arrows); (c) sigma_n and tau of {shown} (shear.csv); (d) the basal pore "
+               f"pressure of each rate, the resolved ramp (lines) and the measured p_base (dots, shear.csv).")
     return write_figure(fig, study, out_dir, "fig1", fmt, caption)

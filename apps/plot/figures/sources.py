@@ -6,7 +6,8 @@ SOURCES = {
     "coordination.csv": ("probe.coordination", '/probes/-: {"type": "coordination"}'),
     "rheology.csv": ("probe.rheology", '/probes/-: {"type": "rheology", "plate": "top", "bottom": "bottom"}'),
     "layer_profiles.csv": ("probe.layer_profiles",
-                           '/probes/-: {"type": "layer_profiles", "plate": "top", "bottom": "bottom", "material": "glass"}'),
+                           '/probes/-: {"type": "layer_profiles", "plate": "top", "bottom": "bottom", '
+                           '"material": "glass"}'),
     "stress.csv": ("probe.stress", '/probes/-: {"type": "stress", "plate": "top", "bottom": "bottom"}'),
     "fabric.csv": ("probe.fabric", '/probes/-: {"type": "fabric"}'),
     "fabric_histogram.csv": ("probe.fabric", '/probes/-: {"type": "fabric", "histogram_bins": 36}'),

@@ -113,7 +113,8 @@ def case_label(key):
     if "top" in key:
         parts.append(str(key["top"]))
     if "sigma_n" in key:
-        parts.append(f"sigma_n = {key['sigma_n'] / 1e3:g} kPa" if isinstance(key["sigma_n"], float) else str(key["sigma_n"]))
+        sigma = key["sigma_n"]
+        parts.append(f"sigma_n = {sigma / 1e3:g} kPa" if isinstance(sigma, float) else f"sigma_n {sigma}")
     return " ".join(parts) or "case"
 
 
