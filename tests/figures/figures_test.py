@@ -14,7 +14,10 @@ import struct
 import subprocess
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "..", "apps", "plot"))
+from figures.study import case_label, parse_case_name  # noqa: E402
 import tiny_real_study  # noqa: E402
 import tiny_study  # noqa: E402
 
@@ -86,8 +89,21 @@ def test_every_figure(quicksand, study, out, expected_inputs):
         check_figure(study, out, name, inputs)
 
 
+def test_case_keys_and_labels():
+    check(parse_case_name("rate-3360_ratio-0.9_top-undrained") == {"rate": 3360.0, "ratio": 0.9, "top": "undrained"},
+          "a case folder's name gives its matrix values")
+    check(parse_case_name("sigma_n-20000") == {"sigma_n": 20000.0}, "a key with an underscore")
+    check(case_label({"rate": 798.0, "ratio": 0.68, "top": "drained"}) == "R2 T2 drained", "the paper's R2 T2")
+    check(case_label({"rate": 462.0, "ratio": 0.46, "top": "undrained"}) == "R1 T3 undrained", "the paper's R1 T3")
+    check(case_label({"rate": 1000.0, "ratio": 0.5, "top": "drained"}) == "rate 1000 0.5 tau_ss drained",
+          "values outside the paper's as they are")
+
+
 def test_captions_say_where_the_times_come_from(out):
-    check("first window" in read_side_car(os.path.join(out, "fig2.txt"))[0], "fig2's caption: times from the window")
+    caption = read_side_car(os.path.join(out, "fig2.txt"))[0]
+    check("first window" in caption, "fig2's caption: times from the window")
+    check(all(label in caption for label in ("R3 T1 undrained", "R3 T2 undrained", "R3 T3 undrained")),
+          f"fig2's caption names the paper's cases: {caption}")
     check("slip onset" in read_side_car(os.path.join(out, "fig3.txt"))[0], "fig3's caption: no window, the onset")
 
 
@@ -144,6 +160,7 @@ def synthetic(quicksand, work):
     tiny_study.write_study(study)
     test_every_figure(quicksand, study, os.path.join(work, "out"), EXPECTED_INPUTS)
     test_captions_say_where_the_times_come_from(os.path.join(work, "out"))
+    test_case_keys_and_labels()
     test_missing_probe(quicksand, study, work, "coordination.csv", "fig6", "probe.coordination",
                        '{"type": "coordination"}', empty=False)
     test_missing_probe(quicksand, study, work, "rheology.csv", "fig8", "probe.rheology",
