@@ -26,7 +26,7 @@ def make(study, out_dir, fmt):
         for case in fastest_rate_cases(study, top):
             draw_case(ax, case)
         ax.set_xlabel("t (s)")
-        ax.set_ylabel("Z_m (contacts per non-rattler particle)")
+        ax.set_ylabel("Z_m (-), contacts per non-rattler particle")
         ax.set_title(f"{top}, fastest rate", fontsize=9)
         ax.legend(fontsize=7)
         label_panel(ax, "ab"[j])
