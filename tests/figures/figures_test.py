@@ -1,170 +1,191 @@
-"""Figures 4, 5, 7 and 10 (apps/plot/figures/) from a tiny synthetic study (fixture.py): each
-writes a PNG of the stated size and a side-car caption listing its inputs, takes its states from
-the failure snapshots or falls back on the slip onset, and names the probe of a missing input.
+"""`quicksand figures` on a tiny study: every figure is a PNG of the size its side-car states and
+the side-car names the files it read.
 
-Run by CTest (figures.micromechanics_roses_maps_rheology) with PYTHONPATH=apps/plot."""
-import json
-import pathlib
+    figures_test.py QUICKSAND_EXECUTABLE WORK_DIR synthetic
+        the synthetic study of tiny_study.py (failure windows, a slice in one case), and also: a
+        missing or empty probe output gives one line naming the probe and the key to add (exit 5,
+        no traceback), --format pdf, and a bad --only refused
+    figures_test.py QUICKSAND_EXECUTABLE WORK_DIR real
+        a study run by `quicksand study` from tiny_real_study.py's files (about a second)
+"""
+import os
+import shutil
 import struct
-import tempfile
-import unittest
+import subprocess
+import sys
 
-import numpy as np
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "..", "apps", "plot"))
+from figures.study import case_label, parse_case_name  # noqa: E402
+import tiny_real_study  # noqa: E402
+import tiny_study  # noqa: E402
 
-import fixture
-from stub_study import StubStudy
-from figures import fabric_roses, micromechanics, rheology_figure, zt_maps
-from figures.missing import MissingInput
-from figures.vtp_read import line_segments, read_collection, read_polydata
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+# Each figure and input files its side-car must list (by file name).
+EXPECTED_INPUTS = {
+    "fig1": ["mohr_coulomb.json", "resolved.json", "shear.csv"],
+    "fig2": ["shear.csv", "failure.json", "pressure_slice.csv"],
+    "fig3": ["shear.csv", "failure.json", "layer_profiles.csv"],
+    "fig6": ["coordination.csv"],
+    "fig8": ["rheology.csv"],
+    "fig9": ["rheology.csv", "failure.json"],
+}
+failures = []
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+        print(f"FAIL: {message}")
+
+
+def run_figures(quicksand, *args):
+    done = subprocess.run([quicksand, "figures", *args], capture_output=True, text=True, timeout=300)
+    return done.returncode, done.stdout, done.stderr
 
 
 def png_size(path):
-    """(width, height) of a PNG from its IHDR chunk; fails unless the file is a PNG."""
-    data = pathlib.Path(path).read_bytes()[:24]
-    assert data[:8] == b"\x89PNG\r\n\x1a\n", f"{path} is not a PNG"
-    assert data[12:16] == b"IHDR"
-    return struct.unpack(">II", data[16:24])
+    """(width, height) from the IHDR chunk, or None when the file is not a PNG."""
+    with open(path, "rb") as f:
+        head = f.read(24)
+    if head[:8] != PNG_SIGNATURE or head[12:16] != b"IHDR":
+        return None
+    return struct.unpack(">II", head[16:24])
 
 
-class Figures(unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        cls.tmp = tempfile.TemporaryDirectory()
-        root = pathlib.Path(cls.tmp.name) / "study"
-        # T1 undrained: a failure window, vtk failure snapshots, labelled fabric histograms.
-        # T3 undrained: no window (slip onset 0.03 s), regular vtk snapshots every 10 ms and
-        # scheduled histograms every 10 ms: the figures fall back on onset - 10 ms, onset, + 10 ms.
-        # T1 drained: no window, no vtk.
-        cls.folders = [fixture.make_case(root, 3360, 0.9, "undrained", seed=1),
-                       fixture.make_case(root, 3360, 0.46, "undrained", window=False, vtk="regular",
-                                         labelled_fabric=False, seed=2),
-                       fixture.make_case(root, 3360, 0.9, "drained", window=False, vtk=None, seed=3)]
-        cls.study = StubStudy(cls.folders)
-        cls.out = pathlib.Path(cls.tmp.name) / "figures"
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.tmp.cleanup()
-
-    def check_written(self, paths, name, size):
-        figure, side = pathlib.Path(paths[0]), pathlib.Path(paths[1])
-        self.assertEqual(figure.name, f"{name}.png")
-        # The stated size: figsize x 150 dpi (savefig keeps the figure's size).
-        self.assertEqual(png_size(figure), size)
-        lines = side.read_text().splitlines()
-        self.assertTrue(lines[0].startswith("Fig. "), lines[0])
-        inputs = [pathlib.Path(line.strip()) for line in lines[lines.index("inputs:") + 1:]]
-        self.assertTrue(inputs)
-        for p in inputs:
-            self.assertTrue(p.is_file(), f"the side-car lists {p}, which does not exist")
-        return lines[0], inputs
-
-    def test_fig4_micromechanics_from_failure_snapshots_and_the_onset_fallback(self):
-        caption, inputs = self.check_written(micromechanics.make(self.study, self.out, "png"),
-                                             "fig4_micromechanics", (2460, 1200))  # 16.4 x 8 in
-        self.assertIn("R3 T1 undrained: failure snapshots (failure_snapshots.json)", caption)
-        self.assertIn("R3 T3 undrained: regular vtk snapshots nearest the references: no failure window", caption)
-        # T1: the three failure snapshots at 0.02, 0.032, 0.045 s; T3: onset 0.03 s -+ 10 ms.
-        for text in ("R3 T1 undrained during_failure t = 0.032 s", "R3 T3 undrained pre_failure t = 0.02 s",
-                     "R3 T3 undrained post_failure t = 0.04 s"):
-            self.assertIn(text, caption)
-        self.assertIn("particles_000002.vtp", " ".join(p.name for p in inputs))
-
-    def test_fig5_roses_from_labelled_rows_and_scheduled_fallback(self):
-        caption, _ = self.check_written(fabric_roses.make(self.study, self.out, "png"),
-                                        "fig5_fabric_roses", (1890, 1035))  # 12.6 x 6.9 in
-        self.assertIn("R3 T1 undrained from failure snapshots", caption)
-        self.assertIn("R3 T3 undrained from scheduled histograms nearest the references", caption)
-        # fabric.csv of the fixture has a_s = 0.62 - 2 t: at the pre-failure 0.02 s, 0.580.
-        self.assertIn("pre t = 0.02 s (fabric.csv at 0.02 s): a_s = 0.580, a_F = 0.530, a_c = 0.230", caption)
-
-    def test_fig7_maps_box_the_window_or_mark_the_onset_and_mask_d(self):
-        caption, _ = self.check_written(zt_maps.make(self.study, self.out, "png"), "fig7_zt_maps",
-                                        (1260, 1170))  # 8.4 x 7.8 in
-        # The fixture's plate strain is 0.5 (t - 0.02 s) past 0.02 s: 0.01 at t = 0.04 s.
-        self.assertIn("R3 T1 undrained: window 0.03-0.035 s boxed; D masked before t = 0.04 s", caption)
-        self.assertIn("R3 T1 drained: no failure window: slip onset 0.03 s dashed", caption)
-
-    def test_fig10_rheology_parameters_beside_the_figure(self):
-        paths = rheology_figure.make(self.study, self.out, "png")
-        self.check_written(paths, "fig10_rheology", (960, 720))  # 6.4 x 4.8 in
-        record = json.loads(pathlib.Path(paths[2]).read_text())
-        self.assertEqual(record["samples_used"], 3 * len(fixture.TIMES))  # every I_v > 0 in the fixture
-        counts = sum(b["count"] for b in record["bins"])
-        self.assertEqual(counts + record["dropped_samples"], record["samples_used"])
-        for b in record["bins"]:
-            self.assertEqual(b["drained"] + b["undrained"], b["count"])
-            self.assertGreaterEqual(b["count"], 5)
-        self.assertEqual(sorted(record["fit"]), ["I0", "at_bound", "mu1", "mu2", "n", "r2"])
-
-    def test_missing_inputs_name_the_probe(self):
-        with self.assertRaises(MissingInput) as e:
-            micromechanics.load_case(self.folders[2])  # no vtk output
-        self.assertEqual(e.exception.probe, "writer.vtk")
-        empty = self.folders[2] / "fabric_histogram.csv"
-        empty.write_text(empty.read_text().splitlines()[0] + "\n")  # header only
-        with self.assertRaises(MissingInput) as e:
-            fabric_roses.load_case(self.folders[2])
-        self.assertEqual(e.exception.probe, "probe.fabric")
-        (self.folders[2] / "layer_profiles.csv").rename(self.folders[2] / "moved.csv")
-        try:
-            with self.assertRaises(MissingInput) as e:
-                zt_maps.load_case(self.folders[2])
-            self.assertEqual(e.exception.probe, "probe.layer_profiles")
-        finally:
-            (self.folders[2] / "moved.csv").rename(self.folders[2] / "layer_profiles.csv")
+def read_side_car(path):
+    """(caption line, [input files], (width, height) or None)."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    inputs = [l.strip() for l in lines if l.startswith("  ")]
+    size = next((l for l in lines if l.startswith("size: ")), None)
+    stated = tuple(int(v) for v in size[len("size: "):-len(" px")].split(" x ")) if size else None
+    return lines[0] if lines else "", inputs, stated
 
 
-class CaseFiles(unittest.TestCase):
-    def test_a_file_being_written_and_a_case_not_run(self):
-        from figures.case_files import need, read_csv
-        with tempfile.TemporaryDirectory() as tmp:
-            path = pathlib.Path(tmp) / "r.csv"
-            path.write_text("time_s,mu_app,label\n0,0.3,a\n0.001,x,b\n0.002,0.3")  # last line cut short
-            data = read_csv(path)
-            self.assertEqual(len(data["time_s"]), 2)
-            self.assertTrue(np.isnan(data["mu_app"][1]))
-            self.assertEqual(list(data["label"]), ["a", "b"])
-            with self.assertRaises(MissingInput) as e:
-                need(pathlib.Path(tmp) / "rate-462_ratio-0.9_top-drained", "rheology.csv")
-            self.assertEqual(e.exception.probe, "study")
+def check_figure(study, out, name, expected_inputs):
+    png, side_car = os.path.join(out, f"{name}.png"), os.path.join(out, f"{name}.txt")
+    check(os.path.exists(png), f"{name}.png written")
+    check(os.path.exists(side_car), f"{name}.txt written")
+    if not (os.path.exists(png) and os.path.exists(side_car)):
+        return
+    caption, inputs, stated = read_side_car(side_car)
+    actual = png_size(png)
+    check(actual is not None, f"{name}.png has the PNG signature and an IHDR chunk")
+    check(stated is not None and actual == stated, f"{name}.png is {actual}, its side-car states {stated}")
+    check(caption.startswith(f"{name}: ") and len(caption) > 40, f"{name}.txt starts with a caption line: {caption!r}")
+    check(all(os.path.exists(os.path.join(study, i)) for i in inputs), f"{name}.txt lists existing files: {inputs}")
+    names = {os.path.basename(i) for i in inputs}
+    for expected in expected_inputs:
+        check(expected in names, f"{name}.txt lists a {expected} (it lists {sorted(names)})")
 
 
-class VtpRead(unittest.TestCase):
-    def test_reads_what_the_io_vtk_encoding_holds(self):
-        # The fixture writes the plugin's encoding (base64 of a UInt64 byte count and the
-        # little-endian values); the reader gives the arrays back bit for bit.
-        with tempfile.TemporaryDirectory() as tmp:
-            pts = np.array([[0.0, 0.1, 0.2], [1e-3, 2e-3, 3e-3], [5.0, 6.0, 7.0]])
-            path = pathlib.Path(tmp) / "c.vtp"
-            fixture.write_vtp(path, pts, "Lines", [0, 1, 1, 2], [2, 4],
-                              cell_data=[("normal_force", np.array([0.5, 2.0]), 1)])
-            fixture.write_pvd(pathlib.Path(tmp) / "c.pvd", [0.0, 0.25], ["c.vtp", "c.vtp"])
-            poly = read_polydata(path)
-            np.testing.assert_array_equal(poly["points"], pts)
-            np.testing.assert_array_equal(poly["cell_data"]["normal_force"], [0.5, 2.0])
-            np.testing.assert_array_equal(line_segments(poly), [[pts[0], pts[1]], [pts[1], pts[2]]])
-            self.assertEqual([t for t, _ in read_collection(pathlib.Path(tmp) / "c.pvd")], [0.0, 0.25])
+def test_every_figure(quicksand, study, out, expected_inputs):
+    rc, stdout, stderr = run_figures(quicksand, study, "--out", out)
+    check(rc == 0, f"figures exit 0 (got {rc}): {stdout}{stderr}")
+    for name, inputs in expected_inputs.items():
+        check(f"wrote {name}:" in stdout, f"the CLI says it wrote {name}")
+        check_figure(study, out, name, inputs)
 
-    @unittest.skipUnless(__import__("importlib").util.find_spec("vtk"), "python3-vtk9 not installed")
-    def test_vtk_reads_the_fixture_as_the_reader_does(self):
-        # VTK's own XML reader takes the fixture's files (so they are the format writer.vtk
-        # writes, io.vtk_read_by_vtk's check), and finds the same arrays as vtp_read, exactly.
-        import vtk
-        from vtk.util.numpy_support import vtk_to_numpy
-        with tempfile.TemporaryDirectory() as tmp:
-            folder = fixture.make_case(tmp, 3360, 0.9, "undrained", seed=4)
-            for name, data, field in (("particles_000001.vtp", "point_data", "coordination"),
-                                      ("contacts_000001.vtp", "cell_data", "log10_normal_force_ratio")):
-                reader = vtk.vtkXMLPolyDataReader()
-                reader.SetFileName(str(folder / "vtk" / name))
-                reader.Update()
-                out = reader.GetOutput()
-                arrays = out.GetPointData() if data == "point_data" else out.GetCellData()
-                ours = read_polydata(folder / "vtk" / name)
-                np.testing.assert_array_equal(vtk_to_numpy(out.GetPoints().GetData()), ours["points"])
-                np.testing.assert_array_equal(vtk_to_numpy(arrays.GetArray(field)), ours[data][field])
+
+def test_case_keys_and_labels():
+    check(parse_case_name("rate-3360_ratio-0.9_top-undrained") == {"rate": 3360.0, "ratio": 0.9, "top": "undrained"},
+          "a case folder's name gives its matrix values")
+    check(parse_case_name("sigma_n-20000") == {"sigma_n": 20000.0}, "a key with an underscore")
+    check(case_label({"rate": 798.0, "ratio": 0.68, "top": "drained"}) == "R2 T2 drained", "the paper's R2 T2")
+    check(case_label({"rate": 462.0, "ratio": 0.46, "top": "undrained"}) == "R1 T3 undrained", "the paper's R1 T3")
+    check(case_label({"rate": 1000.0, "ratio": 0.5, "top": "drained"}) == "rate 1000 0.5 tau_ss drained",
+          "values outside the paper's as they are")
+
+
+def test_captions_say_where_the_times_come_from(out):
+    caption = read_side_car(os.path.join(out, "fig2.txt"))[0]
+    check("first window" in caption, "fig2's caption: times from the window")
+    check(all(label in caption for label in ("R3 T1 undrained", "R3 T2 undrained", "R3 T3 undrained")),
+          f"fig2's caption names the paper's cases: {caption}")
+    check("slip onset" in read_side_car(os.path.join(out, "fig3.txt"))[0], "fig3's caption: no window, the onset")
+
+
+def test_missing_probe(quicksand, study, work, file_name, figure, probe, key_fragment, empty):
+    broken = os.path.join(work, f"missing_{file_name}")
+    shutil.rmtree(broken, ignore_errors=True)
+    shutil.copytree(study, broken)
+    case = "rate-3360_ratio-0.68_top-drained"
+    path = os.path.join(broken, "pressurization", case, file_name)
+    if empty:
+        with open(path) as f:
+            header = f.readline()
+        with open(path, "w") as f:
+            f.write(header)
+    else:
+        os.remove(path)
+    rc, stdout, stderr = run_figures(quicksand, broken, "--out", os.path.join(work, "out_missing"), "--only", figure)
+    lines = [l for l in stdout.splitlines() if "could not write" in l]
+    check(rc == 5, f"a missing {file_name}: exit 5 (got {rc})")
+    check(len(lines) == 1, f"a missing {file_name}: one 'could not write' line: {stdout!r}")
+    line = lines[0] if lines else ""
+    for fragment in (figure, probe, key_fragment, case, file_name):
+        check(fragment in line, f"a missing {file_name}: the line names {fragment!r}: {line!r}")
+    check("Traceback" not in stdout + stderr, f"a missing {file_name}: no traceback: {stderr!r}")
+
+
+def test_missing_column(quicksand, study, work):
+    broken = os.path.join(work, "missing_column")
+    shutil.rmtree(broken, ignore_errors=True)
+    shutil.copytree(study, broken)
+    path = os.path.join(broken, "pressurization", "rate-3360_ratio-0.9_top-drained", "coordination.csv")
+    with open(path) as f:
+        text = f.read()
+    with open(path, "w") as f:
+        f.write(text.replace("Z_m", "Zm", 1))
+    rc, stdout, stderr = run_figures(quicksand, broken, "--out", os.path.join(work, "out_column"), "--only", "fig6")
+    check(rc == 5 and "has no column 'Z_m'" in stdout and "probe.coordination" in stdout,
+          f"a missing column: exit 5 and a line naming it and the probe (got {rc}: {stdout!r})")
+    check("Traceback" not in stdout + stderr, "a missing column: no traceback")
+
+
+def test_other_format_and_bad_name(quicksand, study, work):
+    out = os.path.join(work, "out_pdf")
+    rc, _, _ = run_figures(quicksand, study, "--out", out, "--only", "fig6", "--format", "pdf")
+    check(rc == 0, "--format pdf: exit 0")
+    with open(os.path.join(out, "fig6.pdf"), "rb") as f:
+        check(f.read(5) == b"%PDF-", "fig6.pdf is a PDF")
+    rc, stdout, stderr = run_figures(quicksand, study, "--only", "fig99")
+    check(rc == 1 and "unknown figure fig99" in stderr, f"--only fig99 refused with exit 1 (got {rc}: {stderr!r})")
+
+
+def synthetic(quicksand, work):
+    study = os.path.join(work, "study_output")
+    tiny_study.write_study(study)
+    test_every_figure(quicksand, study, os.path.join(work, "out"), EXPECTED_INPUTS)
+    test_captions_say_where_the_times_come_from(os.path.join(work, "out"))
+    test_case_keys_and_labels()
+    test_missing_probe(quicksand, study, work, "coordination.csv", "fig6", "probe.coordination",
+                       '{"type": "coordination"}', empty=False)
+    test_missing_probe(quicksand, study, work, "rheology.csv", "fig8", "probe.rheology",
+                       '"type": "rheology"', empty=True)
+    test_missing_column(quicksand, study, work)
+    test_other_format_and_bad_name(quicksand, study, work)
+
+
+def real(quicksand, work):
+    study_file = tiny_real_study.write_study_files(work)
+    done = subprocess.run([quicksand, "study", study_file], capture_output=True, text=True, timeout=600, cwd=work)
+    check(done.returncode == 0, f"the tiny study runs (exit {done.returncode}): {done.stdout}{done.stderr}")
+    # Every case samples the pressure slice regularly, so Fig. 3 reads a slice, not the profiles.
+    expected = dict(EXPECTED_INPUTS, fig3=["shear.csv", "failure.json", "pressure_slice.csv"])
+    test_every_figure(quicksand, os.path.join(work, "study_output"), os.path.join(work, "out"), expected)
+
+
+def main():
+    quicksand, work, which = sys.argv[1], sys.argv[2], sys.argv[3]
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    {"synthetic": synthetic, "real": real}[which](quicksand, work)
+    print(f"{len(failures)} failure(s)")
+    return 1 if failures else 0
 
 
 if __name__ == "__main__":
-    unittest.main()
+    sys.exit(main())
