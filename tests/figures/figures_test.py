@@ -81,8 +81,8 @@ def check_figure(study, out, name, expected_inputs):
         check(expected in names, f"{name}.txt lists a {expected} (it lists {sorted(names)})")
 
 
-def test_every_figure(quicksand, study, out, expected_inputs):
-    rc, stdout, stderr = run_figures(quicksand, study, "--out", out)
+def test_every_figure(quicksand, study, out, expected_inputs, only=None):
+    rc, stdout, stderr = run_figures(quicksand, study, "--out", out, *(["--only", only] if only else []))
     check(rc == 0, f"figures exit 0 (got {rc}): {stdout}{stderr}")
     for name, inputs in expected_inputs.items():
         check(f"wrote {name}:" in stdout, f"the CLI says it wrote {name}")
@@ -158,7 +158,9 @@ def test_other_format_and_bad_name(quicksand, study, work):
 def synthetic(quicksand, work):
     study = os.path.join(work, "study_output")
     tiny_study.write_study(study)
-    test_every_figure(quicksand, study, os.path.join(work, "out"), EXPECTED_INPUTS)
+    # Figures 4, 5, 7 and 10 read outputs this synthetic study does not write (VTK, fabric
+    # histograms, profiles): micromechanics_figures_test.py and the real tiny study cover them.
+    test_every_figure(quicksand, study, os.path.join(work, "out"), EXPECTED_INPUTS, only=",".join(EXPECTED_INPUTS))
     test_captions_say_where_the_times_come_from(os.path.join(work, "out"))
     test_case_keys_and_labels()
     test_missing_probe(quicksand, study, work, "coordination.csv", "fig6", "probe.coordination",
@@ -174,7 +176,9 @@ def real(quicksand, work):
     done = subprocess.run([quicksand, "study", study_file], capture_output=True, text=True, timeout=600, cwd=work)
     check(done.returncode == 0, f"the tiny study runs (exit {done.returncode}): {done.stdout}{done.stderr}")
     # Every case samples the pressure slice regularly, so Fig. 3 reads a slice, not the profiles.
-    expected = dict(EXPECTED_INPUTS, fig3=["shear.csv", "failure.json", "pressure_slice.csv"])
+    expected = dict(EXPECTED_INPUTS, fig3=["shear.csv", "failure.json", "pressure_slice.csv"],
+                    fig4=["layer_profiles.csv"], fig5=["fabric_histogram.csv", "fabric.csv"],
+                    fig7=["layer_profiles.csv", "shear.csv"], fig10=["rheology.csv"])
     test_every_figure(quicksand, os.path.join(work, "study_output"), os.path.join(work, "out"), expected)
 
 

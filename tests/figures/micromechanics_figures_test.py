@@ -52,8 +52,11 @@ class Figures(unittest.TestCase):
         # The stated size: figsize x 150 dpi (savefig keeps the figure's size).
         self.assertEqual(png_size(figure), size)
         lines = side.read_text().splitlines()
-        self.assertTrue(lines[0].startswith("Fig. "), lines[0])
-        inputs = [pathlib.Path(line.strip()) for line in lines[lines.index("inputs:") + 1:]]
+        # The framework's side-car (apps/plot/figures/output.py): "NAME: caption", the inputs
+        # indented, and a PNG's stated size.
+        self.assertTrue(lines[0].startswith(f"{name}: Fig. "), lines[0])
+        self.assertIn(f"size: {size[0]} x {size[1]} px", lines)
+        inputs = [pathlib.Path(line.strip()) for line in lines[lines.index("inputs:") + 1:] if line.startswith("  ")]
         self.assertTrue(inputs)
         for p in inputs:
             self.assertTrue(p.is_file(), f"the side-car lists {p}, which does not exist")
@@ -61,7 +64,7 @@ class Figures(unittest.TestCase):
 
     def test_fig4_micromechanics_from_failure_snapshots_and_the_onset_fallback(self):
         caption, inputs = self.check_written(micromechanics.make(self.study, self.out, "png"),
-                                             "fig4_micromechanics", (2460, 1200))  # 16.4 x 8 in
+                                             "fig4", (2460, 1200))  # 16.4 x 8 in
         self.assertIn("R3 T1 undrained: failure snapshots (failure_snapshots.json)", caption)
         self.assertIn("R3 T3 undrained: regular vtk snapshots nearest the references: no failure window", caption)
         # T1: the three failure snapshots at 0.02, 0.032, 0.045 s; T3: onset 0.03 s -+ 10 ms.
@@ -72,14 +75,14 @@ class Figures(unittest.TestCase):
 
     def test_fig5_roses_from_labelled_rows_and_scheduled_fallback(self):
         caption, _ = self.check_written(fabric_roses.make(self.study, self.out, "png"),
-                                        "fig5_fabric_roses", (1890, 1035))  # 12.6 x 6.9 in
+                                        "fig5", (1890, 1035))  # 12.6 x 6.9 in
         self.assertIn("R3 T1 undrained from failure snapshots", caption)
         self.assertIn("R3 T3 undrained from scheduled histograms nearest the references", caption)
         # fabric.csv of the fixture has a_s = 0.62 - 2 t: at the pre-failure 0.02 s, 0.580.
         self.assertIn("pre t = 0.02 s (fabric.csv at 0.02 s): a_s = 0.580, a_F = 0.530, a_c = 0.230", caption)
 
     def test_fig7_maps_box_the_window_or_mark_the_onset_and_mask_d(self):
-        caption, _ = self.check_written(zt_maps.make(self.study, self.out, "png"), "fig7_zt_maps",
+        caption, _ = self.check_written(zt_maps.make(self.study, self.out, "png"), "fig7",
                                         (1260, 1170))  # 8.4 x 7.8 in
         # The fixture's plate strain is 0.5 (t - 0.02 s) past 0.02 s: 0.01 at t = 0.04 s.
         self.assertIn("R3 T1 undrained: window 0.03-0.035 s boxed; D masked before t = 0.04 s", caption)
@@ -87,7 +90,7 @@ class Figures(unittest.TestCase):
 
     def test_fig10_rheology_parameters_beside_the_figure(self):
         paths = rheology_figure.make(self.study, self.out, "png")
-        self.check_written(paths, "fig10_rheology", (960, 720))  # 6.4 x 4.8 in
+        self.check_written(paths, "fig10", (960, 720))  # 6.4 x 4.8 in
         record = json.loads(pathlib.Path(paths[2]).read_text())
         self.assertEqual(record["samples_used"], 3 * len(fixture.TIMES))  # every I_v > 0 in the fixture
         counts = sum(b["count"] for b in record["bins"])

@@ -41,8 +41,10 @@ def pressurization_case():
     case["coupling"] = {"type": "smoothed"}
     case["probes"] += [{"type": "coordination"},
                        {"type": "rheology", "plate": "top", "bottom": "bottom"},
-                       {"type": "layer_profiles", "plate": "top", "bottom": "bottom", "material": "glass"}]
-    case["writers"] = [{"type": "pressure_slice", "material": "glass", "every": 5e-4}]
+                       {"type": "layer_profiles", "plate": "top", "bottom": "bottom", "material": "glass"},
+                       {"type": "fabric", "histogram_bins": 12}]
+    case["writers"] = [{"type": "pressure_slice", "material": "glass", "every": 5e-4},
+                       {"type": "vtk", "every": 5e-4, "fluid": False}]
     return case
 
 

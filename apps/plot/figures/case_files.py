@@ -82,9 +82,22 @@ def write_caption(figure_path, caption, inputs):
     file a line. Returns the side-car's path."""
     figure_path = pathlib.Path(figure_path)
     side = figure_path.with_suffix(".txt")
-    lines = [caption.strip(), "inputs:"] + [f"  {p}" for p in inputs]
+    # The framework's side-car (output.py): "NAME: caption", the inputs, a PNG's "size: W x H px".
+    lines = [f"{figure_path.stem}: {caption.strip()}", "inputs:"] + [f"  {p}" for p in inputs]
+    size = png_size(figure_path)
+    if size:
+        lines.append(f"size: {size[0]} x {size[1]} px")
     side.write_text("\n".join(lines) + "\n")
     return side
+
+
+def png_size(path):
+    """(width, height) from a PNG's IHDR chunk, or None for any other file."""
+    with open(path, "rb") as f:
+        head = f.read(24)
+    if head[:8] != b"\x89PNG\r\n\x1a\n" or head[12:16] != b"IHDR":
+        return None
+    return int.from_bytes(head[16:20], "big"), int.from_bytes(head[20:24], "big")
 
 
 def case_label(case):

@@ -83,7 +83,7 @@ def main(argv=None):
     for name in names:
         written, reason = make_one(name, study, out_dir, args.format, args.debug)
         if written:
-            print(f"figures: wrote {name}: {', '.join(written)}")
+            print(f"figures: wrote {name}: {', '.join(str(w) for w in written)}")
         else:
             failed += 1
             print(f"figures: could not write {name}: {reason}")

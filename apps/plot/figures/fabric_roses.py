@@ -15,7 +15,7 @@ from . import failure_times as ft
 from .case_files import case_csv, case_json, case_label, configured, fastest, stage_cases, write_caption
 from .missing import MissingInput
 
-NAME = "fig5_fabric_roses"
+NAME = "fig5"
 HIST_COLUMNS = ("time_s", "label", "bin", "theta_low_rad", "theta_high_rad", "contacts", "strong_contacts",
                 "force_N")
 FABRIC_COLUMNS = ("time_s", "a_c", "theta_c_rad", "a_F", "theta_F_rad", "a_s", "theta_s_rad")

@@ -18,7 +18,7 @@ from .case_files import (case_csv, case_json, case_label, configured, fastest, n
 from .missing import MissingInput
 from .vtp_read import line_segments, read_collection, read_polydata
 
-NAME = "fig4_micromechanics"
+NAME = "fig4"
 SLAB = 0.5  # contacts drawn: both ends within this many mean diameters of the section plane
 WIDTH_MAX = 2.5  # line width of the strongest drawn chain, pt
 MISSING_KEY = '/writers/N (vtk): "failure_snapshots": {"lead": 0.01, "lag": 0.01}'
@@ -109,6 +109,10 @@ def section(particles, contacts):
     pts, pd = particles["points"], particles["point_data"]
     r = pd["radius"]
     free = pd["motion"] == 0
+    if not free.any():  # a layer of frozen spheres (a test's stack): measure it by all but the plates
+        free = pd["motion"] != 2
+    if not free.any():
+        free = np.ones(len(r), dtype=bool)
     zb, zt = float(np.min(pts[free, 2] - r[free])), float(np.max(pts[free, 2] + r[free]))
     h = zt - zb
     x0 = float(np.min(pts[:, 0] - r))

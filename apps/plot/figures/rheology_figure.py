@@ -1,7 +1,7 @@
 """Figure 10: apparent friction mu against the viscous number I_v over all runs of the
 pressurization stage, binned as the paper does (rheology_fit), bins coloured by their drained or
 undrained class, the fit mu = mu1 + (mu2 - mu1) I_v/(I_v + I0) and the Boyer et al. (2011) and
-Houssais et al. (2016) curves; the fit's parameters go to fig10_rheology.json beside it.
+Houssais et al. (2016) curves; the fit's parameters go to fig10.json beside it.
 
 Inputs: each case's rheology.csv (probe.rheology: viscous_number, mu_app), drained or not from
 the case's key "top"."""
@@ -14,7 +14,7 @@ from . import rheology_fit as rf
 from .case_files import case_csv, case_label, stage_cases, write_caption
 from .missing import MissingInput
 
-NAME = "fig10_rheology"
+NAME = "fig10"
 COLOURS = {"drained": "tab:blue", "undrained": "tab:orange", "tied": "tab:gray"}
 
 

@@ -12,7 +12,7 @@ import numpy as np
 from .case_files import case_csv, case_json, case_label, fastest, stage_cases, write_caption
 from .missing import MissingInput
 
-NAME = "fig7_zt_maps"
+NAME = "fig7"
 MIN_STRAIN = 0.01
 FIELDS = (("dilatancy", "cumulative dilatancy $D$ (-)", "RdBu_r", True),
           ("p_over_E", "excess pore pressure $p/E$ (-)", "viridis", False),
