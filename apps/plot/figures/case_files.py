@@ -140,3 +140,26 @@ def fastest(cases, ratio, top):
     same = [c for c in cases if abs(float(c.key.get("ratio", -1)) - ratio) < 1e-6
             and str(c.key.get("top", "")).lower() == top]
     return max(same, key=lambda c: float(c.key.get("rate", 0))) if same else None
+
+
+def t1_t3_undrained(study):
+    """The paper's cases of Figs. 4 and 5: T1 and T3 (0.90 and 0.46 tau_ss), undrained, each at the
+    fastest rate there is."""
+    cases = stage_cases(study)
+    return [c for c in (fastest(cases, r, "undrained") for r in (0.9, 0.46)) if c is not None]
+
+
+def load_each(cases, load_case):
+    """load_case(folder, label) of each case: (the loaded ones, a note for each left out). Raises
+    the first MissingInput when none loads."""
+    loaded, skipped, first = [], [], None
+    for c in cases:
+        try:
+            loaded.append(load_case(c.folder, case_label(c)))
+        except MissingInput as e:
+            skipped.append(f"{case_label(c)} ({e})")
+            first = first or e
+    if not loaded:
+        raise first or MissingInput("study", "the undrained pressurization cases at ratios 0.9 and 0.46",
+                                    "no such case in the study")
+    return loaded, skipped

@@ -12,7 +12,7 @@ import pathlib
 import numpy as np
 
 from . import failure_times as ft
-from .case_files import case_csv, case_json, case_label, configured, fastest, stage_cases, write_caption
+from .case_files import load_each, t1_t3_undrained, case_csv, case_json, case_label, configured, fastest, stage_cases, write_caption
 from .missing import MissingInput
 
 NAME = "fig5"
@@ -130,22 +130,7 @@ def draw(cases, out_dir, fmt="png", skipped=()):
     return [path, side]
 
 
-def pick_cases(study, ratios=(0.9, 0.46), top="undrained"):
-    """The cases at `ratios` with the given top, each at the fastest rate there is (T1, T3)."""
-    cases = stage_cases(study)
-    return [c for c in (fastest(cases, r, top) for r in ratios) if c is not None]
-
-
 def make(study, out_dir, fmt="png"):
     """Figure 5 from the study's T1 and T3 undrained cases at the fastest rate."""
-    loaded, skipped, first = [], [], None
-    for c in pick_cases(study):
-        try:
-            loaded.append(load_case(c.folder, case_label(c)))
-        except MissingInput as e:
-            skipped.append(f"{case_label(c)} ({e})")
-            first = first or e
-    if not loaded:
-        raise first or MissingInput("study", "the undrained pressurization cases at ratios 0.9 and 0.46",
-                                    "no such case in the study")
+    loaded, skipped = load_each(t1_t3_undrained(study), load_case)
     return draw(loaded, out_dir, fmt, skipped)
