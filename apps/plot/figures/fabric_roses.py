@@ -12,7 +12,7 @@ import pathlib
 import numpy as np
 
 from . import failure_times as ft
-from .case_files import load_each, t1_t3_undrained, case_csv, case_json, case_label, configured, fastest, stage_cases, write_caption
+from .case_files import case_csv, case_json, configured, load_each, t1_t3_undrained, write_caption
 from .missing import MissingInput
 
 NAME = "fig5"

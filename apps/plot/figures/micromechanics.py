@@ -13,7 +13,7 @@ import pathlib
 import numpy as np
 
 from . import failure_times as ft
-from .case_files import (load_each, t1_t3_undrained, case_csv, case_json, case_label, configured, fastest, need, read_csv, stage_cases,
+from .case_files import (case_csv, case_json, configured, load_each, need, read_csv, t1_t3_undrained,
                          write_caption)
 from .missing import MissingInput
 from .vtp_read import line_segments, read_collection, read_polydata
