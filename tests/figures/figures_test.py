@@ -101,7 +101,7 @@ def test_case_keys_and_labels():
 
 def test_captions_say_where_the_times_come_from(out):
     caption = read_side_car(os.path.join(out, "fig2.txt"))[0]
-    check("first window" in caption, "fig2's caption: times from the window")
+    check("first failure window" in caption, "fig2's caption: times from the window")
     check(all(label in caption for label in ("R3 T1 undrained", "R3 T2 undrained", "R3 T3 undrained")),
           f"fig2's caption names the paper's cases: {caption}")
     check("slip onset" in read_side_car(os.path.join(out, "fig3.txt"))[0], "fig3's caption: no window, the onset")

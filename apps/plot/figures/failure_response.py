@@ -1,8 +1,10 @@
 """Figs. 2 (undrained) and 3 (drained): per stress level at the fastest rate, mu_app(t) with every
 failure window shaded and the slip onset marked, and p/E at three times spanning the first
-failure window (its start, middle and end) or, without a window, around the slip onset."""
+failure window (its failure-snapshot times: start - lead, detected, end + lag) or, without a
+window, around the slip onset."""
 import numpy as np
 
+from figures import failure_times as ft
 from figures import pressure_maps
 from figures.output import WINDOW_COLOUR, label_panel, new_figure, shade_windows, write_figure
 from figures.selection import fastest_rate_cases
@@ -18,12 +20,14 @@ def snapshot_lead(resolved):
 
 
 def three_times(failure, shear_time, lead):
-    """(times, phrase): the first window's start, middle and end, else around the slip onset."""
+    """(times, phrase): the first window's failure-snapshot times (start - lead, detected, end +
+    lead: failure_times.reference_times, as the snapshot triggers write them), else around the
+    slip onset."""
     windows = failure.get("windows") or []
     if windows:
-        w = windows[0]
-        start, end = w["start_time_s"], w["end_time_s"]
-        return [start, (start + end) / 2, end], f"the first window, {start:.4g}-{end:.4g} s"
+        targets, phrase = ft.reference_times(failure)
+        times = np.clip([targets[label] for label in ft.LABELS], shear_time[0], shear_time[-1])
+        return list(times), phrase
     onset = failure.get("slip_onset")
     if onset:
         t = onset["time_s"]

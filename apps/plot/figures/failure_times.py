@@ -3,8 +3,9 @@
 
 With failure snapshots (failure_snapshots.json, or rows labelled pre_failure/during_failure/
 post_failure) the states are those. Without them the figures fall back on the case's regular
-snapshots nearest to reference times from failure.json: the first window's start - LEAD, its
-middle and its end + LAG, or, when the case had no window, the slip onset - LEAD, the onset and
+snapshots nearest to reference times from failure.json: the first window's start - LEAD, the
+time its drop reached the threshold (detected_time_s, the snapshot triggers' during_failure) and
+its end + LAG, or, when the case had no window, the slip onset - LEAD, the onset and
 the onset + LAG (the paper's pre/during/post columns from the slip onset)."""
 import numpy as np
 
@@ -21,8 +22,9 @@ def reference_times(failure):
     if windows:
         w = windows[0]
         t0, t1 = float(w["start_time_s"]), float(w["end_time_s"])
-        return ({"pre_failure": t0 - LEAD, "during_failure": 0.5 * (t0 + t1), "post_failure": t1 + LAG},
-                f"first failure window {t0:.4g}-{t1:.4g} s (start - {LEAD:g} s, middle, end + {LAG:g} s)")
+        during = float(w.get("detected_time_s", 0.5 * (t0 + t1)))
+        return ({"pre_failure": t0 - LEAD, "during_failure": during, "post_failure": t1 + LAG},
+                f"first failure window {t0:.4g}-{t1:.4g} s (start - {LEAD:g} s, detected, end + {LAG:g} s)")
     onset = failure.get("slip_onset")
     if isinstance(onset, dict) and onset.get("time_s") is not None:
         t = float(onset["time_s"])
