@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Plots of a `quicksand study` output folder, the figures a user of the shear-cell protocol
-would otherwise draw by hand (needs python3-matplotlib; scripts/setup.sh --plots installs it).
+would otherwise draw by hand (needs python3-matplotlib: `QUICKSAND_EXTRA_PACKAGES=python3-matplotlib scripts/setup.sh`
+installs it, as scripts/test.sh does). `quicksand figures` (docs/figures.md) draws the paper's ten.
 
     apps/plot/plot_study.py STUDY_OUTPUT [--out DIR] [--rows KEY] [--columns KEY] [--curves KEY]
 
