@@ -191,14 +191,19 @@ TEST(HostileInput, StageMatrixOfAbsurdSizeIsRefused) {
   EXPECT_FALSE(fs::exists(dir.path() / "study_output"));
 }
 
+// `run` of the fluidized stack with its box's upper corner at `upper` (a JSON array), m.
+Outcome stack_with_upper_corner(const TempDir& dir, const std::string& upper) {
+  return refused_quickly(cli() + " run " + std::string(QUICKSAND_EXAMPLES_DIR) +
+                             "/fluidized_stack.json --output case_output --set /domain/upper=" + upper,
+                         dir);
+}
+
 TEST(HostileInput, KilometreDomainIsRefusedBeforeTheGridIsMade) {
   // Before: a huge box's cell counts overflowed; deposit_kernels and face_pressures crashed after
   // the output folder was made. The schema now bounds each coordinate by 1e4 m, so a 1e20 m box
   // is refused there; a box inside those bounds can still ask for a grid no memory holds.
   TempDir dir("hostile");
-  const auto o = refused_quickly(cli() + " run " + std::string(QUICKSAND_EXAMPLES_DIR) +
-                                     "/fluidized_stack.json --output case_output --set /domain/upper=[9000,0.08,0.03]",
-                                 dir);
+  const auto o = stack_with_upper_corner(dir, "[9000,0.08,0.03]");
   EXPECT_EQ(o.exit_code, 2);
   // 9000 m x 0.08 m x 0.01 m (bottom plate top at 1 mm to the grid top at 11 mm) over 2 mm cells:
   // 4.5e6 x 40 x 5 = 9e8 cells.
@@ -212,9 +217,7 @@ TEST(HostileInput, KilometreDomainIsRefusedBeforeTheGridIsMade) {
 
 TEST(HostileInput, DomainOf1e20MetresIsRefusedByTheSchema) {
   TempDir dir("hostile");
-  const auto o = refused_quickly(cli() + " run " + std::string(QUICKSAND_EXAMPLES_DIR) +
-                                     "/fluidized_stack.json --output case_output --set /domain/upper=[1e20,0.008,0.03]",
-                                 dir);
+  const auto o = stack_with_upper_corner(dir, "[1e20,0.008,0.03]");
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_NE(o.err.find("/domain/upper/0"), std::string::npos) << o.err;
 }

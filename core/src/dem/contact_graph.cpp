@@ -9,9 +9,7 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> touching_contacts(const Sim
   const auto& pairs = *state.pairs;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const std::uint32_t i = pairs.i[k], j = pairs.j[k];
-    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
-    const double reach = p.radius[i] + p.radius[j];
-    if (dx * dx + dy * dy + dz * dz >= reach * reach) continue;
+    if (!spheres_touch(p, i, j)) continue;
     const std::uint32_t owner = j < p.size() ? j : p.owner[j - p.size()];
     if (p.motion[i] != ParticleMotion::free || p.motion[owner] != ParticleMotion::free) continue;
     edges.emplace_back(i, owner);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "quicksand/dem/contact_graph.hpp"
 #include "quicksand/errors.hpp"
 
 namespace quicksand {
@@ -19,8 +20,7 @@ ParameterError refused(const std::string& pointer, const std::string& what, cons
 }  // namespace
 
 namespace {
-// The pairs of `from` whose spheres overlap (centre distance < r_i + r_j, as
-// dem::touching_contacts), with their forces and history, into `to` (its memory reused). The
+// The pairs of `from` whose spheres touch (dem::spheres_touch, as dem::touching_contacts), with their forces and history, into `to` (its memory reused). The
 // generation is changed so that no cache of pair indices takes `to` for `from`.
 void copy_touching_pairs(const dem::PairList& from, const ParticleArrays& p, dem::PairList& to) {
   const std::size_t stride = from.stride;
@@ -29,9 +29,7 @@ void copy_touching_pairs(const dem::PairList& from, const ParticleArrays& p, dem
   to.tangential_vector.clear(), to.sliding.clear();
   for (std::size_t k = 0; k < from.size(); ++k) {
     const std::uint32_t i = from.i[k], j = from.j[k];
-    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
-    const double reach = p.radius[i] + p.radius[j];
-    if (dx * dx + dy * dy + dz * dz >= reach * reach) continue;
+    if (!dem::spheres_touch(p, i, j)) continue;
     to.i.push_back(i), to.j.push_back(j);
     to.history.insert(to.history.end(), from.history.begin() + static_cast<std::ptrdiff_t>(k * stride),
                       from.history.begin() + static_cast<std::ptrdiff_t>((k + 1) * stride));

@@ -68,9 +68,8 @@ void FabricProbe::initialize(const SimulationState&, const RunContext& run) {
 void FabricProbe::sample(const SimulationState& state) {
   const GatheredContacts g = free_contacts(state, z_min_, z_max_);
   const std::size_t n = g.contacts.size();
-  std::vector<double> theta(n), fn(n);
-  for (std::size_t k = 0; k < n; ++k)
-    theta[k] = projected_angle(g.contacts[k].normal, u_, v_), fn[k] = g.contacts[k].normal_force;
+  std::vector<double> theta, fn;
+  angles_and_forces(g, theta, fn);
   const StrongWeak split = strong_weak_split(fn, strong_factor_);
   std::vector<double> strong_theta;
   for (std::size_t k = 0; k < n; ++k)
@@ -101,11 +100,16 @@ void FabricProbe::sample(const SimulationState& state) {
 // A failure snapshot (docs/snapshot_triggers.md): the histogram of `state` only, labelled.
 void FabricProbe::snapshot(const SimulationState& state, const std::string& label) {
   if (!histogram_) return;
-  const GatheredContacts g = free_contacts(state, z_min_, z_max_);
-  std::vector<double> theta(g.contacts.size()), fn(g.contacts.size());
+  std::vector<double> theta, fn;
+  angles_and_forces(free_contacts(state, z_min_, z_max_), theta, fn);
+  write_histogram(state.step.time, label, theta, fn, strong_weak_split(fn, strong_factor_).threshold);
+}
+
+// Each contact's angle theta in the probe's plane (rad, [0, pi)) and its normal force (N).
+void FabricProbe::angles_and_forces(const GatheredContacts& g, std::vector<double>& theta, std::vector<double>& fn) const {
+  theta.resize(g.contacts.size()), fn.resize(g.contacts.size());
   for (std::size_t k = 0; k < g.contacts.size(); ++k)
     theta[k] = projected_angle(g.contacts[k].normal, u_, v_), fn[k] = g.contacts[k].normal_force;
-  write_histogram(state.step.time, label, theta, fn, strong_weak_split(fn, strong_factor_).threshold);
 }
 
 // Every sample without histogram_times; else the first sample at or after each listed time.

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "contact_gather.hpp"
 #include "quicksand/interfaces/analysis_probe.hpp"
 #include "quicksand/parameters.hpp"
 
@@ -29,6 +30,7 @@ class FabricProbe final : public AnalysisProbe {
 
  private:
   bool histogram_due(double time);
+  void angles_and_forces(const GatheredContacts& g, std::vector<double>& theta, std::vector<double>& fn) const;
   void write_histogram(double time, const std::string& label, const std::vector<double>& theta, const std::vector<double>& fn,
                        double threshold);
 
