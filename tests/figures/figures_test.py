@@ -145,6 +145,32 @@ def test_missing_column(quicksand, study, work):
     check("Traceback" not in stdout + stderr, "a missing column: no traceback")
 
 
+def test_paper_rate_stage(quicksand, study, work):
+    """A stage named paper_rate* (the paper's own rate, run past failure) supplies Figs. 2-7;
+    the 18-run overview (Figs. 1, 8-10) keeps to the other stages."""
+    both = os.path.join(work, "with_paper_rate")
+    shutil.copytree(study, both)
+    names = [f"rate-3360_ratio-{r}_top-undrained" for r in ("0.9", "0.68", "0.46")]
+    for name in names:
+        shutil.copytree(os.path.join(both, "pressurization", name), os.path.join(both, "paper_rate_undrained", name))
+    with open(os.path.join(both, "summary.csv"), "a") as f:
+        f.writelines(f"paper_rate_undrained,{name},completed\n" for name in names)
+    out = os.path.join(work, "out_paper_rate")
+    rc, stdout, stderr = run_figures(quicksand, both, "--out", out, "--only", "fig2,fig3,fig8")
+    check(rc == 0, f"figures with a paper-rate stage: exit 0 (got {rc}: {stdout}{stderr})")
+    caption, inputs, _ = read_side_car(os.path.join(out, "fig2.txt"))
+    check(inputs and all(i.startswith("paper_rate_undrained/") for i in inputs),
+          f"fig2 reads the paper-rate stage only: {inputs}")
+    check("R3 T1 undrained (paper rate)" in caption, f"fig2's caption labels the paper-rate case: {caption}")
+    fig3_inputs = read_side_car(os.path.join(out, "fig3.txt"))[1]
+    check(fig3_inputs and all(i.startswith("pressurization/") for i in fig3_inputs),
+          f"fig3 (drained, no paper-rate stage of its own) reads the overview: {fig3_inputs}")
+    fig8_inputs = read_side_car(os.path.join(out, "fig8.txt"))[1]
+    overview = len(os.listdir(os.path.join(both, "pressurization")))
+    check(len(fig8_inputs) == overview and not any(i.startswith("paper_rate") for i in fig8_inputs),
+          f"fig8 reads the {overview} overview runs only: {len(fig8_inputs)} inputs")
+
+
 def test_other_format_and_bad_name(quicksand, study, work):
     out = os.path.join(work, "out_pdf")
     rc, _, _ = run_figures(quicksand, study, "--out", out, "--only", "fig6", "--format", "pdf")
@@ -169,6 +195,7 @@ def synthetic(quicksand, work):
                        '"type": "rheology"', empty=True)
     test_missing_column(quicksand, study, work)
     test_other_format_and_bad_name(quicksand, study, work)
+    test_paper_rate_stage(quicksand, study, work)
 
 
 def real(quicksand, work):

@@ -1,5 +1,5 @@
 """A minimal stand-in for the figures framework's study object (study_data.py), for testing the
-figure modules alone: cases(stage) over case folders named like a study's output,
+figure modules alone: cases(stage), overview_cases() and representative_cases() over case folders named like a study's output,
 rate-3360_ratio-0.9_top-undrained."""
 import pathlib
 import re
@@ -21,10 +21,13 @@ class StubCase:
 
 
 class StubStudy:
-    """cases(stage=...) gives the case folders given to it (any stage name)."""
+    """cases(stage=...), overview_cases() and representative_cases() give the case folders given
+    to it (any stage name)."""
 
     def __init__(self, folders):
         self._cases = [StubCase(f) for f in folders]
 
     def cases(self, stage="pressurization"):
         return list(self._cases)
+
+    overview_cases = representative_cases = lambda self: list(self._cases)

@@ -127,14 +127,6 @@ def configured(folder, family, type_name):
     return None, None
 
 
-def stage_cases(study, stage="pressurization"):
-    """The study's cases of `stage` (study.cases(stage=...), or positionally for an older API)."""
-    try:
-        return list(study.cases(stage=stage))
-    except TypeError:
-        return list(study.cases(stage))
-
-
 def fastest(cases, ratio, top):
     """The case at shear-stress ratio `ratio` with top boundary `top` at the fastest rate, or None."""
     same = [c for c in cases if abs(float(c.key.get("ratio", -1)) - ratio) < 1e-6
@@ -144,8 +136,8 @@ def fastest(cases, ratio, top):
 
 def t1_t3_undrained(study):
     """The paper's cases of Figs. 4 and 5: T1 and T3 (0.90 and 0.46 tau_ss), undrained, each at the
-    fastest rate there is."""
-    cases = stage_cases(study)
+    fastest rate there is among the representative cases (the paper-rate stages' if any)."""
+    cases = study.representative_cases()
     return [c for c in (fastest(cases, r, "undrained") for r in (0.9, 0.46)) if c is not None]
 
 

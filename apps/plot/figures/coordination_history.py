@@ -17,7 +17,7 @@ def draw_case(ax, case):
 
 
 def make(study, out_dir, fmt):
-    tops = drained_first_undrained(study.failure_cases())
+    tops = drained_first_undrained(study.representative_cases())
     if not tops:
         raise NothingToPlot("no pressurization case (ratio, rate, top) in the study")
     fig, axes = new_figure(5 * len(tops), 4, 1, len(tops), sharey=True)

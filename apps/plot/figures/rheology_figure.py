@@ -11,7 +11,7 @@ import pathlib
 import numpy as np
 
 from . import rheology_fit as rf
-from .case_files import case_csv, case_label, stage_cases, write_caption
+from .case_files import case_csv, case_label, write_caption
 from .missing import MissingInput
 
 NAME = "fig10"
@@ -113,9 +113,9 @@ def draw(runs, out_dir, fmt="png", skipped=()):
 
 
 def make(study, out_dir, fmt="png"):
-    """Figure 10 over all cases of the study's pressurization stage."""
+    """Figure 10 over the overview's cases (the 18 pressurization runs, not the paper-rate stages)."""
     runs, skipped, first = [], [], None
-    for c in stage_cases(study):
+    for c in study.overview_cases():
         try:
             runs.append(run_samples(c.folder, str(c.key.get("top", "")).lower() == "drained", case_label(c)))
         except MissingInput as e:  # one run without its rheology: the figure goes on without it

@@ -16,8 +16,8 @@ def bin_count(samples):
 
 
 def panels(study, width_in=5, height_in=3.2):
-    """(fig, [(ax, ratio, top, cases)]) over the failure cases; NothingToPlot if there are none."""
-    cases = study.failure_cases()
+    """(fig, [(ax, ratio, top, cases)]) over the overview's cases; NothingToPlot if there are none."""
+    cases = study.overview_cases()
     ratios, tops = ratios_high_to_low(cases), drained_first_undrained(cases)
     if not cases:
         raise NothingToPlot("no pressurization case (ratio, rate, top) in the study")

@@ -17,11 +17,12 @@ def drained_first_undrained(cases):
 
 
 def with_top(study, top):
-    return [c for c in study.failure_cases() if c.key["top"] == top]
+    return [c for c in study.representative_cases() if c.key["top"] == top]
 
 
 def fastest_rate_cases(study, top):
-    """The cases of one drainage at the fastest rate present, T1 first; NothingToPlot if none."""
+    """The representative cases (Study.representative_cases: the paper-rate stages' when there are
+    any) of one drainage at the fastest rate present, T1 first; NothingToPlot if none."""
     cases = with_top(study, top)
     if not cases:
         raise NothingToPlot(f"no {top} case with ratio, rate and top in the study")
@@ -31,8 +32,8 @@ def fastest_rate_cases(study, top):
 
 
 def one_per_rate(study):
-    """One failure case for each rate present (the highest ratio, undrained if there is one)."""
+    """One overview case for each rate present (the highest ratio, undrained if there is one)."""
     chosen = {}
-    for c in sorted(study.failure_cases(), key=lambda c: (-c.key["ratio"], c.key["top"] != "undrained")):
+    for c in sorted(study.overview_cases(), key=lambda c: (-c.key["ratio"], c.key["top"] != "undrained")):
         chosen.setdefault(c.key["rate"], c)
     return [chosen[r] for r in sorted(chosen)]

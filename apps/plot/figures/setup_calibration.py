@@ -127,7 +127,7 @@ def make(study, out_dir, fmt):
     fig, axes = new_figure(11, 8, 2, 2)
     draw_schematic(axes[0][0], cases[-1].json("resolved.json"), cases[-1].key["top"],
                    cases[-1].csv("shear.csv")["thickness_m"][0])
-    source = draw_envelope(axes[0][1], study, stress_levels(study.failure_cases()))
+    source = draw_envelope(axes[0][1], study, stress_levels(study.overview_cases()))
     draw_stress_history(axes[1][0], cases[-1])
     draw_ramps(axes[1][1], cases)
     for ax, letter in zip([axes[0][0], axes[0][1], axes[1][0], axes[1][1]], "abcd"):

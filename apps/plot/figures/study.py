@@ -5,7 +5,11 @@ The API a figure module uses (`make(study, out_dir, fmt)` receives a `Study`):
     study.root                  the output folder of `quicksand study` (holds summary.csv)
     study.stages()              stage names in the order of summary.csv (or of the folders)
     study.cases(stage)          the stage's cases (list of Case), in summary.csv order
-    study.failure_cases()       cases whose key has ratio, rate and top (the pressurization)
+    study.failure_cases()       cases whose key has ratio, rate and top (every pressurization stage)
+    study.overview_cases()      those of the 18-run overview (the stages not named paper_rate*)
+    study.representative_cases()  for each drainage, the cases of the paper-rate stages (paper_rate*,
+                                the paper's own rate, run past failure) when the study has some,
+                                else the overview's: the cases of Figs. 2-7
     study.json(relative_path)   a JSON file under root (recorded as read), or MissingInput
     study.files_read()          the files read since study.start_figure(), relative to root
 
@@ -13,7 +17,8 @@ The API a figure module uses (`make(study, out_dir, fmt)` receives a `Study`):
     case.key                    the matrix values: {"ratio": 0.9, "rate": 3360.0, "top": "undrained"}
     case.folder                 the case's output folder (absolute path)
     case.label                  the paper's label, "R3 T1 undrained" (R1-R3: 462/798/3360 Pa/s,
-                                T1-T3: 0.90/0.68/0.46 tau_ss; other values as "rate 1000")
+                                T1-T3: 0.90/0.68/0.46 tau_ss; other values as "rate 1000"), with
+                                " (paper rate)" for a case of a paper-rate stage
     case.csv(name)              {column: numpy array} of CASE/name, or MissingInput when the file is
                                 absent or has no rows (the probe that writes it and the key to add);
                                 a column it lacks raises MissingColumn (a MissingInput)
@@ -39,6 +44,12 @@ from figures.sources import source_of
 
 RATE_LABELS = {462.0: "R1", 798.0: "R2", 3360.0: "R3"}
 RATIO_LABELS = {0.90: "T1", 0.68: "T2", 0.46: "T3"}
+#: Stages whose names start so run the paper's own rate past failure (docs/studies.md).
+PAPER_RATE_STAGE = "paper_rate"
+
+
+def is_paper_rate(stage):
+    return stage.startswith(PAPER_RATE_STAGE)
 
 
 class MissingInput(Exception):
@@ -147,7 +158,7 @@ class Case:
         self.name = name
         self.key = key
         self.folder = os.path.join(study.root, stage, name)
-        self.label = case_label(key)
+        self.label = case_label(key) + (" (paper rate)" if is_paper_rate(stage) else "")
         self._csv = {}
 
     def path(self, name):
@@ -204,6 +215,16 @@ class Study:
     def failure_cases(self):
         return [c for stage in self._cases for c in self._cases[stage]
                 if all(k in c.key for k in ("ratio", "rate", "top"))]
+
+    def overview_cases(self):
+        return [c for c in self.failure_cases() if not is_paper_rate(c.stage)]
+
+    def representative_cases(self):
+        chosen = []
+        for top in dict.fromkeys(c.key["top"] for c in self.failure_cases()):
+            same = [c for c in self.failure_cases() if c.key["top"] == top]
+            chosen += [c for c in same if is_paper_rate(c.stage)] or [c for c in same if not is_paper_rate(c.stage)]
+        return chosen
 
     def relative(self, path):
         return os.path.relpath(path, self.root)

@@ -9,7 +9,7 @@ import pathlib
 
 import numpy as np
 
-from .case_files import case_csv, case_json, case_label, fastest, stage_cases, write_caption
+from .case_files import case_csv, case_json, case_label, fastest, write_caption
 from .missing import MissingInput
 
 NAME = "fig7"
@@ -124,8 +124,9 @@ def draw(cases, out_dir, fmt="png"):
 
 
 def pick_cases(study, ratio=0.9):
-    """The cases at `ratio`, undrained then drained, each at the fastest rate there is."""
-    cases = stage_cases(study)
+    """The representative cases (the paper-rate stages' if any) at `ratio`, undrained then drained,
+    each at the fastest rate there is."""
+    cases = study.representative_cases()
     return [c for c in (fastest(cases, ratio, top) for top in ("undrained", "drained")) if c is not None]
 
 
