@@ -31,9 +31,10 @@ add_test(NAME example.sheared_layer_steady_shear
 '$<TARGET_FILE:quicksand>' run '${sheared_layer}/steady_shear.json' --from '${CMAKE_CURRENT_BINARY_DIR}/layer_steady.qsc' \
 --reset shear --output '${CMAKE_CURRENT_BINARY_DIR}/examples/steady_shear' --overwrite \
 --set /run/duration=2e-4 --set /run/output/progress=none")
-if(EXISTS "${PROJECT_SOURCE_DIR}/../shared/peers/data/settled_10k_mu0.5.data.gz")
+# Needs the optional peer data (README "Optional peer data"); not registered without it.
+if(EXISTS "${QUICKSAND_SHARED_DIR}/peers/data/settled_10k_mu0.5.data.gz")
   add_test(NAME example.sheared_layer_preshear
-           COMMAND bash -c "gunzip -c '${PROJECT_SOURCE_DIR}/../shared/peers/data/settled_10k_mu0.5.data.gz' > '${CMAKE_CURRENT_BINARY_DIR}/bed10k.data' && \
+           COMMAND bash -c "gunzip -c '${QUICKSAND_SHARED_DIR}/peers/data/settled_10k_mu0.5.data.gz' > '${CMAKE_CURRENT_BINARY_DIR}/bed10k.data' && \
 '$<TARGET_FILE:quicksand>' run '${sheared_layer}/preshear.json' --output '${CMAKE_CURRENT_BINARY_DIR}/examples/preshear' --overwrite \
 --set /run/duration=1e-4 --set /run/output/progress=none --set '/sources/0/file=${CMAKE_CURRENT_BINARY_DIR}/bed10k.data'")
 endif()
