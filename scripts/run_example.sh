@@ -5,7 +5,7 @@
 # fails and slips 2 mm (a few minutes). Output in sheared_layer_output/ (replacing an earlier run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh
+QUICKSAND_BUILD_TARGET=quicksand_runtime scripts/setup.sh
 example=docs/examples/sheared_layer
 mkdir -p build/sheared_layer
 xz -dc "$example/layer.qsc.xz" > build/sheared_layer/layer.qsc

@@ -2,7 +2,9 @@
 # Installs the Debian packages Quicksand needs (only those missing), then configures and builds
 # into build/ (Release). Idempotent: quick when everything is present and up to date.
 # Usage: scripts/setup.sh [extra cmake arguments, e.g. -DQUICKSAND_NATIVE=ON]
-# QUICKSAND_EXTRA_PACKAGES adds Debian packages (scripts/test.sh adds what the tests read with).
+# QUICKSAND_EXTRA_PACKAGES adds Debian packages (scripts/test.sh adds what the tests read with);
+# QUICKSAND_BUILD_TARGET builds one target instead of everything (scripts/run_example.sh:
+# quicksand_runtime, the CLI and its plugins without the tests).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -22,4 +24,4 @@ if ((${#missing[@]})); then
 fi
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
-cmake --build build -j "$(nproc)"
+cmake --build build -j "$(nproc)" ${QUICKSAND_BUILD_TARGET:+--target "$QUICKSAND_BUILD_TARGET"}
