@@ -44,8 +44,9 @@ if(QUICKSAND_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  # The workplace's shared folder beside the repository: reference data for regression tests.
-  set(QUICKSAND_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Shared reference data (peers' beds)")
+  # Optional reference data beside the repository (the peer benchmarks' settled beds, not part of
+  # it): the regression tests that read them skip when they are absent.
+  set(QUICKSAND_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Optional reference data beside the repository (peers' settled beds)")
 endif()
 
 add_subdirectory(core)

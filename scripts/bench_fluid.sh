@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The cost of the pore fluid in the reference paper's geometry: the peers' settled 100k bed
-# (50 d x 50 d x 39 d, ../shared/peers) run dry, with darcy_compressible and with
+# (50 d x 50 d x 39 d) run dry, with darcy_compressible and with
 # vans_incompressible (cells of about 3 d, 100 DEM substeps per fluid step, a basal ramp under an
 # undrained top), interleaved, printing the phase split of `quicksand bench` as a Markdown table.
-# Needs a built tree (scripts/setup.sh).
+# Needs a built tree (scripts/setup.sh) and the optional peer benchmark data (not part of this
+# repository; PEERS, by default ../shared/peers beside the checkout).
 # Usage: scripts/bench_fluid.sh [REPS=2] [WORK=build/bench_fluid] [PEERS=../shared/peers]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)

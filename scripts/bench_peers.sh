@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # DEM throughput side by side with LIGGGHTS and LAMMPS (Debian packages) on the peers' settled
-# beds (../shared/peers), in one sitting: for each repeat and bed size, the peers' own bench run
+# beds, in one sitting: for each repeat and bed size, the peers' own bench run
 # (their driver, 1 rank) and `quicksand bench` with the same model and step counts, then medians
-# and ratios as a Markdown table. Needs a built tree (scripts/setup.sh).
+# and ratios as a Markdown table. Needs a built tree (scripts/setup.sh) and the optional peer
+# benchmark data with their driver (not part of this repository; PEERS, by default
+# ../shared/peers beside the checkout).
 # Usage: scripts/bench_peers.sh [SIZES="10k 50k 100k"] [REPS=3] [WORK=build/bench] [PEERS=../shared/peers]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)

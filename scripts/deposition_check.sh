@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Follows the peers' deposition protocol (docs/examples/deposition_10k.json) and measures the
-# settled bed as ../shared/peers/tools/dump2data.py does: solid fraction of the core slab
+# settled bed as the peers' tools/dump2data.py does (the peer benchmark data are optional and not
+# needed here): solid fraction of the core slab
 # 3 d ... h - 3 d (h = max(z + r)) counted by centres, and the mean coordination number (centre
 # distance < r_i + r_j, walls excluded) over all particles and over the core.
 # Usage: scripts/deposition_check.sh [WORK_DIR] [extra --set arguments for the deposition]

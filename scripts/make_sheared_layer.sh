@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Regenerates the default example's layer: runs docs/examples/sheared_layer/preshear.json on the
-# peers' settled 10k bed (mu = 0.5, ../shared/peers), i.e. consolidation at 20 kPa and shear at
+# peers' settled 10k bed (mu = 0.5), i.e. consolidation at 20 kPa and shear at
 # 0.05 m/s to a strain of about 0.33 (about a minute on one core), stores its final stage
 # checkpoint (checkpoints/stage.qsc: no ghosts or forces, only the contacts with history) as
 # docs/examples/sheared_layer/layer.qsc.xz, and prints tau_ss (mean and standard deviation of
 # tau over the second half of the shear) and the 0.90 tau_ss that pressurize.json applies.
+# Needs the optional peer benchmark data (not part of this repository; PEERS, by default
+# ../shared/peers beside the checkout); the shipped layer.qsc.xz makes it unnecessary otherwise.
 # Usage: scripts/make_sheared_layer.sh [WORK=build/sheared_layer] [PEERS=../shared/peers]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)

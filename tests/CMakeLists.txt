@@ -31,6 +31,7 @@ add_test(NAME example.sheared_layer_steady_shear
 '$<TARGET_FILE:quicksand>' run '${sheared_layer}/steady_shear.json' --from '${CMAKE_CURRENT_BINARY_DIR}/layer_steady.qsc' \
 --reset shear --output '${CMAKE_CURRENT_BINARY_DIR}/examples/steady_shear' --overwrite \
 --set /run/duration=2e-4 --set /run/output/progress=none")
+# Only where the optional peer benchmark data (not part of this repository) sit beside the checkout.
 if(EXISTS "${PROJECT_SOURCE_DIR}/../shared/peers/data/settled_10k_mu0.5.data.gz")
   add_test(NAME example.sheared_layer_preshear
            COMMAND bash -c "gunzip -c '${PROJECT_SOURCE_DIR}/../shared/peers/data/settled_10k_mu0.5.data.gz' > '${CMAKE_CURRENT_BINARY_DIR}/bed10k.data' && \

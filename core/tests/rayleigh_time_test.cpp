@@ -1,4 +1,4 @@
-// Rayleigh time step against the worked examples of physics.md section 2.5.
+// Rayleigh time step against the worked examples of docs/theory.md §2.5.
 #include "quicksand/dem/rayleigh_time.hpp"
 
 #include <gtest/gtest.h>

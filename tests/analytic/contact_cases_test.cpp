@@ -28,7 +28,8 @@ const json falling = {{{"position", {0, 0, 0.000502}}, {"diameter", Glass::diame
 
 TEST(ContactPairs, APairEntryReplacesTheMixedRestitution) {
   // Glass and steel both have e = 0.9; the pair entry makes glass-steel contacts 0.5, and
-  // glass-glass ones keep 0.9. The restitution form rebounds with e within 1 % (conventions.md).
+  // glass-glass ones keep 0.9. The restitution form rebounds with e within 1 %
+  // (docs/conventions.md).
   json c = contact_case(falling, 0.9, 0.0, {{"type", "hertz_mindlin"}}, 1.2e-4);
   c["materials"]["steel"] = c["materials"]["glass"];
   c["contact"]["pairs"] = {{{"materials", {"steel", "glass"}}, {"restitution", 0.5}}};
@@ -46,7 +47,7 @@ TEST(ContactPairs, AnUnknownMaterialInAPairIsRefusedBeforeTheRun) {
   EXPECT_NE(o.err.find("/contact/pairs/0/materials/1"), std::string::npos) << o.err;
 }
 
-// physics.md 2.2 with m* = m and R* = R.
+// docs/theory.md §2.2 with m* = m and R* = R.
 struct Peak {
   double overlap, force;
 };

@@ -1,5 +1,5 @@
 // Normal impacts through the CLI against Hertz theory and the restitution relations of
-// physics.md sections 2.2 and 2.4. Every case: d = 1 mm glass, E = 100 MPa, DEM step 0.02 of the
+// docs/theory.md §2.2 and §2.4. Every case: d = 1 mm glass, E = 100 MPa, DEM step 0.02 of the
 // Rayleigh time (about 150 steps per contact), sampled every step.
 #include <gtest/gtest.h>
 
@@ -20,7 +20,7 @@ struct HertzPrediction {
   double overlap, force, duration;
 };
 
-// physics.md 2.2: delta_max = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5), F_max = k delta_max^(3/2),
+// docs/theory.md §2.2: delta_max = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5), F_max = k delta_max^(3/2),
 // t_c = 2.94328 delta_max / v.
 HertzPrediction hertz_theory(double m_eff, double r_eff, double e_star, double v) {
   const double d = std::pow(15 * m_eff * v * v / (16 * e_star * std::sqrt(r_eff)), 0.4);
@@ -97,13 +97,13 @@ double rebound(const std::string& form, double e) {
 }
 
 TEST(Restitution, DefaultDampingReboundsWithTheGivenRestitution) {
-  // conventions.md: within 1 % for e from 0.1 to 0.99 with the force clipped.
+  // docs/conventions.md: within 1 % for e from 0.1 to 0.99 with the force clipped.
   for (double e : {0.1, 0.3, 0.5, 0.7, 0.9, 0.99}) EXPECT_NEAR(rebound("restitution", e), e, 0.01 * e) << e;
 }
 
 TEST(Restitution, TsujiFormReboundsAsTabulated) {
-  // physics.md 2.4, force clipped: quoted to three digits, so half a unit of the last digit plus
-  // the 0.1 % of the time integration.
+  // docs/theory.md §2.4, force clipped: quoted to three digits, so half a unit of the last digit
+  // plus the 0.1 % of the time integration.
   const std::pair<double, double> table[] = {{0.1, 0.253}, {0.5, 0.550}, {0.9, 0.902}};
   for (auto [in, out] : table) EXPECT_NEAR(rebound("tsuji", in), out, 0.0005 + 1e-3 * out) << in;
 }

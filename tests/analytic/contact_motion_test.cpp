@@ -1,6 +1,6 @@
 // Tangential mechanics and many-body checks through the CLI: oblique impact in gross sliding,
 // slip-to-roll on a rough plane, energy conservation in a periodic box, and neighbour-list
-// rebuilds of a resting bed (physics.md section 2.6).
+// rebuilds of a resting bed (docs/theory.md §2.6).
 #include <gtest/gtest.h>
 
 #include <cmath>

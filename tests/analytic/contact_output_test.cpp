@@ -1,5 +1,5 @@
 // The per-contact writer (writer.contacts) and frozen (pinned) particles through the CLI, against
-// the Hertz force and impact of physics.md 2.2 and the Coulomb cap of 2.3.
+// the Hertz force and impact of docs/theory.md §2.2 and the Coulomb cap of 2.3.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,7 +12,7 @@ namespace {
 
 using nlohmann::json;
 
-// F = 4/3 E* sqrt(R*) delta^(3/2) (physics.md 2.2).
+// F = 4/3 E* sqrt(R*) delta^(3/2) (docs/theory.md §2.2).
 double hertz_force(double r_eff, double overlap) {
   return 4.0 / 3.0 * Glass::e_star() * std::sqrt(r_eff) * std::pow(overlap, 1.5);
 }

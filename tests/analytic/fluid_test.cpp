@@ -60,7 +60,7 @@ std::map<double, std::vector<double>> read_profiles(const fs::path& out) {
   return profiles;
 }
 
-// Terzaghi (physics.md §6.2): drained at z = 0, impermeable at z = H, uniform u0 at t = 0:
+// Terzaghi (docs/theory.md §6.2): drained at z = 0, impermeable at z = H, uniform u0 at t = 0:
 // u/u0 = sum (2/M) sin(M z/H) exp(-M^2 T), M = (2m+1) pi/2, T = D t / H^2.
 double terzaghi(double z_over_h, double tv) {
   double u = 0;
@@ -81,7 +81,7 @@ double degree_of_consolidation(double tv) {
 }
 
 TEST(Terzaghi, TheSeriesOfThisTestReproducesPhysicsMd) {
-  // The reference values of physics.md §6.2, to their 5 figures.
+  // The reference values of docs/theory.md §6.2, to their 5 figures.
   EXPECT_NEAR(degree_of_consolidation(0.05), 0.25231, 1e-5);
   EXPECT_NEAR(degree_of_consolidation(0.20), 0.50409, 1e-5);
   EXPECT_NEAR(degree_of_consolidation(0.50), 0.76395, 1e-5);
@@ -219,7 +219,7 @@ TEST(RaisedPlate, ARestartedFluidRunEndsBitwiseEqual) {
 }
 
 TEST(Permeability, FromTheDragLawIsItsSlowFlowLimit) {
-  // Gidaspow's dense branch implies Kozeny-Carman with C = 150 (physics.md §5).
+  // Gidaspow's dense branch implies Kozeny-Carman with C = 150 (docs/theory.md §5).
   json c = layer_case(1e-5, {{"permeability", "drag_law"}}, 1e-5);
   c["drag"] = {{"type", "gidaspow"}};
   TempDir dir("fluid");
@@ -231,7 +231,7 @@ TEST(Permeability, FromTheDragLawIsItsSlowFlowLimit) {
 
 // Two-way coupling with moving particles: 10 layers of 4 x 4 free 1 mm glass spheres (a simple
 // cubic stack) on a plate, in water, the base pressure ramped at 1 kPa/s under a drained top.
-// The particles receive (p_base - 0) A from the fluid (conventions.md), so the plate carries
+// The particles receive (p_base - 0) A from the fluid (docs/conventions.md), so the plate carries
 // W' - p_base A, W' the buoyant weight, and the stack lifts off at p_base = W' / A = 77.05 Pa.
 TEST(Fluidization, TheStackLiftsWhenTheBasePressureCarriesItsBuoyantWeight) {
   const double rate = 1000, area = width * width;

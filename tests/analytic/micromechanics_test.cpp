@@ -1,5 +1,5 @@
 // probe.fabric and probe.stress through the CLI: a servo-loaded column stack at rest (every
-// contact along z: physics.md 7.3 (ii); the layer's sigma_zz against the plate's sigma'_c), an
+// contact along z: docs/theory.md §7.3 (ii); the layer's sigma_zz against the plate's sigma'_c), an
 // isotropic random packing in a periodic box (a_c against its sampling bound) and the same box
 // in motion (the Love-Weber stress against the contact virial summed here from the contacts
 // writer's rows).
@@ -80,7 +80,7 @@ TEST(StressProbe, ServoLoadedLayerAtRestCarriesThePlateStress) {
 }
 
 TEST(FabricProbe, ColumnsAlongZGiveTheStatedTensor) {
-  // physics.md 7.3 (ii) on the 80 free-free contacts of the stack (plate contacts left out):
+  // docs/theory.md §7.3 (ii) on the 80 free-free contacts of the stack (plate contacts left out):
   // a^c = diag(-2.5, -2.5, 5), a_c = 7.5; projected, every theta = pi/2: a_c = a_F = 2, theta_a =
   // pi/2; the contacts' own stress is uniaxial, q/p = 3, with no shear. The CSV's 7 digits: 1e-5.
   const json probes = {

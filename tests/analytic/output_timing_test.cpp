@@ -1,6 +1,6 @@
 // Output timing and event stops through the CLI: sampling at every DEM step and at listed times
 // (the family-wide "every" and "at" of probes and writers), and /run/stop/contacts_ended and
-// /run/stop/particle_speed against a free fall and Hertz rebound (physics.md 2.2).
+// /run/stop/particle_speed against a free fall and Hertz rebound (docs/theory.md §2.2).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -37,8 +37,8 @@ json derived(const std::filesystem::path& out) {
 
 // gap = v0 t + g t^2 / 2 (velocity Verlet is exact under constant gravity); the sphere then hits at
 // v = sqrt(v0^2 + 2 g gap) and stays in contact for the Hertz duration 2.94328 delta_max / v with
-// m* = m, R* = R (physics.md 2.2). Gravity during the contact (m g / F_max ~ 1e-4) changes that by
-// ~5e-9 s, 2 % of a DEM step.
+// m* = m, R* = R (docs/theory.md §2.2). Gravity during the contact (m g / F_max ~ 1e-4) changes
+// that by ~5e-9 s, 2 % of a DEM step.
 double contact_end() {
   const double fall = (-v0 + std::sqrt(v0 * v0 + 2 * g * gap)) / g;
   const double v = std::sqrt(v0 * v0 + 2 * g * gap);

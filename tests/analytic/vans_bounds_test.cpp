@@ -83,7 +83,7 @@ TEST(VansOpenBounds, FrozenBedParticlesCarryThePressureDrop) {
 }
 
 // Ergun's pressure gradient for the superficial velocity U through the simple-cubic bed,
-// Pa/m: 150 mu (1-n)^2 U / (n^3 d^2) + 1.75 rho (1-n) U^2 / (n^3 d) (physics.md §5).
+// Pa/m: 150 mu (1-n)^2 U / (n^3 d^2) + 1.75 rho (1-n) U^2 / (n^3 d) (docs/theory.md §5).
 double ergun_gradient(double superficial, double viscosity) {
   const double n = 1 - pi / 6, d = 1e-3;
   return 150 * viscosity * (1 - n) * (1 - n) * superficial / (n * n * n * d * d) +

@@ -41,7 +41,7 @@ void check_settling(const std::string& drag, double terminal) {
   const auto out = run_case(dir, "settle", settling_case(drag));
   const Trace t = read_trace(out / "trace.csv", 0);
   ASSERT_GE(t.vz.size(), 12u);
-  // physics.md §4.5 gives 5 figures; the fluid in the sphere's 5 cm cell gains at most
+  // docs/theory.md §4.5 gives 5 figures; the fluid in the sphere's 5 cm cell gains at most
   // F t / (rho V_cell) = 4e-5 m/s in 0.6 s (3e-4 of u_t): 1e-3. Measured with Schiller-Naumann:
   // 0.145953 against 0.14595.
   EXPECT_NEAR(-t.vz.back(), terminal, 1e-3 * terminal);
@@ -54,7 +54,7 @@ void check_settling(const std::string& drag, double terminal) {
 }
 
 TEST(SettlingSphere, SchillerNaumannTerminalVelocity) { check_settling("schiller_naumann", 0.14595); }
-// MFIX's Syamlal-O'Brien uses Dalla Valle's C_D at eps = 1 (physics.md §4.5).
+// MFIX's Syamlal-O'Brien uses Dalla Valle's C_D at eps = 1 (docs/theory.md §4.5).
 TEST(SettlingSphere, SyamlalOBrienTerminalVelocityIsDallaValles) { check_settling("syamlal_obrien", 0.13410); }
 
 // A frozen simple-cubic lattice of 1 mm spheres (porosity 1 - pi/6) filling 4 x 4 x 20 cells of
@@ -80,7 +80,7 @@ json bed_case(double duration, const json& fluid, double viscosity) {
 
 TEST(ErgunBed, SteadyFlowMatchesErgunForGidaspow) {
   // Gidaspow's dense branch is Ergun's equation: -dP/dz = 150 mu (1-n)^2 U/(n^3 d^2) +
-  // 1.75 rho (1-n) U^2/(n^3 d) (physics.md §5), U the superficial velocity. 1000 Pa over 20 mm.
+  // 1.75 rho (1-n) U^2/(n^3 d) (docs/theory.md §5), U the superficial velocity. 1000 Pa over 20 mm.
   const double n = 1 - pi / 6, d = 1e-3, mu = 1e-3, rho = 1000, gradient = 1000 / 0.02;
   const double a = 150 * mu * (1 - n) * (1 - n) / (n * n * n * d * d), b = 1.75 * rho * (1 - n) / (n * n * n * d);
   const double expected = (-a + std::sqrt(a * a + 4 * b * gradient)) / (2 * b);  // 0.0576 m/s, Re ~ 120

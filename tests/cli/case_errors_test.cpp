@@ -76,7 +76,7 @@ TEST(CaseErrors, BadEnum) {
 }
 
 TEST(CaseErrors, TangentialStiffnessMfixIsNoLongerAName) {
-  // 0.1 called the (16/3) G* a stiffness "mfix"; MFIX uses Mindlin's 8 G* a (physics.md 2.3).
+  // 0.1 called the (16/3) G* a stiffness "mfix"; MFIX uses Mindlin's 8 G* a (docs/theory.md §2.3).
   json c = small_case();
   c["contact"] = {{"type", "hertz_mindlin"}, {"tangential_stiffness", "mfix"}};
   expect_refused(run_case(c),

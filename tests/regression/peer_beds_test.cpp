@@ -1,4 +1,5 @@
-// The settled beds of ../shared/peers/data, read through the lammps_data source and measured by
+// The settled beds of the optional peer benchmark data (../shared/peers/data, not part of this
+// repository; every test skips without them), read through the lammps_data source and measured by
 // the coordination and packing_fraction probes at t = 0, against the figures of
 // ../shared/peers/README.md (from tools/dump2data.py: whole contacts, centre distance < r_i + r_j,
 // walls excluded; core slab 3 d ... h - 3 d, counted by centres).

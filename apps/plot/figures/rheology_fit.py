@@ -7,7 +7,7 @@ functions, numpy only.
   For a fixed I0 the model is linear in (mu1, mu2), so we search log10 I0 on a grid, solve the
   linear least squares at each point, and refine the best point by golden-section search.
 - boyer_2011, houssais_2016: the reference curves mu(I_v) = mu1 + (mu2 - mu1)/(1 + I0/I_v) + I_v
-  + (5/2) phi_m sqrt(I_v) with the parameters the paper states (docs: physics.md section 8).
+  + (5/2) phi_m sqrt(I_v) with the parameters the paper states (docs/theory.md §8).
 
 I_v = eta_f gamma_dot / P' (dimensionless) and mu = tau / (sigma_n - p_f) throughout.
 """

@@ -39,9 +39,9 @@ inline void advance_spring(double* spring, const double* n, const double* v_t, d
 
 /// Tangential force of a spring (stiffness kt, N/m) and dashpot (ct, kg/s) with a Coulomb cap
 /// mu F_n applied to their sum; on sliding the spring is reset so that spring plus dashpot equals
-/// the capped force (conventions.md). The spring is discarded only when the dashpot alone exceeds
-/// the cap (ct |v_t| > mu F_n, as in the first steps of a fast sliding contact): the reset would
-/// then leave a spring pushing along the slip, which the next, stiffer step would turn into
+/// the capped force (docs/conventions.md). The spring is discarded only when the dashpot alone
+/// exceeds the cap (ct |v_t| > mu F_n, as in the first steps of a fast sliding contact): the reset
+/// would then leave a spring pushing along the slip, which the next, stiffer step would turn into
 /// friction along the sliding direction. Elastic recoil (the spring unloading while the contact
 /// point reverses, in oblique impacts below the sliding transition) keeps its spring. `spring` is
 /// the stored tangential displacement, m; `v_t` the tangential slip velocity, m/s; `out` the force

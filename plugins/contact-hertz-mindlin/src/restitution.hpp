@@ -3,7 +3,7 @@
 namespace quicksand::contact {
 
 /// How the Hertz dashpot coefficient alpha (F_d = alpha sqrt(m* k) delta^(1/4) v_n) follows from
-/// the restitution e. physics.md section 2.4 gives the rebound each form really produces.
+/// the restitution e. docs/theory.md §2.4 gives the rebound each form really produces.
 enum class DampingForm {
   restitution,  ///< alpha chosen so that an isolated collision rebounds with e (force clipped)
   tsuji,        ///< alpha = sqrt(5) |ln e| / sqrt(pi^2 + ln^2 e) (Tsuji et al. 1992; LIGGGHTS)

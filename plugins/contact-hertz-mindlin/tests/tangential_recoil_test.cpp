@@ -1,9 +1,10 @@
-// The Coulomb rule of the tangential spring (conventions.md, "Contacts"): on sliding the spring is
-// reset so that spring plus dashpot equals the cap, and it is discarded only when the dashpot
-// alone exceeds the cap. Checked on the kernel itself, then on elastic and damped oblique impacts
-// of Chung & Ooi's (2011) Test 4 (an alumina sphere on a rigid plane at 3.9 m/s) below and above
-// the sliding transition, against an independent integration of the same contact law and against
-// the rigid-body sliding result that Kharaz, Gorham & Salman (2001) measured above ~30 degrees.
+// The Coulomb rule of the tangential spring (docs/conventions.md, "Contacts"): on sliding the
+// spring is reset so that spring plus dashpot equals the cap, and it is discarded only when the
+// dashpot alone exceeds the cap. Checked on the kernel itself, then on elastic and damped oblique
+// impacts of Chung & Ooi's (2011) Test 4 (an alumina sphere on a rigid plane at 3.9 m/s) below and
+// above the sliding transition, against an independent integration of the same contact law and
+// against the rigid-body sliding result that Kharaz, Gorham & Salman (2001) measured above ~30
+// degrees.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -47,7 +48,7 @@ TEST(CoulombTangential, DashpotAloneOverTheCapDiscardsTheSpring) {
 
 TEST(HertzMindlinKernel, TangentialStiffnessIsMindlinsAsInMfix) {
   // A first step of stick: F_t = -k_t v_t dt with k_t = 8 G* sqrt(R* delta), which is MFIX-DEM's
-  // HERT_KT = 8 sqrt(R*) G* times sqrt(delta) (physics.md 2.3); (16/3) G* a is its own option.
+  // HERT_KT = 8 sqrt(R*) G* times sqrt(delta) (docs/theory.md §2.3); (16/3) G* a is its own option.
   const double g_star = 2e7, r = 2.5e-4, delta = 1e-6, step = 1e-7;
   for (double factor : {8.0, 16.0 / 3.0}) {
     const HertzMindlinCoefficients c{5e7, g_star, 0.5, 0.0, factor};
@@ -172,8 +173,8 @@ Rebound reference(double theta, double e, double mu, double dt) {
 
 constexpr double degree = std::numbers::pi / 180;
 
-// Rigid-body sliding (physics.md 2.6): |omega'| = 2.5 mu (1 + e) v_n / R; positive about y here
-// (v_t > 0 along x, friction along -x at the contact point below the centre).
+// Rigid-body sliding (docs/theory.md §2.6): |omega'| = 2.5 mu (1 + e) v_n / R; positive about y
+// here (v_t > 0 along x, friction along -x at the contact point below the centre).
 double sliding_spin(double theta, double e) {
   return 2.5 * Alumina::friction * (1 + e) * Alumina::speed * std::cos(theta) / Alumina::radius;
 }

@@ -92,7 +92,7 @@ void VolumeCoupling::compute_fluid_forces(SimulationState& state) {
   for (auto& f : force_density_) f.assign(n, 0.0);
   const double cell_volume = g.cell_volume();
   // Per cell: grad p, divided by the solid fraction with a Darcy solver (pressure gradient and
-  // drag together, conventions.md).
+  // drag together, docs/conventions.md).
   for (std::size_t iz = 0; iz < g.cells[2]; ++iz)
     for (std::size_t iy = 0; iy < g.cells[1]; ++iy)
       for (std::size_t ix = 0; ix < g.cells[0]; ++ix) {

@@ -13,7 +13,7 @@ std::array<Axis, 3> grid_axes(const FluidGrid& g);
 /// Volume-averaging coupling over state.fluid with per-axis weights from `weights_along`:
 /// deposits solid volume, velocity and diameter, and interpolates with the same weights, so
 /// that the sum of the particle forces equals the grid's integral of the fluid force density.
-/// Fluid force on particle i (conventions.md): with a Darcy solver (no fluid velocity)
+/// Fluid force on particle i (docs/conventions.md): with a Darcy solver (no fluid velocity)
 /// -V_i grad p / (1 - phi); with a velocity field f_i (u_f - v_i) - V_i grad p; plus buoyancy
 /// -rho_f V_i g. An undrained top plate feels p_top A upward.
 class VolumeCoupling : public ParticleGridCoupling {

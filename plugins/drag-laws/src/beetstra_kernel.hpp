@@ -3,7 +3,7 @@
 
 #include "single_sphere_kernel.hpp"
 
-// Beetstra, van der Hoef & Kuipers (2007), monodisperse form, as MFIX implements it (physics.md
+// Beetstra, van der Hoef & Kuipers (2007), monodisperse form, as MFIX implements it (docs/theory.md
 // §4.4).
 namespace quicksand::drag {
 

@@ -6,7 +6,7 @@
 namespace quicksand::drag {
 
 /// Di Felice drag in the eps^-chi form, f = F_d / |u| (no pressure-gradient or buoyancy part, see
-/// conventions.md). Di Felice (1994) Int. J. Multiphase Flow 20:153.
+/// docs/conventions.md). Di Felice (1994) Int. J. Multiphase Flow 20:153.
 class DiFelice final : public DragLaw {
  public:
   /// Has no parameters (schemas/drag/di_felice.schema.json).

@@ -4,7 +4,7 @@
 
 #include "single_sphere_kernel.hpp"
 
-// Di Felice (1994) in its eps^-chi form, without any pressure-gradient part (physics.md §4.4).
+// Di Felice (1994) in its eps^-chi form, without any pressure-gradient part (docs/theory.md §4.4).
 namespace quicksand::drag {
 
 /// Exponent chi of Di Felice's voidage function (dimensionless, in [3.05, 3.7]):

@@ -4,7 +4,8 @@
 
 #include "wen_yu_kernel.hpp"
 
-// Gidaspow's switch (and its arctan blend) between Ergun and Wen-Yu, as in MFIX (physics.md §4.4).
+// Gidaspow's switch (and its arctan blend) between Ergun and Wen-Yu, as in MFIX (docs/theory.md
+// §4.4).
 namespace quicksand::drag {
 
 /// Fluid fraction at which Gidaspow switches from Ergun (at and below) to Wen-Yu (above).

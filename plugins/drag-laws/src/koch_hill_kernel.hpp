@@ -5,7 +5,7 @@
 #include "single_sphere_kernel.hpp"
 
 // Hill, Koch & Ladd (2001) as extended by Benyahia et al. (2006), as MFIX implements it
-// (physics.md §4.4). phi = 1 - eps is the solid fraction throughout.
+// (docs/theory.md §4.4). phi = 1 - eps is the solid fraction throughout.
 namespace quicksand::drag {
 
 /// Dense-bed limit 10 phi / (1 - phi)^3 of the Koch-Hill terms (dimensionless). Hill et al. (2001).
@@ -43,7 +43,7 @@ struct KochHillTerms {
   double f3;  ///< Re coefficient, high-Re branch
 };
 
-/// F0..F3 at solid fraction `phi` in [0, 1) (physics.md §4.4 lists the branches).
+/// F0..F3 at solid fraction `phi` in [0, 1) (docs/theory.md §4.4 lists the branches).
 inline KochHillTerms koch_hill_terms(double phi) {
   const bool dense = phi >= 0.4;
   KochHillTerms t{};

@@ -1,4 +1,4 @@
-// Plugin "drag_laws": the interphase drag closures of MFIX-style CFD-DEM (physics.md §4).
+// Plugin "drag_laws": the interphase drag closures of MFIX-style CFD-DEM (docs/theory.md §4).
 #include "beetstra.hpp"
 #include "di_felice.hpp"
 #include "gidaspow.hpp"

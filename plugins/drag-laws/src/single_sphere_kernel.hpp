@@ -13,7 +13,7 @@ inline double sphere_volume(double diameter) {
 }
 
 /// Drag coefficient of one particle, kg/s, from a volumetric exchange coefficient:
-/// f = (beta / eps_s) V_p with `beta_over_eps_s` in kg/(m^3 s) and `diameter` in m (physics.md
+/// f = (beta / eps_s) V_p with `beta_over_eps_s` in kg/(m^3 s) and `diameter` in m (docs/theory.md
 /// §4.1).
 inline double coefficient_from_beta_over_eps_s(double beta_over_eps_s, double diameter) {
   return beta_over_eps_s * sphere_volume(diameter);
@@ -29,7 +29,7 @@ inline double reynolds_number(double density, double diameter, double speed, dou
 /// Schiller & Naumann (1933) drag of an isolated sphere, as C_D Re (dimensionless, = 24 at Re = 0):
 /// C_D = (24/Re)(1 + 0.15 Re^0.687) for Re <= 1000, C_D = 0.44 above (Newton regime, as in MFIX).
 /// Valid for an isolated sphere below the drag crisis (Re < ~2e5). Schiller & Naumann (1933)
-/// Z. Ver. Dtsch. Ing. 77:318; physics.md §4.2.
+/// Z. Ver. Dtsch. Ing. 77:318; docs/theory.md §4.2.
 inline double schiller_naumann_cd_re(double re) {
   if (re > 1000.0) return 0.44 * re;
   return 24.0 * (1.0 + 0.15 * std::pow(re, 0.687));
@@ -37,7 +37,7 @@ inline double schiller_naumann_cd_re(double re) {
 
 /// Dalla Valle (1948) drag of an isolated sphere, as C_D Re (dimensionless, = 23.04 at Re = 0):
 /// C_D = (0.63 + 4.8/sqrt(Re))^2, i.e. C_D Re = (0.63 sqrt(Re) + 4.8)^2. Valid for Re up to ~1e4
-/// (its Stokes limit is 4 % below 24/Re). Dalla Valle (1948) Micromeritics, Pitman; physics.md
+/// (its Stokes limit is 4 % below 24/Re). Dalla Valle (1948) Micromeritics, Pitman; docs/theory.md
 /// §4.2.
 inline double dalla_valle_cd_re(double re) {
   const double root = 0.63 * std::sqrt(re) + 4.8;

@@ -4,7 +4,7 @@
 
 #include "single_sphere_kernel.hpp"
 
-// Syamlal & O'Brien (1988) exactly as MFIX implements it (physics.md §4.3).
+// Syamlal & O'Brien (1988) exactly as MFIX implements it (docs/theory.md §4.3).
 namespace quicksand::drag {
 
 /// The two calibration constants of Syamlal-O'Brien (MFIX keywords DRAG_C1, DRAG_D1),
@@ -49,8 +49,8 @@ inline double syamlal_obrien_beta_over_eps_s(const DragInput& in, const SyamlalO
 }
 
 /// Permeability Syamlal-O'Brien implies as Re -> 0, m^2: k = mu eps^2 / beta = d^2 eps^5.14 /
-/// (17.28 (1 - eps)), independent of c1 and d1; infinite at eps = 1. `diameter` in m. physics.md
-/// §4.3.
+/// (17.28 (1 - eps)), independent of c1 and d1; infinite at eps = 1. `diameter` in m.
+/// docs/theory.md §4.3.
 inline double syamlal_obrien_slow_flow_permeability(double fluid_fraction, double diameter) {
   const double solid_fraction = 1.0 - fluid_fraction;
   if (!(solid_fraction > 0.0)) return std::numeric_limits<double>::infinity();

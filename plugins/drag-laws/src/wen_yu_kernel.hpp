@@ -3,7 +3,7 @@
 
 #include "single_sphere_kernel.hpp"
 
-// Wen & Yu (1966), as MFIX implements it (physics.md §4.4).
+// Wen & Yu (1966), as MFIX implements it (docs/theory.md §4.4).
 namespace quicksand::drag {
 
 /// beta / eps_s of Wen & Yu, kg/(m^3 s) (>= 0): (3/4) C_D |u| eps rho eps^-2.65 / d with the

@@ -1,4 +1,4 @@
-# Kernel and class tests of the drag laws against physics.md §4-5 (the classes are compiled in).
+# Kernel and class tests of the drag laws against docs/theory.md §4-5 (the classes are compiled in).
 add_executable(drag_laws_tests
   dense_laws_test.cpp drag_law_classes_test.cpp single_sphere_test.cpp syamlal_obrien_test.cpp
   ../src/beetstra.cpp ../src/di_felice.cpp ../src/gidaspow.cpp ../src/koch_hill.cpp

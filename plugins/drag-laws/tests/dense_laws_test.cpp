@@ -1,5 +1,5 @@
-// The dense-bed laws at physics.md §4.4's cross-model reference point (1 mm sphere in water,
-// eps 0.4, |u| = 1 mm/s), and Gidaspow against Ergun and Kozeny-Carman (physics.md §5).
+// The dense-bed laws at docs/theory.md §4.4's cross-model reference point (1 mm sphere in water,
+// eps 0.4, |u| = 1 mm/s), and Gidaspow against Ergun and Kozeny-Carman (docs/theory.md §5).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -36,8 +36,8 @@ TEST(CrossModelReferencePoint, Beetstra) {
   EXPECT_NEAR(beetstra_beta_over_eps_s(reference_point), 2.7251e5, printed_tolerance(5) * 2.7251e5);
 }
 
-// The code gives 2.700746e5, which rounds to 2.7007e5 where physics.md prints 2.7008e5: one unit
-// in the fifth figure (2e-5 relative), inside the 5e-5 that 5 figures allow, and reported.
+// The code gives 2.700746e5, which rounds to 2.7007e5 where docs/theory.md §4.4 prints 2.7008e5:
+// one unit in the fifth figure (2e-5 relative), inside the 5e-5 that 5 figures allow, and reported.
 TEST(CrossModelReferencePoint, KochHill) {
   EXPECT_NEAR(koch_hill_dimensionless_drag(0.6, 0.2), 93.78,
               printed_tolerance(4) * 93.78);  // Re = eps Re_p / 2
@@ -53,7 +53,7 @@ TEST(CrossModelReferencePoint, SyamlalOBrien) {
               printed_tolerance(5) * 1.3064e5);
 }
 
-// physics.md §4.4's Di Felice example: Re_p = 0.4, C_D0 = 67.56, chi = 3.593, F_d = 1.142e-7 N,
+// docs/theory.md §4.4's Di Felice example: Re_p = 0.4, C_D0 = 67.56, chi = 3.593, F_d = 1.142e-7 N,
 // F_d/(|u| V_p) = 2.180e5, each to the figures printed.
 TEST(CrossModelReferencePoint, DiFelice) {
   const double re_p = 0.4 * reynolds_number(water_density, diameter, 1e-3, water_viscosity);
@@ -65,7 +65,7 @@ TEST(CrossModelReferencePoint, DiFelice) {
   EXPECT_NEAR(f / sphere_volume(diameter), 2.180e5, printed_tolerance(4) * 2.180e5);
 }
 
-// physics.md §5: Gidaspow's dense branch implies Kozeny-Carman with C = 150, k = eps^3 d^2 /
+// docs/theory.md §5: Gidaspow's dense branch implies Kozeny-Carman with C = 150, k = eps^3 d^2 /
 // (150 (1 - eps)^2): 7.594e-10, 1.185e-9, 2.008e-9 m^2 at n = 0.36, 0.40, 0.45 (4 figures). The
 // law's k = mu eps^2 / beta at Re = 1e-8 carries the Ergun inertial term, 1.75 Re eps /
 // (150 (1 - eps)) < 1e-10 relative, so the closed form must hold to 1e-9.
@@ -85,9 +85,10 @@ TEST(Gidaspow, SlowFlowPermeabilityIsKozenyCarman150) {
   }
 }
 
-// physics.md §5: Ergun's -dP/dz at U = 1 mm/s in water: 1340.9, 860.16, 508.5 Pa/m at n = 0.36,
-// 0.40, 0.45 (figures as printed). Steady seepage gives -dP/dz = beta U / eps^2 (physics.md §4.1)
-// with the interstitial slip U/eps, so this checks the beta/eps_s convention of the Ergun branch.
+// docs/theory.md §5: Ergun's -dP/dz at U = 1 mm/s in water: 1340.9, 860.16, 508.5 Pa/m at n = 0.36,
+// 0.40, 0.45 (figures as printed). Steady seepage gives -dP/dz = beta U / eps^2 (docs/theory.md
+// §4.1) with the interstitial slip U/eps, so this checks the beta/eps_s convention of the Ergun
+// branch.
 TEST(Gidaspow, ErgunPressureGradientOfSteadySeepage) {
   struct Row {
     double eps;

@@ -159,7 +159,7 @@ TEST(DragLawClasses, ContinuousAtZeroSlip) {
     }
 }
 
-// physics.md §4.3 and §5 through the DragLaw interface, at eps 0.40: Syamlal-O'Brien's closed
+// docs/theory.md §4.3 and §5 through the DragLaw interface, at eps 0.40: Syamlal-O'Brien's closed
 // form 8.69e-10 m^2 (3 figures); the interface's default, evaluated at Re = 1e-8, sits
 // 2 (0.63/4.8) sqrt(1e-8/A) = 1.75e-4 below it (within 2e-4); Gidaspow's default is Kozeny-Carman
 // with C = 150, 1.185e-9 m^2 (4 figures).

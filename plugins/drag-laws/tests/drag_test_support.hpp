@@ -4,7 +4,7 @@
 
 #include "quicksand/interfaces/drag_law.hpp"
 
-// The reference case of physics.md §4: a 1 mm sphere in water, and what the tests share.
+// The reference case of docs/theory.md §4: a 1 mm sphere in water, and what the tests share.
 namespace quicksand::drag::fixture {
 
 inline constexpr double diameter = 1e-3;         // m

@@ -1,4 +1,4 @@
-// Single-sphere drag: Schiller-Naumann and Dalla Valle (physics.md §4.2, §4.5).
+// Single-sphere drag: Schiller-Naumann and Dalla Valle (docs/theory.md §4.2, §4.5).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,7 +12,7 @@ namespace {
 
 using namespace quicksand::drag::fixture;
 
-// physics.md §4.5: a 1 mm glass sphere (2500 kg/m^3) settles in water at 0.14595 m/s with
+// docs/theory.md §4.5: a 1 mm glass sphere (2500 kg/m^3) settles in water at 0.14595 m/s with
 // C_D = 0.9211 under Schiller-Naumann (5 and 4 figures: 5e-5 and 5e-4 relative). The
 // Archimedes number 14715 checks the inputs.
 TEST(SchillerNaumann, GlassSphereSettlesAtTheReferenceSpeed) {

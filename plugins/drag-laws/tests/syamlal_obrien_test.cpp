@@ -1,4 +1,4 @@
-// Syamlal-O'Brien against the known answers of physics.md §4.3 and §4.5 (1 mm sphere in water).
+// Syamlal-O'Brien against the known answers of docs/theory.md §4.3 and §4.5 (1 mm sphere in water).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,8 +20,8 @@ struct TableRow {
   int beta_figures;
 };
 
-// physics.md §4.3, "Known-answer values" [D]: all 12 rows, with the figures each value is printed
-// to.
+// docs/theory.md §4.3, the table of worked values: all 12 rows, with the figures each value is
+// printed to.
 constexpr TableRow so_table[] = {
     {0.40, 1e-8, 0.022518, 5, 3.070e5, 4}, {0.40, 1e-2, 0.02735, 4, 2.944e5, 4},
     {0.40, 0.1, 0.04768, 4, 2.053e5, 4},   {0.40, 1.0, 0.10457, 5, 1.306e5, 4},
@@ -56,9 +56,9 @@ TEST(SyamlalOBrien, VelocityRatioLimits) {
   EXPECT_DOUBLE_EQ(syamlal_obrien_velocity_ratio(0.4, 0.0, mfix), syamlal_obrien_a(0.4));
 }
 
-// physics.md §4.3: "0.8·0.85^1.28 = 0.64975 vs 0.85^2.65 = 0.65007" (5 figures each). Across 0.85
-// beta/eps_s jumps by less than 1e-3: B jumps by 4.9e-4 relative, and beta ~ V_r^-2 with V_r -> B
-// at high Re, so the jump is at most twice B's.
+// docs/theory.md §4.3: 0.8 x 0.85^1.28 = 0.64975 against 0.85^2.65 = 0.65007 (5 figures each).
+// Across 0.85 beta/eps_s jumps by less than 1e-3: B jumps by 4.9e-4 relative, and beta ~ V_r^-2
+// with V_r -> B at high Re, so the jump is at most twice B's.
 TEST(SyamlalOBrien, NearlyContinuousAtTheBranchPoint) {
   const SyamlalOBrienConstants mfix{};
   const double above = std::nextafter(0.85, 1.0);
@@ -76,7 +76,7 @@ TEST(SyamlalOBrien, NearlyContinuousAtTheBranchPoint) {
   EXPECT_NEAR(syamlal_obrien_b(above, matched), syamlal_obrien_b(0.85, matched), 1e-12);
 }
 
-// physics.md §4.3: k = 8.69e-10 m^2 at eps 0.40 as Re -> 0 (3 figures), and the closed form
+// docs/theory.md §4.3: k = 8.69e-10 m^2 at eps 0.40 as Re -> 0 (3 figures), and the closed form
 // d^2 eps^5.14 / (17.28 (1 - eps)). The closed form is the limit of the drag law itself: at
 // Re = 1e-12 the Dalla Valle sqrt(Re) term still lowers k by 2 (0.63/4.8) sqrt(Re/A) = 1.7e-6.
 TEST(SyamlalOBrien, SlowFlowPermeability) {
@@ -91,8 +91,8 @@ TEST(SyamlalOBrien, SlowFlowPermeability) {
   EXPECT_TRUE(std::isinf(syamlal_obrien_slow_flow_permeability(1.0, diameter)));
 }
 
-// physics.md §4.3: the implied permeability is rate dependent, 1.30e-9 at Re = 0.1 and 2.04e-9 at
-// Re = 1 (3 figures), and beta/eps_s = 3.158e5 at Re = 1e-3 (4 figures).
+// docs/theory.md §4.3: the implied permeability is rate dependent, 1.30e-9 at Re = 0.1 and 2.04e-9
+// at Re = 1 (3 figures), and beta/eps_s = 3.158e5 at Re = 1e-3 (4 figures).
 TEST(SyamlalOBrien, RateDependentPermeability) {
   const SyamlalOBrienConstants mfix{};
   const auto k_at = [&](double re) {
@@ -106,8 +106,8 @@ TEST(SyamlalOBrien, RateDependentPermeability) {
   EXPECT_NEAR(beta, 3.158e5, printed_tolerance(4) * 3.158e5);
 }
 
-// physics.md §4.5: at eps = 1 Syamlal-O'Brien is Dalla Valle, and a 1 mm glass sphere (2500 kg/m^3)
-// settles in water at 0.13410 m/s (5 figures, so 5e-5 relative).
+// docs/theory.md §4.5: at eps = 1 Syamlal-O'Brien is Dalla Valle, and a 1 mm glass sphere (2500
+// kg/m^3) settles in water at 0.13410 m/s (5 figures, so 5e-5 relative).
 TEST(SyamlalOBrien, SingleSphereSettlesAtTheDallaValleSpeed) {
   const SyamlalOBrienConstants mfix{};
   const double weight = (2500.0 - water_density) * 9.81 * sphere_volume(diameter);

@@ -9,7 +9,7 @@
 namespace quicksand::darcy {
 
 /// Pore-pressure diffusion in a deforming packing with a slightly compressible pore fluid
-/// (Goren et al. 2010/2011; physics.md §6.1): phi beta_f dp/dt = div((k/eta) grad p) - div u_s,
+/// (Goren et al. 2010/2011; docs/theory.md §6.1): phi beta_f dp/dt = div((k/eta) grad p) - div u_s,
 /// finite volumes on the grid of state.fluid, implicit (backward Euler) in time, solved by
 /// preconditioned conjugate gradients (Eigen). dp/dt follows the moving cells; their motion
 /// cancels out of the mixture volume balance, which is why the source is div u_s with u_s the

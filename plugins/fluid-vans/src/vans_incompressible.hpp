@@ -10,7 +10,7 @@
 namespace quicksand::vans {
 
 /// The locally volume-averaged incompressible equations of the reference paper (Anderson &
-/// Jackson 1967; Kafui et al. 2002; MFIX-DEM "model A", physics.md §4.1) on the grid of
+/// Jackson 1967; Kafui et al. 2002; MFIX-DEM "model A", docs/theory.md §4.1) on the grid of
 /// state.fluid:
 ///   d eps/dt + div(eps u) = 0,
 ///   rho (d(eps u)/dt + div(eps u u)) = -eps grad p + mu div(eps grad u) - sum f_i (u - v_i) / V,

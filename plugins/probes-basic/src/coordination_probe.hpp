@@ -11,7 +11,7 @@
 namespace quicksand::probes {
 
 /// Z and Z_m of the free particles (schemas/probe/coordination.schema.json), after the
-/// definitions of conventions.md; Thornton (2000) Geotechnique 50:43 for the variant.
+/// definitions of docs/conventions.md; Thornton (2000) Geotechnique 50:43 for the variant.
 class CoordinationProbe final : public AnalysisProbe {
  public:
   explicit CoordinationProbe(Parameters& params);

@@ -36,7 +36,7 @@ struct StrongWeak {
 /// Splits the normal forces `fn` (N, >= 0) at `factor` (>= 0) times their mean.
 StrongWeak strong_weak_split(const std::vector<double>& fn, double factor);
 
-/// The 3-D fabric and force tensors of physics.md 7.3 (Ouadfel & Rothenburg 2001; Guo & Zhao
+/// The 3-D fabric and force tensors of docs/theory.md §7.3 (Ouadfel & Rothenburg 2001; Guo & Zhao
 /// 2013), all symmetric and traceless but phi.
 struct FabricTensors {
   Tensor3 phi{};  ///< (1/N) sum n n, trace 1
@@ -70,7 +70,8 @@ AngleHistogram angle_histogram(const std::vector<double>& theta, const std::vect
 
 /// The stress-force-fabric estimate of tau/sigma = -sigma_uv / sigma_vv (shear direction u, normal
 /// v; compression positive, so that it is probe.shear's tau / sigma'_c for u = x, v = z) from
-/// sigma ~ p [I + (2/5) A], A = a^c + a^n + a^t (physics.md 7.3): -(2/5) A_uv / (1 + (2/5) A_vv).
+/// sigma ~ p [I + (2/5) A], A = a^c + a^n + a^t (docs/theory.md §7.3): -(2/5) A_uv / (1 + (2/5)
+/// A_vv).
 double sff_stress_ratio(const FabricTensors& t, int u, int v);
 
 }  // namespace quicksand::probes

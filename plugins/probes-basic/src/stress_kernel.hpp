@@ -12,9 +12,9 @@ void add_dyad(Tensor3& s, const std::array<double, 3>& f, const std::array<doubl
 
 /// Love-Weber average stress of `contacts` in a volume `volume` (m^3, > 0), Pa:
 /// sigma_ij = (1/V) sum_c f_i l_j, with f = F_n n + F_t the force on j by i and l = x_j - x_i.
-/// Compression positive (repulsive contacts give f parallel to l; conventions.md, physics.md 7.1).
-/// Not symmetric in general: sigma_xz (force along x, branch along z) is the one a horizontal
-/// plate balances.
+/// Compression positive (repulsive contacts give f parallel to l; docs/conventions.md,
+/// docs/theory.md §7.1). Not symmetric in general: sigma_xz (force along x, branch along z) is the
+/// one a horizontal plate balances.
 Tensor3 love_weber(const std::vector<ContactSample>& contacts, double volume);
 
 /// The invariants of a stress tensor `s` (Pa, compression positive).

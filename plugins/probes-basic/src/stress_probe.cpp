@@ -85,7 +85,7 @@ StressProbe::Region StressProbe::region(const SimulationState& state) const {
 
 // Sum over the counted particles p of their contacts c: f (on the other body, by p) (x_c - x_p).
 // A contact between two counted particles adds f l; one with an uncounted particle, a plate
-// member or a wall adds only p's arm (physics.md 7.1).
+// member or a wall adds only p's arm (docs/theory.md §7.1).
 Tensor3 StressProbe::contact_sum(const SimulationState& state,
                                  const std::vector<std::uint8_t>& counted,
                                  std::size_t& contacts) const {

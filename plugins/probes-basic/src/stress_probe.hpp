@@ -12,7 +12,7 @@
 namespace quicksand::probes {
 
 /// The Love-Weber average stress of a region (schemas/probe/stress.schema.json): the layer
-/// between two plates, a box, or the whole domain; compression positive (conventions.md).
+/// between two plates, a box, or the whole domain; compression positive (docs/conventions.md).
 /// Definitions: docs/plugins/probe/stress.md.
 class StressProbe final : public AnalysisProbe {
  public:

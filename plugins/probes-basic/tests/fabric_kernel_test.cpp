@@ -1,4 +1,4 @@
-// Fabric kernels on hand-made contact sets with known answers (physics.md 7.3 (i)-(iii)), the
+// Fabric kernels on hand-made contact sets with known answers (docs/theory.md §7.3 (i)-(iii)), the
 // projected formula on a set with a known cos 2 theta moment, isotropic random sets against
 // their sampling bound, and the strong/weak split.
 #include "fabric_kernel.hpp"
@@ -83,7 +83,7 @@ TEST(FabricTensors, SampledDensityRecoversKnownTensors) {
   // (iii): normals drawn from E(n) = (1 + a:nn)/(4 pi), a = a0 diag(-1/2, -1/2, 1), a0 = 0.5
   // (rejection sampling), normal forces f0 (1 + b:nn) and tangential forces
   // f0 [g n - (n.g n) n] with traceless b and g: the estimators' expectations are a, b and g
-  // exactly (physics.md 7.3; the 15/3 of a^t makes g come back). N = 200 000: the standard
+  // exactly (docs/theory.md §7.3; the 15/3 of a^t makes g come back). N = 200 000: the standard
   // error of a component is about 7.5 * 0.3 / sqrt(N) = 0.005; tolerance 0.03 (6 errors).
   const Tensor3 a = {{{-0.25, 0, 0}, {0, -0.25, 0}, {0, 0, 0.5}}};
   const Tensor3 b = {{{0.1, 0, 0.3}, {0, -0.2, 0}, {0.3, 0, 0.1}}};

@@ -1,4 +1,4 @@
-// Love-Weber sums on contacts whose stress is known by hand (physics.md 7.1).
+// Love-Weber sums on contacts whose stress is known by hand (docs/theory.md §7.1).
 #include "stress_kernel.hpp"
 
 #include <gtest/gtest.h>
@@ -7,8 +7,8 @@ namespace quicksand::probes {
 namespace {
 
 TEST(LoveWeber, TwoSpheresPressedAlongZ) {
-  // physics.md 7.1: F = 2 N along z, |l| = 2R = 1 mm, V = 1e-6 m^3: sigma_zz = 2R F / V = 2000 Pa,
-  // compression positive; every other component 0. The pair either way round gives the same.
+  // docs/theory.md §7.1: F = 2 N along z, |l| = 2R = 1 mm, V = 1e-6 m^3: sigma_zz = 2R F / V = 2000
+  // Pa, compression positive; every other component 0. The pair either way round gives the same.
   ContactSample c;
   c.normal = {0, 0, 1}, c.branch = {0, 0, 1e-3}, c.normal_force = 2.0;
   ContactSample reversed = c;

@@ -7,7 +7,7 @@
 
 namespace quicksand::shear {
 
-/// The failure onset of conventions.md: the first drop of the apparent friction from a local
+/// The failure onset of docs/conventions.md: the first drop of the apparent friction from a local
 /// maximum to the next local minimum of at least `drop` (0.01 after Dorostkar et al. 2017).
 /// Fed the samples in time order; the onset is the maximum's time, friction and pressure.
 class FrictionDropDetector {

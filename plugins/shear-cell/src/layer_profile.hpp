@@ -31,7 +31,7 @@ struct LayerProfile {
 LayerProfile measure_profile(const ParticleArrays& p, const HeightBins& bins, double area,
                              const std::vector<std::size_t>& contacts, double window, double min_spread);
 
-/// Kozeny-Carman permeability k = d^2 n^3 / (C_K (1 - n)^2), m^2 (physics.md section 5); NaN
+/// Kozeny-Carman permeability k = d^2 n^3 / (C_K (1 - n)^2), m^2 (docs/theory.md §5); NaN
 /// for n >= 1 (an empty bin) or n <= 0.
 inline double kozeny_carman(double d, double n, double c_k) {
   return n > 0 && n < 1 ? d * d * n * n * n / (c_k * (1 - n) * (1 - n)) : std::nan("");

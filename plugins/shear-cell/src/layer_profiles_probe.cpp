@@ -71,8 +71,8 @@ HeightBins LayerProfilesProbe::bins_of(const SimulationState& state) const {
   return {b.bottom, b.top, count};
 }
 
-// gamma of D: the plates' relative x displacement since the first sample over H0 (conventions.md)
-// with a top plate, else the height mean of the fitted gamma(z, t).
+// gamma of D: the plates' relative x displacement since the first sample over H0
+// (docs/conventions.md) with a top plate, else the height mean of the fitted gamma(z, t).
 double LayerProfilesProbe::layer_shear_strain(const SimulationState& state, double height, bool first) {
   if (!top_) return history_.layer_shear();
   const double x = state.plates[*top_].displacement[0] - (bottom_ ? state.plates[*bottom_].displacement[0] : 0.0);

@@ -3,7 +3,7 @@
 
 namespace quicksand::shear {
 
-// The dimensionless numbers of dense granular and suspension rheology (physics.md section 8),
+// The dimensionless numbers of dense granular and suspension rheology (docs/theory.md §8),
 // SI inputs. Shear rates enter by magnitude; a particle pressure P' <= 0 (no skeleton) gives NaN.
 
 /// Viscous number I_v = eta_f |gamma_dot| / P' (Boyer, Guazzelli & Pouliquen 2011): eta_f in

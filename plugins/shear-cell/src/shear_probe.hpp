@@ -10,7 +10,7 @@
 
 namespace quicksand::shear {
 
-/// What every shear run reports (conventions.md, shear-cell quantities), as CSV at its
+/// What every shear run reports (docs/conventions.md, shear-cell quantities), as CSV at its
 /// interval: tau, sigma_n, sigma'_c, pore pressure at the base, layer mean and top, mu_app and
 /// mu_c, plate velocity, layer thickness, shear displacement and strain, eps_v, kinetic energy,
 /// contact count, bulk porosity; and the failure onset (failure.json): the first friction drop,

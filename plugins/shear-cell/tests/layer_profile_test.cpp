@@ -103,7 +103,7 @@ TEST(LayerProfile, AnImposedDilationGivesPositiveDilatancy) {
 }
 
 TEST(KozenyCarman, TheProxyIsTheFormula) {
-  // physics.md section 5's table (d = 1 mm, C_K = 180), to its 4 digits.
+  // docs/theory.md §5's table (d = 1 mm, C_K = 180), to its 4 digits.
   EXPECT_NEAR(kozeny_carman(1e-3, 0.36, 180), 6.328e-10, 0.0005e-10);
   EXPECT_NEAR(kozeny_carman(1e-3, 0.40, 180), 9.877e-10, 0.0005e-10);
   EXPECT_NEAR(kozeny_carman(1e-3, 0.45, 150), 2.008e-9, 0.0005e-9);

@@ -6,13 +6,13 @@
 namespace quicksand {
 
 /// Whether particle i takes part in the fluid coupling: a particle that is not a plate member
-/// (plates are outside the fluid domain, conventions.md) whose centre lies in the fluid domain.
-/// Frozen particles take part (a rigid packing); the integrator ignores their forces.
+/// (plates are outside the fluid domain, docs/conventions.md) whose centre lies in the fluid
+/// domain. Frozen particles take part (a rigid packing); the integrator ignores their forces.
 inline bool in_fluid_domain(const FluidGrid& g, const ParticleArrays& p, std::size_t i) {
   return p.body[i] < 0 && p.z[i] >= g.z_bottom && p.z[i] <= g.z_top;
 }
 
-/// The momentum and volume balance a coupled run must satisfy (conventions.md), SI. With a
+/// The momentum and volume balance a coupled run must satisfy (docs/conventions.md), SI. With a
 /// Darcy solver the particles receive (p_base - p_top) A; with a fluid velocity the drag they
 /// receive is what the fluid loses.
 struct FluidAudit {

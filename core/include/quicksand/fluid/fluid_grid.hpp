@@ -42,7 +42,7 @@ struct GridLayout {
   bool rounded(int axis) const;
 };
 
-/// Condition at the top of the fluid domain (conventions.md).
+/// Condition at the top of the fluid domain (docs/conventions.md).
 enum class TopCondition : std::uint8_t {
   drained,    ///< p = 0 at the top surface; no fluid force on the plate
   undrained,  ///< no flux relative to the (impermeable) moving top; the fluid pushes it with p_top A
@@ -132,8 +132,8 @@ std::array<double, 6> face_pressures(const FluidGrid& g, std::size_t ix, std::si
 
 /// Pressure gradient of a cell from its face pressures, Pa/m. Summed over cells times the cell
 /// volume it telescopes to A (p_top - p_base) along z and 0 along a periodic x or y, which makes
-/// the total z fluid force on the particles exactly (p_base - p_top) A (conventions.md); along a
-/// walled axis it telescopes to the walls' pressure difference.
+/// the total z fluid force on the particles exactly (p_base - p_top) A (docs/conventions.md); along
+/// a walled axis it telescopes to the walls' pressure difference.
 std::array<double, 3> pressure_gradient(const FluidGrid& g, std::size_t ix, std::size_t iy, std::size_t iz);
 
 }  // namespace quicksand

@@ -26,7 +26,7 @@ struct ContactView {
 
 /// A contact law: adds contact forces and torques (N, N m) of the candidate pairs and the
 /// particle-wall contacts to the particles each DEM substep. Ghost forces are added back to their
-/// owners by the loop. Normal forces are never attractive (conventions.md).
+/// owners by the loop. Normal forces are never attractive (docs/conventions.md).
 class ContactModel : public Pluggable {
  public:
   static constexpr Family family = Family::contact_model;

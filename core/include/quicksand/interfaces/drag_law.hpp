@@ -17,7 +17,7 @@ struct DragInput {
 };
 
 /// An interphase drag closure. It returns the coefficient f [kg/s] in F_drag = f (u_f - v_p),
-/// f = (beta / epsilon_s) V_p; it never includes the pressure-gradient force (conventions.md).
+/// f = (beta / epsilon_s) V_p; it never includes the pressure-gradient force (docs/conventions.md).
 class DragLaw : public Pluggable {
  public:
   static constexpr Family family = Family::drag_law;
@@ -25,7 +25,7 @@ class DragLaw : public Pluggable {
   virtual double coefficient(const DragInput& in) const = 0;
 
   /// Permeability the law implies in slow steady seepage, m^2: k = mu eps_f^2 / beta with
-  /// beta = eps_s f / V_p (physics.md §4.1), evaluated at a particle Reynolds number of 1e-8.
+  /// beta = eps_s f / V_p (docs/theory.md §4.1), evaluated at a particle Reynolds number of 1e-8.
   /// Infinite where there is no solid (eps_f = 1) or no drag.
   virtual double slow_flow_permeability(double fluid_fraction, double diameter, double fluid_density,
                                         double fluid_viscosity) const {

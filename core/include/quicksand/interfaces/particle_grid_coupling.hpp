@@ -7,7 +7,7 @@
 namespace quicksand {
 
 /// Transfers between particles and the fluid grid state.fluid. Only free particles whose centre
-/// lies in the fluid domain take part (plates lie outside it, conventions.md).
+/// lies in the fluid domain take part (plates lie outside it, docs/conventions.md).
 class ParticleGridCoupling : public Pluggable {
  public:
   static constexpr Family family = Family::particle_grid_coupling;

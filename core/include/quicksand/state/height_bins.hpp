@@ -43,7 +43,7 @@ void for_each_bin_volume(const HeightBins& bins, double zc, double r, Visit&& vi
 }
 
 /// Whether particle i is part of the layer's solid: every particle but the plates' members
-/// (frozen particles count), as the fluid coupling deposits them (conventions.md).
+/// (frozen particles count), as the fluid coupling deposits them (docs/conventions.md).
 inline bool layer_solid(const ParticleArrays& p, std::size_t i) { return p.body[i] < 0; }
 
 /// Solid volume of the layer's particles (layer_solid) inside each bin, m^3: a particle split

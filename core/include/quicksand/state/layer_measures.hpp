@@ -8,7 +8,7 @@
 namespace quicksand::shear {
 
 // What the shear cell's probes (shear, rheology, layer_profiles, stress) read off the plates and the
-// fluid, defined once (conventions.md, shear-cell quantities). SI units, stresses
+// fluid, defined once (docs/conventions.md, shear-cell quantities). SI units, stresses
 // compression-positive.
 
 /// The stresses on a top plate from its last substep's forces over its `area`.
