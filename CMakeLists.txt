@@ -55,9 +55,8 @@ add_subdirectory(apps)
 
 # What a run needs and nothing else: the CLI and the plugins it loads by default (no tests);
 # scripts/run_example.sh builds only this.
-get_property(runtime_plugins GLOBAL PROPERTY QUICKSAND_RUNTIME_PLUGINS)
 add_custom_target(quicksand_runtime)
-add_dependencies(quicksand_runtime quicksand ${runtime_plugins})
+add_dependencies(quicksand_runtime quicksand quicksand_builtin_plugins)
 
 if(QUICKSAND_BUILD_TESTS)
   add_subdirectory(core/tests)

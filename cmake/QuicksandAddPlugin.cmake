@@ -39,8 +39,6 @@ function(quicksand_add_plugin name)
   if(QSP_NO_INSTALL)
     return()
   endif()
-  # The plugins the CLI loads by default: the target quicksand_runtime builds them with the CLI.
-  set_property(GLOBAL APPEND PROPERTY QUICKSAND_RUNTIME_PLUGINS ${target})
   if(DEFINED QUICKSAND_PLUGIN_OUTPUT_DIR)
     set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${QUICKSAND_PLUGIN_OUTPUT_DIR}")
   endif()

@@ -11,3 +11,9 @@ install(FILES "${PROJECT_BINARY_DIR}/QuicksandConfig.cmake"
               cmake/QuicksandAddPlugin.cmake cmake/QuicksandEmbedSchemas.cmake
         DESTINATION "${config_dir}")
 install(FILES schemas/case.schema.json schemas/study.schema.json DESTINATION "${QUICKSAND_SCHEMA_SUBDIR}")
+
+# The documentation with its examples and studies (share/doc/quicksand), and the plotting scripts
+# beside the figures package (share/quicksand/plot; `quicksand figures` and `quicksand plot` use
+# the package installed by apps/quicksand).
+install(DIRECTORY docs/ DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/quicksand")
+install(FILES apps/plot/plot_study.py apps/plot/failure_summary.py DESTINATION "${CMAKE_INSTALL_DATADIR}/quicksand/plot")

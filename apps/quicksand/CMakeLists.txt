@@ -14,6 +14,7 @@ add_executable(quicksand
   exit_codes.cpp
   logging.cpp
   output_folder.cpp
+  console.cpp
   progress.cpp
   run_record.cpp
   schema_table.cpp

@@ -1,4 +1,5 @@
-// quicksand figures: runs the Python figures package (apps/plot/figures/cli.py) with the arguments.
+// quicksand figures and quicksand plot: run the Python figures package's cli.py or plot_cli.py
+// (apps/plot/figures/) with the arguments.
 #include <unistd.h>
 
 #include <cerrno>
@@ -25,14 +26,14 @@ fs::path executable_folder() {
   return ec ? fs::path() : self.parent_path();
 }
 
-/// The figures' cli.py: in the share folder beside the executable (an install tree), then in the
-/// source tree the executable was built from (a build tree), then at the install prefix.
-std::vector<fs::path> candidate_scripts() {
+/// The figures package's `script`: in the share folder beside the executable (an install tree),
+/// then in the source tree the executable was built from (a build tree), then at the install prefix.
+std::vector<fs::path> candidate_scripts(const std::string& script) {
   std::vector<fs::path> list;
   const fs::path folder = executable_folder();
-  if (!folder.empty()) list.push_back(folder / ".." / QUICKSAND_FIGURES_SUBDIR / "cli.py");
-  list.push_back(fs::path(QUICKSAND_SOURCE_FIGURES_DIR) / "cli.py");
-  list.push_back(fs::path(QUICKSAND_INSTALL_FIGURES_DIR) / "cli.py");
+  if (!folder.empty()) list.push_back(folder / ".." / QUICKSAND_FIGURES_SUBDIR / script);
+  list.push_back(fs::path(QUICKSAND_SOURCE_FIGURES_DIR) / script);
+  list.push_back(fs::path(QUICKSAND_INSTALL_FIGURES_DIR) / script);
   return list;
 }
 
@@ -45,19 +46,19 @@ std::string python_interpreter() {
   return "python3";
 }
 
-}  // namespace
-
-int figures_command(const std::vector<std::string>& args) {
+/// Replaces the process by the Python `script_name` of the figures package with `args`; returns
+/// only when it cannot.
+int run_package_script(const std::string& script_name, const std::vector<std::string>& args) {
   fs::path script;
   std::error_code ec;
-  for (const auto& candidate : candidate_scripts())
+  for (const auto& candidate : candidate_scripts(script_name))
     if (fs::exists(candidate, ec)) {
       script = fs::weakly_canonical(candidate, ec);
       break;
     }
   if (script.empty()) {
-    std::cerr << "error: the figures package (figures/cli.py) is not installed; looked in:\n";
-    for (const auto& candidate : candidate_scripts())
+    std::cerr << "error: the figures package (figures/" << script_name << ") is not installed; looked in:\n";
+    for (const auto& candidate : candidate_scripts(script_name))
       std::cerr << "  " << candidate.string() << "\n";
     return exit_failure;
   }
@@ -74,5 +75,11 @@ int figures_command(const std::vector<std::string>& args) {
                "QUICKSAND_PYTHON\n";
   return exit_failure;
 }
+
+}  // namespace
+
+int figures_command(const std::vector<std::string>& args) { return run_package_script("cli.py", args); }
+
+int plot_command(const std::vector<std::string>& args) { return run_package_script("plot_cli.py", args); }
 
 }  // namespace quicksand::cli

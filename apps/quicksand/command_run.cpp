@@ -1,3 +1,4 @@
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <boost/program_options.hpp>
@@ -8,6 +9,7 @@
 #include "command_line.hpp"
 #include "exit_codes.hpp"
 #include "logging.hpp"
+#include "console.hpp"
 #include "progress.hpp"
 #include "quicksand/errors.hpp"
 #include "quicksand/io/output_files.hpp"
@@ -75,12 +77,17 @@ struct Outcome {
 };
 
 // Runs the loop to its end, a stop criterion or a signal; every failure becomes the outcome.
-Outcome run_loop(CoupledLoop& loop, Progress& progress) {
+Outcome run_loop(CoupledLoop& loop, Progress& progress, Console& console) {
   Outcome outcome;
   try {
     loop.initialize();
-    loop.run([&](const StepInfo& s, double d) {
-      progress(s, d);
+    if (console.due(loop.state())) console.print(loop.state());
+    loop.run([&](const StepInfo&, double d) {
+      if (console.due(loop.state())) {
+        progress.clear();
+        console.print(loop.state());
+      }
+      progress(loop.state(), d);
       if (const int signal = pending_signal()) loop.request_stop("signal " + signal_name(signal));
     });
   } catch (const RunDiverged& e) {
@@ -91,6 +98,7 @@ Outcome run_loop(CoupledLoop& loop, Progress& progress) {
     outcome.failed("failed", exit_failure, e.what());
   }
   progress.done();
+  console.done(loop.state());
   if (outcome.code == exit_ok && pending_signal()) {
     outcome.status = "interrupted", outcome.code = exit_interrupted, outcome.ending = RunEnding::interrupted;
   }
@@ -108,10 +116,32 @@ void finish(CoupledLoop& loop, Outcome& outcome) {
   }
 }
 
-void report(const Outcome& outcome, const RunOptions& o, const CoupledLoop& loop) {
+// A stop criterion's reason with the value of /run/stop that set it off.
+std::string stop_detail(const std::string& reason, const nlohmann::json& stop) {
+  const auto number = [&](const char* key) { return stop.contains(key) ? fmt::format("{:g}", stop[key].get<double>()) : "?"; };
+  const auto plate = stop.value("plate", std::string("?"));
+  if (reason == "slip") return fmt::format("slip (plate {} moved {} m)", plate, number("slip"));
+  if (reason == "base pressure") return fmt::format("base pressure (reached {} Pa)", number("base_pressure"));
+  if (reason == "plate speed") return fmt::format("plate speed (plate {} faster than {} m/s)", plate, number("plate_speed"));
+  if (reason == "creep settled")
+    return fmt::format("creep settled (plate {} slower than {} m/s)", plate, number("plate_speed_below"));
+  if (reason == "at rest")
+    return fmt::format("rest (kinetic energy per particle below {} J)", number("kinetic_energy_per_particle"));
+  return reason;
+}
+
+// Why the run ended, in words: the stop criterion or signal that ended it, its duration, or the failure.
+std::string ending(const Outcome& outcome, const CoupledLoop& loop, const nlohmann::json& stop) {
+  if (outcome.status == "diverged") return "ended by divergence";
+  if (outcome.status == "failed") return "ended by a failure";
+  if (!loop.stop_reason().empty()) return "stopped by " + stop_detail(loop.stop_reason(), stop);
+  return "reached its duration";
+}
+
+void report(const Outcome& outcome, const RunOptions& o, const CoupledLoop& loop, const nlohmann::json& stop) {
   const auto& step = loop.state().step;
-  spdlog::info("{}: {} DEM steps to t = {:.6g} s; output in {}", outcome.status, step.dem_step, step.time,
-               o.output.string());
+  spdlog::info("{}: {} DEM steps to t = {:.6g} s, {}; output in {}", outcome.status, step.dem_step, step.time,
+               ending(outcome, loop, stop), o.output.string());
   if (outcome.code == exit_interrupted)
     spdlog::info("what was written so far is kept in {}", o.output.string());
   else if (outcome.code != exit_ok)
@@ -127,6 +157,8 @@ int execute(const RunOptions& o, const std::vector<std::string>& args) {
   Framework framework;
   CaseSession session = open_case(framework, o.case_file, o.sets, o.output, o.stage);
   if (!o.restart.empty()) restore_from(session, o.restart);
+  // Checked here, before the output folder is touched: a column needing a missing plate is refused.
+  Console console(session.validated.resolved["run"]["output"]["console"], session.loop->state());
   const OutputMode mode = check_output_folder(o.output, o.overwrite, case_inputs(session, o), o.restart);
   if (pending_signal()) return exit_interrupted;  // before anything was written
   // Validation passed: from here on the run writes into its folder and keeps what it wrote.
@@ -146,8 +178,8 @@ int execute(const RunOptions& o, const std::vector<std::string>& args) {
                steps.fluid_steps);
   const auto& run = session.validated.resolved["run"];
   Progress progress(run["output"]["progress"].get<std::string>(), run["output"]["log_every"].get<double>(),
-                    loop.state().particles.size());
-  Outcome outcome = run_loop(loop, progress);
+                    loop.state().particles.size(), run["stop"]);
+  Outcome outcome = run_loop(loop, progress, console);
   finish(loop, outcome);
   try {
     write_resolved(loop.outputs(), resolved_record(session, framework, line, outcome.status));
@@ -155,7 +187,7 @@ int execute(const RunOptions& o, const std::vector<std::string>& args) {
     spdlog::error("the run's status ({}) could not be recorded: {}", outcome.status, e.what());
     return exit_failure;
   }
-  report(outcome, o, loop);
+  report(outcome, o, loop, run["stop"]);
   return outcome.code;
 }
 

@@ -14,5 +14,7 @@ int bench_command(const std::vector<std::string>& args);
 int study_command(const std::vector<std::string>& args);
 /// Runs the figures package's cli.py (Python) with the arguments; returns only if it cannot start.
 int figures_command(const std::vector<std::string>& args);
+/// Runs the figures package's plot_cli.py (any column against any other over a study's cases).
+int plot_command(const std::vector<std::string>& args);
 
 }  // namespace quicksand::cli

@@ -28,6 +28,8 @@ commands:
                       run (or resume) a study: stages of cases over a parameter matrix
   figures STUDY_OUTPUT [--out DIR] [--only fig1,...] [--format png|pdf|svg]
                       the reference paper's figures from a study's output (Python, matplotlib)
+  plot STUDY_OUTPUT --y COLUMN [--x COLUMN] [--file NAME.csv] [--group KEY] [--where KEY=VALUE]
+                      any time-series column against another over a study's cases
   --version           print the version and source revision
 )";
 
@@ -55,6 +57,7 @@ int main(int argc, char** argv) {
   if (command == "bench") return bench_command(args);
   if (command == "study") return study_command(args);
   if (command == "figures") return figures_command(args);
+  if (command == "plot") return plot_command(args);
   std::cerr << "usage error: unknown command \"" << command << "\"\n" << usage;
   return exit_usage;
 }

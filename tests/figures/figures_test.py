@@ -171,6 +171,26 @@ def test_paper_rate_stage(quicksand, study, work):
           f"fig8 reads the {overview} overview runs only: {len(fig8_inputs)} inputs")
 
 
+def test_plot_any_column(quicksand, study, work):
+    """quicksand plot: one column against another over the cases a --where keeps, grouped by a key."""
+    out = os.path.join(work, "plot", "mu.png")
+    done = subprocess.run([quicksand, "plot", study, "--y", "mu_app", "--x", "p_mean_Pa", "--where", "top=undrained",
+                           "--group", "ratio", "--out", out], capture_output=True, text=True, timeout=120)
+    check(done.returncode == 0, f"plot: exit 0 (got {done.returncode}: {done.stdout}{done.stderr})")
+    undrained = [n for n in os.listdir(os.path.join(study, "pressurization")) if n.endswith("top-undrained")]
+    check(png_size(out) is not None, "plot: a PNG")
+    caption, inputs, _ = read_side_car(os.path.splitext(out)[0] + ".txt")
+    check(sorted(inputs) == sorted(f"pressurization/{n}/shear.csv" for n in undrained),
+          f"plot: the side-car lists the undrained cases' shear.csv: {inputs}")
+    check("coloured by ratio" in caption, f"plot: the caption names the group: {caption}")
+    done = subprocess.run([quicksand, "plot", study, "--y", "no_such_column"], capture_output=True, text=True, timeout=120)
+    check(done.returncode == 5 and "has no column 'no_such_column'; it has time_s" in done.stdout,
+          f"plot: a missing column is named with the columns there are, exit 5 (got {done.returncode}: {done.stdout})")
+    check("Traceback" not in done.stdout + done.stderr, "plot: no traceback")
+    done = subprocess.run([quicksand, "plot", study, "--y", "mu_app", "--where", "ratio"], capture_output=True, text=True)
+    check(done.returncode == 1 and "is not KEY=VALUE" in done.stderr, f"plot: a bad --where, exit 1 (got {done.returncode})")
+
+
 def test_other_format_and_bad_name(quicksand, study, work):
     out = os.path.join(work, "out_pdf")
     rc, _, _ = run_figures(quicksand, study, "--out", out, "--only", "fig6", "--format", "pdf")
@@ -196,6 +216,7 @@ def synthetic(quicksand, work):
     test_missing_column(quicksand, study, work)
     test_other_format_and_bad_name(quicksand, study, work)
     test_paper_rate_stage(quicksand, study, work)
+    test_plot_any_column(quicksand, study, work)
 
 
 def real(quicksand, work):

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the build, builds plugins/template out of tree against the installed package
-# (find_package(Quicksand) + quicksand_add_plugin), loads that library and runs a case with it.
+# (find_package(Quicksand) + quicksand_add_plugin), loads that library and runs a case with it;
+# checks that the docs, examples and plotting scripts are installed.
 set -euo pipefail
 build=$1 source=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
@@ -21,7 +22,12 @@ export QUICKSAND_PLUGIN_PATH=$(dirname "$library")
 "$prefix/bin/quicksand" plugins >"$work/plugins.txt"
 grep -q "$library" "$work/plugins.txt" || { echo "FAIL: quicksand plugins does not list $library"; cat "$work/plugins.txt"; exit 1; }
 
-"$prefix/bin/quicksand" run "$source/docs/examples/free_fall.json" --output "$work/run" \
+# The docs, their examples and the plotting scripts are installed too; the run takes the installed example.
+for f in share/doc/quicksand/conventions.md share/doc/quicksand/theory.md share/doc/quicksand/examples/free_fall.json \
+         share/quicksand/figures/cli.py share/quicksand/figures/plot_cli.py share/quicksand/plot/plot_study.py; do
+  [ -f "$prefix/$f" ] || { echo "FAIL: the install has no $f"; exit 1; }
+done
+"$prefix/bin/quicksand" run "$prefix/share/doc/quicksand/examples/free_fall.json" --output "$work/run" \
     --set /run/duration=0.01 --set /run/output/progress=none
 rows=$(($(wc -l <"$work/run/energy.csv") - 1))
 [ "$rows" -ge 2 ] || { echo "FAIL: energy.csv has $rows samples"; exit 1; }
