@@ -3,6 +3,7 @@
 #include "quicksand/config/schema_check.hpp"
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "quicksand/errors.hpp"
@@ -17,20 +18,30 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-// Case "plugins" paths are relative to the case file; resolved.json keeps them absolute.
-void load_case_plugins(Framework& framework, json& doc, const fs::path& file) {
+// Case "plugins" paths are relative to the case file; resolved.json keeps them absolute. A path
+// that does not exist is a problem reported with the others; the rest are loaded.
+std::vector<Diagnostic> load_case_plugins(Framework& framework, json& doc, const fs::path& file) {
+  std::vector<Diagnostic> problems;
   auto& list = doc["plugins"];
   for (std::size_t i = 0; i < list.size(); ++i) {
     fs::path p = list[i].get<std::string>();
     if (p.is_relative()) p = fs::absolute(file.parent_path() / p);
-    if (!fs::exists(p))
-      throw ConfigError(file.string(),
-                        {{"/plugins/" + std::to_string(i),
+    if (!fs::exists(p)) {
+      problems.push_back({"/plugins/" + std::to_string(i),
                           "plugin path \"" + list[i].get<std::string>() + "\" does not exist",
-                          {"looked for " + p.string(), "paths are relative to the case file"}}});
+                          {"looked for " + p.string(), "paths are relative to the case file"}});
+      continue;
+    }
     framework.load_plugins(p);
     list[i] = p.lexically_normal().string();
   }
+  return problems;
+}
+// Whether the case's "plugins" is a list of strings, so that it can be loaded.
+bool plugins_are_sound(const json& doc) {
+  if (!doc.contains("plugins")) return true;
+  const auto& list = doc["plugins"];
+  return list.is_array() && std::all_of(list.begin(), list.end(), [](const json& p) { return p.is_string(); });
 }
 // Paths in model parameters ("x-path" in their schemas) are relative to the case file too.
 void make_paths_absolute(ValidatedCase& validated, const Registry& registry, const fs::path& dir) {
@@ -100,13 +111,17 @@ CaseSession check_case(Framework& framework, const fs::path& file, const std::ve
   json doc = read_case_file(file);
   apply_overrides(doc, session.overrides);
   const std::string source = file.string();
-  check_case_structure(doc, source, session.overrides);
+  if (!doc.is_object()) check_case_structure(doc, source, session.overrides);
   doc.erase("provenance");  // written by quicksand into resolved.json, never read back
-  if (!doc.contains("plugins")) doc["plugins"] = json::array();
   framework.load_default_plugins();
-  load_case_plugins(framework, doc, file);
-
-  session.validated = resolve_case(doc, source, framework.registry(), framework.schemas(), session.overrides);
+  std::vector<Diagnostic> plugin_problems;
+  if (plugins_are_sound(doc)) {  // else the structural report says what is wrong with it
+    if (!doc.contains("plugins")) doc["plugins"] = json::array();
+    plugin_problems = load_case_plugins(framework, doc, file);
+  }
+  // One pass: the structure, the plugin paths and every model's parameters, reported together.
+  session.validated = resolve_case(doc, source, framework.registry(), framework.schemas(), session.overrides,
+                                   std::move(plugin_problems));
   make_paths_absolute(session.validated, framework.registry(), fs::absolute(file).parent_path());
   return session;
 }

@@ -3,6 +3,7 @@
 #include "quicksand/config/schema_check.hpp"
 
 #include <gmock/gmock.h>
+#include <algorithm>
 #include <gtest/gtest.h>
 
 namespace quicksand {
@@ -74,6 +75,28 @@ TEST(SchemaCheck, WrongArrayLength) {
 TEST(SchemaCheck, ReportsEveryProblemOnce) {
   auto all = check_against_schema(schema, {{"duration", -1}, {"mode", "x"}, {"inner", {{"dem", -1}}}}, "");
   ASSERT_EQ(all.size(), 3u);
+}
+
+TEST(SchemaCheck, AnUnknownKeyIsKeptBesideADeeperError) {
+  // valijson also reports the deeper error at the root as "failed to validate"; that report is
+  // dropped, the root's unknown key is not.
+  auto all = check_against_schema(schema, {{"duration", 1}, {"colour", 1}, {"inner", {{"dem", 7}}}}, "");
+  ASSERT_EQ(all.size(), 2u);
+  const auto colour = std::find_if(all.begin(), all.end(), [](const Diagnostic& d) { return d.pointer == "/colour"; });
+  ASSERT_NE(colour, all.end());
+  EXPECT_EQ(colour->message, "unknown key \"colour\"");
+  EXPECT_TRUE(std::any_of(all.begin(), all.end(), [](const Diagnostic& d) { return d.pointer == "/inner/dem"; }));
+}
+
+TEST(SchemaCheck, EveryUnknownKeyOfAnObject) {
+  // valijson names only the first unknown key of an object.
+  auto all = check_against_schema(schema, {{"duration", 1}, {"inner", {{"dme", 0.1}, {"fluidd", 1}, {"x", 2}}}}, "");
+  ASSERT_EQ(all.size(), 3u);
+  EXPECT_EQ(all[0].pointer, "/inner/dme");
+  EXPECT_EQ(all[1].pointer, "/inner/fluidd");
+  EXPECT_THAT(all[1].details, ElementsAre("did you mean \"fluid\"?", "allowed keys: dem, fluid"));
+  EXPECT_EQ(all[2].pointer, "/inner/x");
+  EXPECT_THAT(all[2].details, ElementsAre("allowed keys: dem, fluid"));
 }
 
 TEST(SchemaCheck, FillsDefaultsRecursively) {

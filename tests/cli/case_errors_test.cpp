@@ -163,14 +163,95 @@ TEST(CaseErrors, SetTakesANonJsonValueAsAString) {
 }
 
 TEST(CaseErrors, EveryProblemIsReportedInOneGo) {
+  // The case's structure (an unknown top-level key, a value out of range) and the parameters of
+  // plugin models (an unknown key of the contact law, a wrong type of a source's) are checked in
+  // one pass and reported together, ordered by pointer.
   json c = small_case();
+  c["colour"] = "blue";
   c["run"]["duration"] = 0;
+  c["contact"] = {{"type", "linear_spring_dashpot"}, {"normal_stiffness", 1000}, {"young", 1e9}};
   c["sources"][0]["diameter"] = "big";
+  expect_refused(run_case(c),
+                 "config error: case.json at /colour\n"
+                 "  unknown key \"colour\"\n"
+                 "  allowed keys: contact, controllers, coupling, description, domain, drag, fluid, grid, materials, "
+                 "plates, plugins, probes, provenance, run, sources, walls, writers\n"
+                 "config error: case.json at /contact/young\n"
+                 "  unknown key \"young\"\n"
+                 "  allowed keys: normal_stiffness, pairs, rolling_resistance, steps_per_collision, "
+                 "tangential_damping_ratio, tangential_ratio\n"
+                 "config error: case.json at /run/duration\n"
+                 "  value 0 is out of range\n"
+                 "  allowed: a number > 0 and <= 1e+06 [s]\n"
+                 "config error: case.json at /sources/0/diameter\n"
+                 "  wrong type: got string \"big\"\n"
+                 "  allowed: a number > 0 and <= 10000 [m]\n");
+}
+
+TEST(CaseErrors, AnUnknownTopLevelKeyIsKeptBesideANestedError) {
+  json c = small_case();
+  c["run"]["dem"] = {{"rayleigh_fraction", 2}};
+  c["prbes"] = json::array();
   const auto r = run_case(c);
   EXPECT_EQ(r.outcome.exit_code, 2);
-  EXPECT_NE(r.outcome.err.find("at /run/duration"), std::string::npos);
-  EXPECT_EQ(r.outcome.err.find("at /sources/0/diameter"), std::string::npos)
-      << "type parameters are checked once the case's own structure is sound";
+  EXPECT_NE(r.outcome.err.find("at /prbes\n  unknown key \"prbes\"\n  did you mean \"probes\"?"), std::string::npos)
+      << r.outcome.err;
+  EXPECT_NE(r.outcome.err.find("at /run/dem/rayleigh_fraction\n  value 2 is out of range"), std::string::npos)
+      << r.outcome.err;
+}
+
+TEST(CaseErrors, EveryUnknownKeyOfAnObjectIsReported) {
+  json c = small_case();
+  c["run"]["output"]["evry"] = 1;
+  c["run"]["output"]["progres"] = "bar";
+  const auto r = run_case(c);
+  EXPECT_EQ(r.outcome.exit_code, 2);
+  EXPECT_NE(r.outcome.err.find("at /run/output/evry\n  unknown key \"evry\"\n  did you mean \"every\"?"),
+            std::string::npos) << r.outcome.err;
+  EXPECT_NE(r.outcome.err.find("at /run/output/progres\n  unknown key \"progres\"\n  did you mean \"progress\"?"),
+            std::string::npos) << r.outcome.err;
+}
+
+TEST(CaseErrors, ParametersOfEveryModelAreCheckedWhenATypeIsUnknown) {
+  json c = small_case();
+  c["contact"] = {{"type", "hertz_mindlen"}};
+  c["probes"][0]["fiel"] = "e.csv";
+  const auto r = run_case(c);
+  EXPECT_EQ(r.outcome.exit_code, 2);
+  EXPECT_NE(r.outcome.err.find("at /contact/type\n  unknown contact model \"hertz_mindlen\"\n"
+                               "  did you mean \"hertz_mindlin\"?"), std::string::npos) << r.outcome.err;
+  EXPECT_NE(r.outcome.err.find("at /probes/0/fiel\n  unknown key \"fiel\"\n  did you mean \"file\"?"),
+            std::string::npos) << r.outcome.err;
+}
+
+TEST(CaseErrors, AMissingPluginPathIsReportedWithTheOtherProblems) {
+  json c = small_case();
+  c["plugins"] = {"no_such_folder"};
+  c["run"]["duration"] = -1;
+  const auto r = run_case(c);
+  EXPECT_EQ(r.outcome.exit_code, 2);
+  EXPECT_NE(r.outcome.err.find("at /plugins/0\n  plugin path \"no_such_folder\" does not exist"), std::string::npos)
+      << r.outcome.err;
+  EXPECT_NE(r.outcome.err.find("at /run/duration\n  value -1 is out of range"), std::string::npos) << r.outcome.err;
+}
+
+TEST(CaseErrors, NoDidYouMeanForANameThatIsNotClose) {
+  // "rong" is 2 edits from "none": below the threshold (1 edit for a 4-letter word), no guess.
+  json c = small_case();
+  c["contact"] = {{"type", "rong"}};
+  expect_refused(run_case(c),
+                 "config error: case.json at /contact/type\n"
+                 "  unknown contact model \"rong\"\n"
+                 "  available: hertz_mindlin, linear_spring_dashpot, none\n");
+}
+
+TEST(CaseErrors, DidYouMeanIgnoresCase) {
+  json c = small_case();
+  c["sources"][0]["type"] = "Lattice";
+  const auto r = run_case(c);
+  EXPECT_EQ(r.outcome.exit_code, 2);
+  EXPECT_NE(r.outcome.err.find("unknown particle source \"Lattice\"\n  did you mean \"lattice\"?"), std::string::npos)
+      << r.outcome.err;
 }
 
 TEST(CaseErrors, InvalidJsonNamesLineAndColumn) {

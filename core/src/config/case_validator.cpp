@@ -73,6 +73,25 @@ std::vector<std::string> common_keys(Family family) {
   return keys;
 }
 
+// Document order of two JSON pointers: token by token, array indices as numbers.
+bool comes_before(const std::string& a, const std::string& b) {
+  const auto ta = pointer_tokens(a), tb = pointer_tokens(b);
+  for (std::size_t i = 0; i < ta.size() && i < tb.size(); ++i) {
+    if (ta[i] == tb[i]) continue;
+    const bool na = !ta[i].empty() && ta[i].find_first_not_of("0123456789") == std::string::npos;
+    const bool nb = !tb[i].empty() && tb[i].find_first_not_of("0123456789") == std::string::npos;
+    if (na && nb && ta[i].size() != tb[i].size()) return ta[i].size() < tb[i].size();
+    return ta[i] < tb[i];
+  }
+  return ta.size() < tb.size();
+}
+
+// A family object whose own shape the case schema refused (not an object, no string "type") has
+// no parameters to check: its structural report says what is wrong.
+bool has_type_name(const json& object) {
+  return object.is_object() && object.contains("type") && object["type"].is_string();
+}
+
 struct Resolver {
   const Registry& registry;
   const SchemaLibrary& installed;
@@ -80,7 +99,21 @@ struct Resolver {
   std::vector<Diagnostic> diagnostics;
   std::vector<ModelSelection> models;
 
+  // Every problem of the type's parameters, all found: the schema's, then the references to
+  // /materials (checked on the parameters with their defaults, as the model will see them).
+  std::vector<Diagnostic> parameter_problems(const RegisteredType& registered, json& params,
+                                             const std::string& pointer) const {
+    auto found = check_against_schema(registered.schema, params, pointer);
+    json with_defaults = params;
+    fill_defaults(registered.schema, with_defaults);
+    const auto references = check_references(registered.schema, with_defaults, pointer, resolved);
+    found.insert(found.end(), references.begin(), references.end());
+    if (found.empty()) params = std::move(with_defaults);
+    return found;
+  }
+
   void model(Family family, json& object, const std::string& pointer) {
+    if (!has_type_name(object)) return;
     const auto type = object.at("type").get<std::string>();
     const RegisteredType* registered = registry.find(family, type);
     if (!registered) {
@@ -91,17 +124,13 @@ struct Resolver {
     const auto keys = common_keys(family);
     for (const auto& [k, v] : object.items())
       (std::find(keys.begin(), keys.end(), k) != keys.end() ? common : params)[k] = v;
-    auto found = check_against_schema(registered->schema, params, pointer);
-    if (found.empty()) {
-      fill_defaults(registered->schema, params);
-      found = check_references(registered->schema, params, pointer, resolved);
-    }
+    const auto found = parameter_problems(*registered, params, pointer);
     if (!found.empty()) {
       diagnostics.insert(diagnostics.end(), found.begin(), found.end());
       return;
     }
     if (std::find(keys.begin(), keys.end(), "every") != keys.end() && !common.contains("every"))
-      common["every"] = resolved["run"]["output"]["every"];
+      if (const json* every = value_at(resolved, "/run/output/every")) common["every"] = *every;
     object = common;
     object.update(params);
     models.push_back({family, pointer, type, std::move(common), std::move(params)});
@@ -116,6 +145,7 @@ struct Resolver {
       return;
     }
     if (!resolved.contains(key)) resolved[key] = json::array();
+    if (!resolved[key].is_array()) return;  // the structural report says so
     for (std::size_t i = 0; i < resolved[key].size(); ++i)
       model(family, resolved[key][i], "/" + key + "/" + std::to_string(i));
   }
@@ -123,17 +153,25 @@ struct Resolver {
 
 }  // namespace
 
+std::vector<Diagnostic> case_structure_problems(const json& doc) {
+  if (!doc.is_object()) return {{"", "a case must be a JSON object", {}}};
+  auto diagnostics = check_against_schema(case_schema(), doc, "");
+  const auto references = check_references(case_schema(), doc, "", doc);
+  diagnostics.insert(diagnostics.end(), references.begin(), references.end());
+  return diagnostics;
+}
+
 void check_case_structure(const json& doc, const std::string& source,
                           const std::vector<Override>& overrides) {
-  if (!doc.is_object()) refuse(source, {{"", "a case must be a JSON object", {}}}, overrides);
-  auto diagnostics = check_against_schema(case_schema(), doc, "");
-  if (diagnostics.empty()) diagnostics = check_references(case_schema(), doc, "", doc);
+  auto diagnostics = case_structure_problems(doc);
   if (!diagnostics.empty()) refuse(source, std::move(diagnostics), overrides);
 }
 
 ValidatedCase resolve_case(const json& doc, const std::string& source, const Registry& registry,
-                           const SchemaLibrary& installed, const std::vector<Override>& overrides) {
-  check_case_structure(doc, source, overrides);
+                           const SchemaLibrary& installed, const std::vector<Override>& overrides,
+                           std::vector<Diagnostic> earlier) {
+  if (!doc.is_object()) refuse(source, {{"", "a case must be a JSON object", {}}}, overrides);
+  auto structure = case_structure_problems(doc);
   ValidatedCase out{doc, {}};
   fill_defaults(case_schema(), out.resolved);
   Resolver resolver{registry, installed, out.resolved, {}, {}};
@@ -141,10 +179,13 @@ ValidatedCase resolve_case(const json& doc, const std::string& source, const Reg
   resolver.family(Family::particle_source);
   for (Family family : all_families)
     if (family != Family::particle_source) resolver.family(family);
-  if (!resolver.diagnostics.empty()) {
-    std::stable_sort(resolver.diagnostics.begin(), resolver.diagnostics.end(),
-                     [](const Diagnostic& a, const Diagnostic& b) { return a.pointer < b.pointer; });
-    refuse(source, std::move(resolver.diagnostics), overrides);
+  std::vector<Diagnostic> all = std::move(earlier);
+  all.insert(all.end(), structure.begin(), structure.end());
+  all.insert(all.end(), resolver.diagnostics.begin(), resolver.diagnostics.end());
+  if (!all.empty()) {
+    std::stable_sort(all.begin(), all.end(),
+                     [](const Diagnostic& a, const Diagnostic& b) { return comes_before(a.pointer, b.pointer); });
+    refuse(source, std::move(all), overrides);
   }
   out.models = std::move(resolver.models);
   return out;

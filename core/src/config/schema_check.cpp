@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <regex>
 #include <valijson/adapters/nlohmann_json_adapter.hpp>
 #include <valijson/schema.hpp>
 #include <valijson/schema_parser.hpp>
@@ -106,6 +107,22 @@ Diagnostic unknown_key(const std::string& object_pointer, const std::string& key
   d.details.push_back(names.empty() ? "this object takes no keys"
                                     : fmt::format("allowed keys: {}", join(names)));
   return d;
+}
+
+// Every key of the object at `object_pointer` that its schema does not name: valijson reports only
+// the first of them.
+std::vector<Diagnostic> unknown_keys(const std::string& object_pointer, const json* object, const json* sub) {
+  if (!object || !object->is_object()) return {unknown_key(object_pointer, "", sub)};
+  std::vector<Diagnostic> out;
+  for (const auto& [key, value] : object->items()) {
+    if (sub && sub->contains("properties") && (*sub)["properties"].contains(key)) continue;
+    bool patterned = false;
+    if (sub && sub->contains("patternProperties"))
+      for (const auto& [pattern, p] : (*sub)["patternProperties"].items())
+        patterned = patterned || std::regex_search(key, std::regex(pattern));
+    if (!patterned) out.push_back(unknown_key(object_pointer, key, sub));
+  }
+  return out;
 }
 
 Diagnostic missing_key(const std::string& object_pointer, const std::string& key, const json* sub,
@@ -237,30 +254,38 @@ std::vector<Diagnostic> check_against_schema(const json& schema, const json& ins
   };
   std::vector<Raw> raw;
   for (const auto& e : results) raw.push_back({pointer_from_context(e.context), e.description});
-  // Keep the deepest reports: an error at /run/duration is also reported at /run and at /.
+  // Keep the deepest reports: an error at /run/duration is also reported at /run and at / as
+  // "failed to validate". An unknown or a missing key is a problem of its object itself, and is
+  // kept whatever is wrong deeper down.
   auto is_ancestor = [](const std::string& a, const std::string& b) {
-    return b.size() > a.size() && b.compare(0, a.size(), a) == 0 && b[a.size()] == '/';
+    return b.size() > a.size() && b.compare(0, a.size(), a) == 0 && (a.empty() || b[a.size()] == '/');
+  };
+  auto is_key_report = [](const std::string& description) {
+    return description.starts_with("Object contains a property that could not be validated") ||
+           description.starts_with("Missing required property");
   };
   std::vector<Diagnostic> out;
   std::vector<std::string> seen;
-  for (const auto& r : raw) {
-    if (std::any_of(raw.begin(), raw.end(), [&](const Raw& o) { return is_ancestor(r.pointer, o.pointer); }))
-      continue;
-    const json* sub = subschema_at(schema, r.pointer);
-    Diagnostic d;
-    if (r.description.starts_with("Object contains a property that could not be validated"))
-      d = unknown_key(r.pointer, quoted_name(r.description), sub);
-    else if (r.description.starts_with("Missing required property"))
-      d = missing_key(r.pointer, quoted_name(r.description), sub, schema);
-    else if (const json* value = value_at(instance, r.pointer); value && sub)
-      d = bad_value(r.pointer, *value, *sub, r.description);
-    else
-      d = {r.pointer, r.description, {}};
+  auto keep = [&](Diagnostic d) {
     d.pointer = base_pointer + d.pointer;
     const auto key = d.pointer + "\n" + d.message;
-    if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
+    if (std::find(seen.begin(), seen.end(), key) != seen.end()) return;
     seen.push_back(key);
     out.push_back(std::move(d));
+  };
+  for (const auto& r : raw) {
+    if (!is_key_report(r.description) &&
+        std::any_of(raw.begin(), raw.end(), [&](const Raw& o) { return is_ancestor(r.pointer, o.pointer); }))
+      continue;
+    const json* sub = subschema_at(schema, r.pointer);
+    if (r.description.starts_with("Object contains a property that could not be validated"))
+      for (auto& d : unknown_keys(r.pointer, value_at(instance, r.pointer), sub)) keep(std::move(d));
+    else if (r.description.starts_with("Missing required property"))
+      keep(missing_key(r.pointer, quoted_name(r.description), sub, schema));
+    else if (const json* value = value_at(instance, r.pointer); value && sub)
+      keep(bad_value(r.pointer, *value, *sub, r.description));
+    else
+      keep({r.pointer, r.description, {}});
   }
   return out;
 }
