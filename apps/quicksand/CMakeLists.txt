@@ -11,6 +11,7 @@ add_executable(quicksand
   command_schema.cpp
   command_study.cpp
   command_validate.cpp
+  editor_schema.cpp
   exit_codes.cpp
   logging.cpp
   output_folder.cpp
