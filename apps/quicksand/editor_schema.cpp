@@ -44,7 +44,9 @@ json type_definition(const RegisteredType& type, const json& common, const std::
   const json common_properties = common.value("properties", json::object());
   for (const auto& [k, v] : common_properties.items())
     if (!schema["properties"].contains(k)) schema["properties"][k] = v;
-  schema["properties"]["type"] = {{"const", type.name}, {"description", common.at("properties").at("type").value("description", "")}};
+  schema["properties"]["type"] = {
+      {"const", type.name},
+      {"description", common.at("properties").at("type").value("description", "")}};
   schema["type"] = "object";
   return schema;
 }
@@ -57,8 +59,9 @@ json family_choice(json& schema, Family family, const Registry& registry) {
     const std::string key = std::string(traits(family).schema_folder) + "." + type->name;
     schema["definitions"][key] = type_definition(*type, common, key);
     names.push_back(type->name);
-    cases.push_back({{"if", {{"properties", {{"type", {{"const", type->name}}}}}, {"required", {"type"}}}},
-                     {"then", {{"$ref", "#/definitions/" + key}}}});
+    cases.push_back(
+        {{"if", {{"properties", {{"type", {{"const", type->name}}}}}, {"required", {"type"}}}},
+         {"then", {{"$ref", "#/definitions/" + key}}}});
   }
   json choice = common;
   choice["type"] = "object";
@@ -72,11 +75,13 @@ json family_choice(json& schema, Family family, const Registry& registry) {
 json editor_case_schema(const Registry& registry) {
   json schema = case_schema();
   schema["$schema"] = "http://json-schema.org/draft-07/schema#";
-  schema["title"] = schema.value("title", "Quicksand case") + ", with every registered type's parameters";
+  schema["title"] =
+      schema.value("title", "Quicksand case") + ", with every registered type's parameters";
   for (Family family : all_families) {
     const std::string key = std::string(traits(family).schema_folder) + "_choice";
     json choice = family_choice(schema, family, registry);
-    const json description = schema["properties"][std::string(traits(family).case_key)].value("description", "");
+    const json description =
+        schema["properties"][std::string(traits(family).case_key)].value("description", "");
     choice["description"] = description;
     schema["definitions"][key] = std::move(choice);
     slot(schema, family) = {{"$ref", "#/definitions/" + key}};
