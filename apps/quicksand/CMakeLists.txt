@@ -18,6 +18,7 @@ add_executable(quicksand
   run_record.cpp
   schema_table.cpp
   signals.cpp
+  stage_start.cpp
   type_lookup.cpp
   study/expression.cpp
   study/mohr_coulomb.cpp

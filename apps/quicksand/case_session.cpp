@@ -51,12 +51,17 @@ std::uint64_t case_fingerprint(const json& resolved) {
 
 namespace {
 // A checkpoint must be a regular file (reading /dev/zero or a FIFO would never end).
-std::ifstream open_checkpoint(const fs::path& file, const std::string& where) {
+// `pointer` is where a case records it ("" for the command line, which names the file already).
+std::ifstream open_checkpoint(const fs::path& file, const std::string& where, const std::string& pointer = "") {
   std::error_code ec;
-  if (fs::exists(file, ec) && !fs::is_regular_file(file, ec))
-    throw ConfigError(where, {{"", "the checkpoint is not a regular file", {"give a checkpoints/*.qsc file of a run"}}});
+  std::vector<std::string> named;
+  if (!pointer.empty()) named.push_back("the checkpoint: " + file.string());
+  if (fs::exists(file, ec) && !fs::is_regular_file(file, ec)) {
+    named.push_back("give a checkpoints/*.qsc file of a run");
+    throw ConfigError(where, {{pointer, "the checkpoint is not a regular file", named}});
+  }
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw ConfigError(where, {{"", "cannot open the checkpoint", {}}});
+  if (!in) throw ConfigError(where, {{pointer, "cannot open the checkpoint", named}});
   return in;
 }
 }  // namespace
@@ -76,11 +81,12 @@ CaseSession open_case(Framework& framework, const fs::path& file, const std::vec
 }
 
 namespace {
+// The checkpoint's bytes, checked against the hash the case recorded, and the resets.
 StageStart read_stage(const StageOptions& stage) {
-  const std::string where = "--from " + stage.checkpoint.string();
-  std::ifstream in = open_checkpoint(stage.checkpoint, where);
+  std::ifstream in = open_checkpoint(stage.checkpoint, stage.where(), stage.pointer("checkpoint"));
   StageStart s;
   s.checkpoint.assign(std::istreambuf_iterator<char>(in), {});
+  check_recorded_hash(stage, s.checkpoint);
   for (const auto& r : stage.resets) {
     if (r == "rotation")
       s.reset_rotation = true;
@@ -90,6 +96,24 @@ StageStart read_stage(const StageOptions& stage) {
       throw ConfigError("--reset " + r, {{"", fmt::format("unknown reset '{}'", r), {"allowed: rotation, shear"}}});
   }
   return s;
+}
+
+// What a refusal of the start's checkpoint says: the file, where the case records it, and why.
+std::vector<std::string> checkpoint_details(const StageOptions& stage, const std::string& why) {
+  if (stage.source.empty()) return {why};
+  return {"the checkpoint: " + stage.checkpoint.string(), why};
+}
+
+// Reads the start into the loop, and records it in the resolved case (or that there is none).
+void start_stage(CaseSession& session) {
+  json& run = session.validated.resolved["run"];
+  if (session.stage.empty()) {
+    run.erase("start");
+    return;
+  }
+  StageStart s = read_stage(session.stage);
+  run["start"] = start_record(session.stage, content_hash(s.checkpoint));
+  session.loop->start_stage_from(std::move(s));
 }
 }  // namespace
 
@@ -114,6 +138,7 @@ CaseSession check_case(Framework& framework, const fs::path& file, const std::ve
 CaseSession open_case(Framework& framework, const fs::path& file, const std::vector<std::string>& set_texts,
                       const fs::path& output_dir, const StageOptions& stage) {
   CaseSession session = check_case(framework, file, set_texts);
+  session.stage = chosen_start(stage, recorded_start(session.validated.resolved, file));
   const std::string source = file.string();
   CaseModels models = build_models(session.validated, framework.registry(), source);
   SimulationState state;
@@ -124,15 +149,18 @@ CaseSession open_case(Framework& framework, const fs::path& file, const std::vec
     state.domain = read_domain(session.validated.resolved, state.materials);
     session.loop = std::make_unique<CoupledLoop>(settings, std::move(models), std::move(state),
                                                  RunContext{output_dir});
-    if (!stage.checkpoint.empty()) session.loop->start_stage_from(read_stage(stage));
+    start_stage(session);
     session.loop->prepare();
   } catch (const ParameterError& e) {
     throw ConfigError(source, {e.diagnostic()});
   } catch (const io::CheckpointError& e) {
-    throw ConfigError("--from " + stage.checkpoint.string(), {{"", "cannot start a stage from this checkpoint", {e.what()}}});
+    throw ConfigError(session.stage.where(), {{session.stage.pointer("checkpoint"), "cannot start a stage from this checkpoint",
+                                               checkpoint_details(session.stage, e.what())}});
   } catch (const RunDiverged& e) {  // the first neighbour build found a non-finite particle
-    throw ConfigError(stage.checkpoint.empty() ? source : "--from " + stage.checkpoint.string(),
-                      {{stage.checkpoint.empty() ? "/sources" : "", "the initial particles cannot be used", {e.what()}}});
+    const auto& st = session.stage;
+    throw ConfigError(st.empty() ? source : st.where(),
+                      {{st.empty() ? "/sources" : st.pointer("checkpoint"), "the initial particles cannot be used",
+                        checkpoint_details(st, e.what())}});
   }
   return session;
 }

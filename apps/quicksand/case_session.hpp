@@ -7,6 +7,7 @@
 #include "quicksand/framework.hpp"
 #include "quicksand/loop/case_models.hpp"
 #include "quicksand/loop/coupled_loop.hpp"
+#include "stage_start.hpp"
 
 namespace quicksand::cli {
 
@@ -16,6 +17,7 @@ struct CaseSession {
   std::filesystem::path file;       ///< the case file
   std::vector<Override> overrides;  ///< from --set
   ValidatedCase validated;          ///< resolved case and model selections
+  StageOptions stage;               ///< the checkpoint the loop started from (empty: the sources)
   std::unique_ptr<CoupledLoop> loop;
 };
 
@@ -31,14 +33,11 @@ CaseSession open_case(Framework& framework, const std::filesystem::path& file,
 CaseSession check_case(Framework& framework, const std::filesystem::path& file,
                        const std::vector<std::string>& set_texts);
 
-/// A stage to start from another run's checkpoint (`quicksand run --from FILE --reset ...`).
-struct StageOptions {
-  std::filesystem::path checkpoint;
-  std::vector<std::string> resets;  ///< "rotation", "shear"
-};
-
-/// As open_case(), the loop taking its particles, plates and contact history from `stage`'s
-/// checkpoint. Throws ConfigError for an unreadable checkpoint or an unknown reset.
+/// As open_case(), the loop taking its particles, plates and contact history from a checkpoint:
+/// `stage`'s (the command line's --from) when it has one, else the one the case records under
+/// /run/start. The resolved case then records that start (absolute path, content hash, resets)
+/// under /run/start. Throws ConfigError for an unreadable checkpoint, an unknown reset, or a
+/// checkpoint whose content no longer matches the hash the case recorded.
 CaseSession open_case(Framework& framework, const std::filesystem::path& file,
                       const std::vector<std::string>& set_texts, const std::filesystem::path& output_dir,
                       const StageOptions& stage);

@@ -1,3 +1,4 @@
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <boost/program_options.hpp>
@@ -42,7 +43,7 @@ std::string command_line(const std::vector<std::string>& args) {
 // resolved case (plugins, particle files). Its output folder may hold none of them.
 std::vector<fs::path> case_inputs(const CaseSession& session, const RunOptions& o) {
   std::vector<fs::path> inputs{o.case_file};
-  if (!o.stage.checkpoint.empty()) inputs.push_back(o.stage.checkpoint);
+  if (!session.stage.empty()) inputs.push_back(session.stage.checkpoint);
   std::vector<const nlohmann::json*> todo{&session.validated.resolved};
   std::error_code ec;
   while (!todo.empty()) {
@@ -108,7 +109,19 @@ void finish(CoupledLoop& loop, Outcome& outcome) {
   }
 }
 
-void report(const Outcome& outcome, const RunOptions& o, const CoupledLoop& loop) {
+// The command that resumes an interrupted run: a stage is prepared from its start again.
+std::string resume_command(const RunOptions& o, const CaseSession& session, std::uint64_t dem_step) {
+  std::string line = fmt::format("quicksand run {} --output {} --restart {}/checkpoints/step_{:09d}.qsc",
+                                 o.case_file.string(), o.output.string(), o.output.string(), dem_step);
+  if (!session.stage.empty() && session.stage.source.empty()) {  // a start the case records needs no --from
+    line += " --from " + session.stage.checkpoint.string();
+    for (const auto& r : session.stage.resets) line += " --reset " + r;
+  }
+  return line;
+}
+
+void report(const Outcome& outcome, const RunOptions& o, const CaseSession& session) {
+  const CoupledLoop& loop = *session.loop;
   const auto& step = loop.state().step;
   spdlog::info("{}: {} DEM steps to t = {:.6g} s; output in {}", outcome.status, step.dem_step, step.time,
                o.output.string());
@@ -117,8 +130,7 @@ void report(const Outcome& outcome, const RunOptions& o, const CoupledLoop& loop
   else if (outcome.code != exit_ok)
     spdlog::error("what was written so far is kept in {}", o.output.string());
   if (outcome.code == exit_interrupted && fs::exists(o.output / "checkpoints"))
-    spdlog::info("resume with: quicksand run {} --output {} --restart {}/checkpoints/step_{:09d}.qsc", o.case_file.string(),
-                 o.output.string(), o.output.string(), step.dem_step);
+    spdlog::info("resume with: {}", resume_command(o, session, step.dem_step));
 }
 
 int execute(const RunOptions& o, const std::vector<std::string>& args) {
@@ -155,7 +167,7 @@ int execute(const RunOptions& o, const std::vector<std::string>& args) {
     spdlog::error("the run's status ({}) could not be recorded: {}", outcome.status, e.what());
     return exit_failure;
   }
-  report(outcome, o, loop);
+  report(outcome, o, session);
   return outcome.code;
 }
 
@@ -171,7 +183,8 @@ int run_command(const std::vector<std::string>& args) {
       "restart", po::value<std::string>(), "resume from a checkpoint of this case (checkpoints/step_N.qsc)")(
       "from", po::value<std::string>(),
       "start a new stage from another run's checkpoint: its particles, plates, contact history and fluid "
-      "pressure carry over, time starts at 0 (the case has no sources)")(
+      "pressure carry over, time starts at 0 (the case has no sources); resolved.json records it under "
+      "/run/start, and a --from here replaces the start a case records")(
       "reset", po::value<std::vector<std::string>>()->composing(),
       "with --from: zero the particles' accumulated 'rotation' or the plates' 'shear' displacement; repeatable")(
       "verbose,v", "show debug messages");

@@ -30,6 +30,13 @@ struct Trace {
 };
 Trace read_trace(const std::filesystem::path& file, int tag);
 
+/// Columns of 4 x 4 x 8 touching 1 mm glass spheres, the lowest layer a fixed plate "bottom", the
+/// highest a plate "top" driven by `controllers`, no gravity, a shear probe every 0.1 ms.
+nlohmann::json stack_case(double duration, const nlohmann::json& controllers);
+
+/// A servo_normal_stress controller of the top plate with the time function `stress` (Pa).
+nlohmann::json servo(const nlohmann::json& stress);
+
 /// The DEM time step a run used (from its resolved.json).
 double dem_time_step(const std::filesystem::path& output);
 

@@ -15,24 +15,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// Columns of 4 x 4 x 8 touching 1 mm spheres, the lowest layer a fixed plate, the highest a top
-// plate on a servo, no gravity.
-json stack_case(double duration, const json& controllers) {
-  return {{"run", {{"duration", duration}, {"gravity", {0, 0, 0}}, {"output", {{"progress", "none"}}}}},
-          {"domain", {{"lower", {0, 0, 0}}, {"upper", {0.004, 0.004, 0.02}}, {"periodic", {true, true, false}}}},
-          {"materials", {{"glass", {{"density", 2500}, {"youngs_modulus", 1e8}, {"poisson_ratio", 0.23}, {"restitution", 0.5}}}}},
-          {"sources", {{{"type", "lattice"}, {"material", "glass"}, {"diameter", 1e-3}, {"counts", {4, 4, 8}}}}},
-          {"plates", {{{"name", "bottom"}, {"region", {{"lower", {-1, -1, -1}}, {"upper", {1, 1, 1e-3}}}}},
-                      {{"name", "top"}, {"region", {{"lower", {-1, -1, 7e-3}}, {"upper", {1, 1, 1}}}}}}},
-          {"contact", {{"type", "hertz_mindlin"}}},
-          {"controllers", controllers},
-          {"probes", {{{"type", "shear"}, {"plate", "top"}, {"bottom", "bottom"}, {"every", 1e-4}}}}};
-}
-
-json servo(const json& stress) {
-  return {{"type", "servo_normal_stress"}, {"plate", "top"}, {"stress", stress}};
-}
-
 TEST(Servo, AStepInTheTargetSettlesWithoutOvershoot) {
   const json step = {{"type", "table"}, {"points", {{0.004, 10000}, {0.004001, 20000}}}};
   TempDir dir("shear");

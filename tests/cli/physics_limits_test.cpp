@@ -324,7 +324,7 @@ TEST(ValidateAndRunAgree, ValidateFromACheckpointChecksTheStage) {
   EXPECT_EQ(sourced.err,
             "config error: sourced.json at /sources\n"
             "  a stage started from a checkpoint takes its particles from it\n"
-            "  remove /sources, or run without --from\n");
+            "  remove /sources, or start without --from and /run/start\n");
 }
 
 // --- blow-ups ---------------------------------------------------------------------------------

@@ -7,15 +7,24 @@
 
 #include <algorithm>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 
 #include "cli_support.hpp"
+#include "quicksand/loop/checkpoint.hpp"
 
 namespace quicksand::test {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+
+// A file's FNV-1a 64 hash as resolved.json's /run/start records it (16 lowercase hex digits).
+std::string hex_hash(const std::string& bytes) {
+  std::ostringstream text;
+  text << std::hex << std::setw(16) << std::setfill('0') << fingerprint(bytes);
+  return text.str();
+}
 
 json stack(double duration, const json& controllers, bool with_sources) {
   json c = {{"run", {{"duration", duration}, {"gravity", {0, 0, 0}}, {"output", {{"progress", "none"}}}}},
@@ -113,6 +122,11 @@ TEST(Study, RunsResumesAndFitsMohrCoulomb) {
     const auto held = json::parse(read_file(out / "hold" / name / "resolved.json"));
     const std::string from = std::string("calibrate/sigma_n-") + sigma_n + "/checkpoints/stage.qsc";
     EXPECT_NE(held["provenance"]["command_line"].get<std::string>().find(from), std::string::npos) << name;
+    // Its resolved.json records that start, so that running it repeats the case.
+    const json& start = held["run"]["start"];
+    EXPECT_EQ(start["checkpoint"], (out / from).lexically_normal().string()) << name;
+    EXPECT_EQ(start["reset"], json::array({"shear"})) << name;
+    EXPECT_EQ(start["fnv1a_64"], hex_hash(read_file(out / from))) << name;
   }
   EXPECT_NEAR(sigma[3], 5000, 0) << "the matrix value in its column";
   // An interrupted case (its record says "running", as a killed run leaves it, and only its first

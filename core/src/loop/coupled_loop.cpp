@@ -96,7 +96,7 @@ void CoupledLoop::prepare() {
   ScopedPhase timed(timer_, Phase::setup);
   if (stage_ && !models_.sources.empty())
     throw ParameterError({"/sources", "a stage started from a checkpoint takes its particles from it",
-                          {"remove /sources, or run without --from"}});
+                          {"remove /sources, or start without --from and /run/start"}});
   check_run_limits();
   insert_particles();
   if (stage_)
