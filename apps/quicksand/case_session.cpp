@@ -127,10 +127,13 @@ CaseSession check_case(Framework& framework, const fs::path& file, const std::ve
   check_case_structure(doc, source, session.overrides);
   doc.erase("provenance");  // written by quicksand into resolved.json, never read back
   if (!doc.contains("plugins")) doc["plugins"] = json::array();
-  framework.load_default_plugins();
+  // The case's own plugins first: a copy it names wins over one of the same name in the default
+  // folders (which is skipped with a warning).
   load_case_plugins(framework, doc, file);
+  framework.load_default_plugins();
 
-  session.validated = resolve_case(doc, source, framework.registry(), framework.schemas(), session.overrides);
+  session.validated = resolve_case(doc, source, framework.registry(), framework.schemas(), session.overrides,
+                                   framework.searched());
   make_paths_absolute(session.validated, framework.registry(), fs::absolute(file).parent_path());
   return session;
 }

@@ -17,7 +17,8 @@ namespace po = boost::program_options;
 int plugins_command(const std::vector<std::string>& args) {
   po::options_description opts("usage: quicksand plugins [PATH...]\n\n"
                                "Lists every registered type: family, name, plugin, version, library and summary.\n"
-                               "PATHs (libraries or folders) are loaded after the default search path.\n\noptions");
+                               "PATHs (libraries or folders) are loaded before the default search path: a plugin\n"
+                               "they hold wins over a copy of the same name in the default folders.\n\noptions");
   opts.add_options()("help,h", "show this help");
   return guarded([&] {
     const auto parsed = parse_arguments(args, opts, "path", -1);
@@ -25,9 +26,9 @@ int plugins_command(const std::vector<std::string>& args) {
     const auto& vm = *parsed;
     log_to_console(false);
     Framework framework;
-    framework.load_default_plugins();
     if (vm.count("path"))
       for (const auto& p : vm["path"].as<std::vector<std::string>>()) framework.load_plugins(p);
+    framework.load_default_plugins();
     const auto types = framework.registry().all();
     std::size_t wn = 4, wp = 6;
     for (const auto* t : types) {

@@ -26,9 +26,12 @@ const RegisteredType& find_type(const Framework& framework, const std::string& d
   std::vector<std::string> names;
   for (const auto* t : framework.registry().types(*family)) names.push_back(t->name);
   Diagnostic d{"", fmt::format("unknown {} \"{}\"", traits(*family).noun, name), {}};
-  if (auto plugin = framework.schemas().providing_plugin(*family, name))
+  if (auto plugin = framework.schemas().providing_plugin(*family, name)) {
     d.details.push_back(fmt::format("provided by plugin \"{}\", which is not loaded", *plugin));
-  else if (auto guess = did_you_mean(name, names))
+    std::string folders;
+    for (const auto& f : framework.searched()) folders += (folders.empty() ? "" : ", ") + f.lexically_normal().string();
+    d.details.push_back(folders.empty() ? "no plugin folder was searched" : "searched: " + folders);
+  } else if (auto guess = did_you_mean(name, names))
     d.details.push_back(fmt::format("did you mean \"{}\"?", *guess));
   std::string list;
   for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;

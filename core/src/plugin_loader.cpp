@@ -108,9 +108,19 @@ const PluginDescriptor& read_descriptor(const boost::dll::shared_library& lib, c
   return d;
 }
 
+// The naming rule of a plugin folder: it loads the files named libquicksand_<name>.so.
+constexpr const char* naming_rule = "a plugin folder loads only files named libquicksand_<name>.so";
+
 bool is_plugin_file(const fs::path& p) {
   const auto name = p.filename().string();
   return name.starts_with("libquicksand_") && p.extension() == ".so";
+}
+
+// A shared library (name.so, name.so.1) that the naming rule leaves out: it is reported, since
+// it is most likely a plugin that was renamed or built with another name.
+bool is_other_library(const fs::path& p) {
+  const auto name = p.filename().string();
+  return !is_plugin_file(p) && (p.extension() == ".so" || name.find(".so.") != std::string::npos);
 }
 
 }  // namespace
@@ -119,7 +129,8 @@ void PluginLoader::load_file(const fs::path& library) {
   std::error_code ec;
   const fs::path file = fs::weakly_canonical(library, ec);
   if (!fs::is_regular_file(file))
-    throw PluginError(fmt::format("plugin library {} does not exist", library.string()));
+    throw PluginError(fmt::format("plugin library {} does not exist\n  looked for {}", library.string(),
+                                  fs::absolute(library).lexically_normal().string()));
   for (const auto& p : plugins_)
     if (p->library_path == file.string()) return;  // the same file found twice: loaded once
 
@@ -127,8 +138,8 @@ void PluginLoader::load_file(const fs::path& library) {
   const PluginDescriptor& d = read_descriptor(*lib, file);
   for (const auto& p : plugins_) {
     if (p->name == d.name) {
-      spdlog::warn("plugin \"{}\" at {} is not loaded: a plugin of that name was already loaded from {} "
-                   "(the first one on the search path wins; rename a copied plugin)",
+      spdlog::warn("plugin \"{}\" at {} is not loaded: it is shadowed by the copy loaded first, from {} "
+                   "(a case's \"plugins\" come first, then the plugin folders in search order; rename a copied plugin)",
                    d.name, file.string(), p->library_path);
       return;
     }
@@ -147,8 +158,13 @@ void PluginLoader::load_folder(const fs::path& folder) {
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) return;
   std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(folder, ec))
-    if (entry.is_regular_file() && is_plugin_file(entry.path())) files.push_back(entry.path());
+  for (const auto& entry : fs::directory_iterator(folder, ec)) {
+    if (!entry.is_regular_file()) continue;
+    if (is_plugin_file(entry.path()))
+      files.push_back(entry.path());
+    else if (is_other_library(entry.path()))
+      spdlog::warn("{} is not loaded: {}", entry.path().lexically_normal().string(), naming_rule);
+  }
   std::sort(files.begin(), files.end());
   for (const auto& f : files) load_file(f);
 }

@@ -2,7 +2,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <spdlog/sinks/ostream_sink.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "quicksand/abi.hpp"
 #include "quicksand/errors.hpp"
@@ -15,9 +21,36 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 const fs::path plugin_dir = QUICKSAND_TEST_PLUGIN_DIR;
 fs::path library(const std::string& name) { return plugin_dir / ("libquicksand_" + name + ".so"); }
+
+// The warnings logged while it lives (it replaces the default logger, then puts it back).
+class CapturedWarnings {
+ public:
+  CapturedWarnings() : previous_(spdlog::default_logger()) {
+    auto logger = std::make_shared<spdlog::logger>("captured", std::make_shared<spdlog::sinks::ostream_sink_st>(text_));
+    logger->set_pattern("%l: %v");
+    spdlog::set_default_logger(logger);
+  }
+  ~CapturedWarnings() { spdlog::set_default_logger(previous_); }
+  std::string text() const { return text_.str(); }
+
+ private:
+  std::shared_ptr<spdlog::logger> previous_;
+  std::ostringstream text_;
+};
+
+// A fresh folder under the temporary directory, removed by the destructor.
+struct ScratchFolder {
+  fs::path path;
+  explicit ScratchFolder(const std::string& name) : path(fs::temp_directory_path() / name) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~ScratchFolder() { fs::remove_all(path); }
+};
 
 std::string load_error(Framework& fw, const fs::path& path) {
   try {
@@ -76,6 +109,25 @@ TEST(PluginLoader, RefusesAMissingLibrary) {
   Framework fw;
   const auto msg = load_error(fw, plugin_dir / "libquicksand_nowhere.so");
   EXPECT_THAT(msg, AllOf(HasSubstr((plugin_dir / "libquicksand_nowhere.so").string()), HasSubstr("does not exist")));
+  const fs::path cwd = fs::current_path();
+  EXPECT_THAT(load_error(fw, "nowhere.so"), HasSubstr("looked for " + (cwd / "nowhere.so").string()));
+}
+
+TEST(PluginLoader, ReportsEachLibraryInAPluginFolderThatTheNamingRuleLeavesOut) {
+  const ScratchFolder folder("quicksand_loader_test_names");
+  for (const char* name : {"quicksand_test_good.so", "libquicksand_test_good.so.1", "libother.so"})
+    fs::copy_file(library("test_good"), folder.path / name);
+  std::ofstream(folder.path / "README.txt") << "not a library";
+  Framework fw;
+  const CapturedWarnings warnings;
+  fw.load_plugins(folder.path);
+  EXPECT_TRUE(fw.plugins().empty());
+  const std::string rule = " is not loaded: a plugin folder loads only files named libquicksand_<name>.so\n";
+  for (const char* name : {"quicksand_test_good.so", "libquicksand_test_good.so.1", "libother.so"})
+    EXPECT_THAT(warnings.text(), HasSubstr("warning: " + (folder.path / name).string() + rule)) << name;
+  EXPECT_THAT(warnings.text(), Not(HasSubstr("README.txt")));
+  const std::string text = warnings.text();
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 3) << "one line each";
 }
 
 TEST(PluginLoader, RefusesALibraryWithoutDescriptor) {
@@ -104,11 +156,17 @@ TEST(PluginLoader, LoadsAPluginNameOnceWhenASecondCopyIsFound) {
   fs::create_directories(copy_dir);
   fs::copy_file(library("test_good"), copy_dir / "libquicksand_test_good.so");
   Framework fw;
+  const CapturedWarnings warnings;
   fw.load_plugins(library("test_good"));
   fw.load_plugins(copy_dir);  // an older install, say: the first one found wins
   fs::remove_all(copy_dir);
   ASSERT_EQ(fw.plugins().size(), 1u);
   EXPECT_EQ(fw.plugins()[0]->library_path, fs::canonical(library("test_good")).string());
+  // The skipped copy is always named, with the one that won.
+  EXPECT_THAT(warnings.text(),
+              HasSubstr("warning: plugin \"test_good\" at " + (copy_dir / "libquicksand_test_good.so").string() +
+                        " is not loaded: it is shadowed by the copy loaded first, from " +
+                        fs::canonical(library("test_good")).string()));
 }
 
 TEST(Framework, TwoInstancesHaveIndependentRegistries) {

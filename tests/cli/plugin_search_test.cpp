@@ -46,14 +46,60 @@ TEST(PluginSearch, ARemovedBuiltInPluginIsNamedWhenItsTypeIsUsed) {
   TempDir dir("search");
   copy_install(dir.path() / "install", {"template"});
   dir.write("case.json", small_case());
-  const auto o = run_copy(dir, "run case.json");
+  const auto o = run_copy(dir, "run case.json", (dir.path() / "extra").string());
   EXPECT_EQ(o.exit_code, 2);
-  EXPECT_EQ(o.err,
-            "config error: case.json at /probes/0/type\n"
-            "  analysis probe \"template_energy\" is provided by plugin \"template\", which is not loaded\n"
-            "  its library libquicksand_template.so was not found on the plugin search path\n"
-            "  reinstall it, or add its folder to QUICKSAND_PLUGIN_PATH or to the case's \"plugins\"\n");
+  // The folders searched, in order: the copy's own, the install prefix's, QUICKSAND_PLUGIN_PATH's.
+  EXPECT_THAT(o.err, ContainsRegex("^config error: case.json at /probes/0/type\n"
+                                   "  analysis probe \"template_energy\" is provided by plugin \"template\", which is not loaded\n"
+                                   "  its library libquicksand_template.so was not found on the plugin search path\n"
+                                   "  searched: [^\n]*\n"
+                                   "  reinstall it, or add its folder to QUICKSAND_PLUGIN_PATH or to the case's \"plugins\"\n$"));
+  EXPECT_THAT(o.err, HasSubstr("  searched: " + (dir.path() / "install" / plugin_subdir).string() + ", "));
+  EXPECT_THAT(o.err, HasSubstr(", " + (dir.path() / "extra").string() + "\n"));
   EXPECT_FALSE(fs::exists(dir.path() / "case_output"));
+  // describe names them too.
+  const auto d = run_copy(dir, "describe probe.template_energy");
+  EXPECT_EQ(d.exit_code, 2);
+  EXPECT_THAT(d.err, HasSubstr("  searched: " + (dir.path() / "install" / plugin_subdir).string()));
+}
+
+TEST(PluginSearch, ALibraryThatTheNamingRuleLeavesOutIsReportedInOneLine) {
+  TempDir dir("search");
+  copy_install(dir.path() / "install", {"template"});
+  fs::create_directories(dir.path() / "extra");
+  const fs::path renamed = dir.path() / "extra" / "quicksand_template.so";  // "lib" dropped
+  fs::copy_file(build_root / plugin_subdir / "libquicksand_template.so", renamed);
+  const auto o = run_copy(dir, "plugins", (dir.path() / "extra").string());
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.out, Not(HasSubstr("template_energy")));
+  EXPECT_THAT(o.err, HasSubstr("[warning] " + renamed.string() +
+                               " is not loaded: a plugin folder loads only files named libquicksand_<name>.so\n"));
+}
+
+TEST(PluginSearch, ACasesPluginsEntryWinsOverTheDefaultFolders) {
+  TempDir dir("search");
+  copy_install(dir.path() / "install", {});
+  fs::create_directories(dir.path() / "mine");
+  const fs::path mine = dir.path() / "mine" / "libquicksand_template.so";
+  fs::copy_file(build_root / plugin_subdir / "libquicksand_template.so", mine);
+  auto c = small_case();
+  c["plugins"] = {"mine"};
+  dir.write("case.json", c);
+  const auto o = run_copy(dir, "run case.json");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const fs::path installed = dir.path() / "install" / plugin_subdir / "libquicksand_template.so";
+  EXPECT_THAT(o.err, HasSubstr("[warning] plugin \"template\" at " + fs::weakly_canonical(installed).string() +
+                               " is not loaded: it is shadowed by the copy loaded first, from " +
+                               fs::weakly_canonical(mine).string()));
+  const auto resolved = nlohmann::json::parse(read_file(dir.path() / "case_output/resolved.json"));
+  for (const auto& p : resolved["provenance"]["plugins"])
+    if (p["name"] == "template") {
+      EXPECT_EQ(p["library"], fs::weakly_canonical(mine).string());
+    }
+  // So does a PATH given to `quicksand plugins`.
+  const auto listed = run_copy(dir, "plugins mine");
+  EXPECT_THAT(listed.out, HasSubstr(fs::weakly_canonical(mine).string()));
+  EXPECT_THAT(listed.out, Not(HasSubstr(fs::weakly_canonical(installed).string())));
 }
 
 TEST(PluginSearch, WithoutPluginLibrariesNoTypeIsRegistered) {

@@ -9,7 +9,8 @@
 namespace quicksand {
 
 /// Loads plugin libraries into one Registry. A library is loaded once however often it is found
-/// (same canonical path, or the same plugin name found again in a later folder).
+/// (same canonical path); the first library of a plugin name wins, and each later copy of that
+/// name is skipped with a warning naming both paths.
 class PluginLoader {
  public:
   explicit PluginLoader(Registry& registry) : registry_(registry) {}
@@ -17,7 +18,8 @@ class PluginLoader {
   /// Loads one library; throws PluginError for a missing file, a library without a descriptor,
   /// an ABI or build-tag mismatch, or a name already registered by another plugin.
   void load_file(const std::filesystem::path& library);
-  /// Loads every libquicksand_*.so in `folder` (sorted by name); a missing folder is skipped.
+  /// Loads every libquicksand_*.so in `folder` (sorted by name), and warns of each other shared
+  /// library there (*.so, *.so.N: the naming rule leaves it out); a missing folder is skipped.
   void load_folder(const std::filesystem::path& folder);
   /// Loads `path`, a library file or a folder of them.
   void load(const std::filesystem::path& path);

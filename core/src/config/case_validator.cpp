@@ -43,13 +43,22 @@ std::string join(const std::vector<std::string>& items) {
   return out;
 }
 
+// "searched: A, B" (or that no folder was searched).
+std::string searched_line(const std::vector<std::filesystem::path>& searched) {
+  std::vector<std::string> folders;
+  for (const auto& f : searched) folders.push_back(f.lexically_normal().string());
+  return folders.empty() ? "no plugin folder was searched" : "searched: " + join(folders);
+}
+
 Diagnostic unknown_type(Family family, const std::string& type, const std::string& pointer,
-                        const Registry& registry, const SchemaLibrary& installed) {
+                        const Registry& registry, const SchemaLibrary& installed,
+                        const std::vector<std::filesystem::path>& searched) {
   const auto& t = traits(family);
   if (auto plugin = installed.providing_plugin(family, type)) {
     return {pointer,
             fmt::format("{} \"{}\" is provided by plugin \"{}\", which is not loaded", t.noun, type, *plugin),
             {fmt::format("its library libquicksand_{}.so was not found on the plugin search path", *plugin),
+             searched_line(searched),
              "reinstall it, or add its folder to QUICKSAND_PLUGIN_PATH or to the case's \"plugins\""}};
   }
   std::vector<std::string> names;
@@ -76,6 +85,7 @@ std::vector<std::string> common_keys(Family family) {
 struct Resolver {
   const Registry& registry;
   const SchemaLibrary& installed;
+  const std::vector<std::filesystem::path>& searched;
   json& resolved;
   std::vector<Diagnostic> diagnostics;
   std::vector<ModelSelection> models;
@@ -84,7 +94,7 @@ struct Resolver {
     const auto type = object.at("type").get<std::string>();
     const RegisteredType* registered = registry.find(family, type);
     if (!registered) {
-      diagnostics.push_back(unknown_type(family, type, pointer + "/type", registry, installed));
+      diagnostics.push_back(unknown_type(family, type, pointer + "/type", registry, installed, searched));
       return;
     }
     json common = json::object(), params = json::object();
@@ -132,11 +142,12 @@ void check_case_structure(const json& doc, const std::string& source,
 }
 
 ValidatedCase resolve_case(const json& doc, const std::string& source, const Registry& registry,
-                           const SchemaLibrary& installed, const std::vector<Override>& overrides) {
+                           const SchemaLibrary& installed, const std::vector<Override>& overrides,
+                           const std::vector<std::filesystem::path>& searched) {
   check_case_structure(doc, source, overrides);
   ValidatedCase out{doc, {}};
   fill_defaults(case_schema(), out.resolved);
-  Resolver resolver{registry, installed, out.resolved, {}, {}};
+  Resolver resolver{registry, installed, searched, out.resolved, {}, {}};
   // Sources first: they create what the other models act on.
   resolver.family(Family::particle_source);
   for (Family family : all_families)

@@ -1,4 +1,5 @@
 #pragma once
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -36,9 +37,11 @@ void check_case_structure(const nlohmann::json& doc, const std::string& source,
 
 /// Checks each family object's type against the registry (did-you-mean; the providing plugin
 /// of a type that is not loaded) and its parameters against that type's schema, fills defaults,
-/// and returns the resolved case; throws ConfigError listing every problem.
+/// and returns the resolved case; throws ConfigError listing every problem. `searched`, the
+/// plugin folders searched, is named when a type's plugin is not loaded.
 ValidatedCase resolve_case(const nlohmann::json& doc, const std::string& source,
                            const Registry& registry, const SchemaLibrary& installed,
-                           const std::vector<Override>& overrides = {});
+                           const std::vector<Override>& overrides = {},
+                           const std::vector<std::filesystem::path>& searched = {});
 
 }  // namespace quicksand
