@@ -1,4 +1,5 @@
 #pragma once
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -42,13 +43,15 @@ void check_case_structure(const nlohmann::json& doc, const std::string& source,
 
 /// Validates the whole case in one pass and returns it resolved: its structure (as
 /// case_structure_problems()), each family object's type against the registry (did-you-mean;
-/// the providing plugin of a type that is not loaded) and its parameters against that type's
-/// schema (every model whose object has a string "type", whatever else is wrong), filling
-/// defaults. Throws one ConfigError listing every problem, `earlier` ones (found by the caller,
-/// e.g. a missing plugin path) included, ordered by pointer.
+/// the providing plugin of a type that is not loaded, with `searched`, the plugin folders
+/// searched) and its parameters against that type's schema (every model whose object has a
+/// string "type", whatever else is wrong), filling defaults. Throws one ConfigError listing every
+/// problem, `earlier` ones (found by the caller, e.g. a missing plugin path) included, ordered by
+/// pointer.
 ValidatedCase resolve_case(const nlohmann::json& doc, const std::string& source,
                            const Registry& registry, const SchemaLibrary& installed,
                            const std::vector<Override>& overrides = {},
-                           std::vector<Diagnostic> earlier = {});
+                           std::vector<Diagnostic> earlier = {},
+                           const std::vector<std::filesystem::path>& searched = {});
 
 }  // namespace quicksand
