@@ -26,7 +26,9 @@ add_executable(quicksand
   study/mohr_coulomb.cpp
   study/study_plan.cpp
   study/study_runner.cpp
-  study/study_summary.cpp)
+  study/study_summary.cpp
+  study/summary_column.cpp
+  study/summary_table.cpp)
 # The study file's schema, embedded (quicksand::cli_schemas::schema("study")) and installed.
 quicksand_embed_schemas(quicksand quicksand::cli_schemas ${PROJECT_SOURCE_DIR}/schemas/study.schema.json)
 configure_file(${PROJECT_SOURCE_DIR}/schemas/study.schema.json ${QUICKSAND_SCHEMA_OUTPUT_DIR}/study.schema.json COPYONLY)

@@ -1,10 +1,17 @@
-// The study's stateless parts: the expression evaluator and the Mohr-Coulomb fit.
+// The study's stateless parts: the expression evaluator, the Mohr-Coulomb fit, the summary
+// columns' reductions and JSON pointers, and the summary table.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "study/expression.hpp"
 #include "study/mohr_coulomb.hpp"
+#include "study/summary_column.hpp"
+#include "study/summary_table.hpp"
 
 namespace quicksand::cli::study {
 namespace {
@@ -70,6 +77,124 @@ TEST(MohrCoulombFit, ExactLineAndAResidual) {
   EXPECT_LT(noisy.r2, 1.0);
   EXPECT_GT(noisy.r2, 0.999);
   EXPECT_THROW(fit_mohr_coulomb({20000, 20000}, {1, 2}), std::invalid_argument);
+}
+
+// v = t^2 sampled at t = 0, 1, 2, 3, 4 s.
+Series squares() { return {{0, 1, 2, 3, 4}, {0, 1, 4, 9, 16}}; }
+
+SummaryColumn declared(const nlohmann::json& d) {
+  nlohmann::json full = d;
+  full["name"] = "x", full["file"] = "f.csv";
+  if (!full.contains("pointer") && !full.contains("column")) full["column"] = "v";
+  return summary_column(full);
+}
+
+TEST(StudySummaryColumn, ReducesFinalMeanMinMaxOverWindows) {
+  const Series s = squares();
+  EXPECT_DOUBLE_EQ(reduce_series(s, declared({{"reduce", "final"}})), 16);
+  // Trapezoidal mean of t^2 over the rows: (0.5 + 2.5 + 6.5 + 12.5) / 4 over [0, 4], 9 / 2 over [1, 3].
+  EXPECT_DOUBLE_EQ(reduce_series(s, declared({{"reduce", "mean"}})), 5.5);
+  EXPECT_DOUBLE_EQ(reduce_series(s, declared({{"reduce", "mean"}, {"from", 1}, {"to", 3}})), 4.5);
+  EXPECT_DOUBLE_EQ(reduce_series(s, declared({{"reduce", "mean"}, {"from", 1.5}, {"to", 2.5}})), 4) << "one row: its value";
+  EXPECT_TRUE(std::isnan(reduce_series(s, declared({{"reduce", "mean"}, {"from", 5}, {"to", 6}})))) << "no row in the window";
+  EXPECT_DOUBLE_EQ(reduce_series(s, declared({{"reduce", "min"}, {"from", 1}})), 1);
+  EXPECT_DOUBLE_EQ(reduce_series(s, declared({{"reduce", "max"}, {"to", 3}})), 9);
+  EXPECT_TRUE(std::isnan(reduce_series(Series{}, declared({{"reduce", "final"}}))));
+}
+
+TEST(StudySummaryColumn, FirstTimeIsTheTimeOfTheFirstRowWhereTheConditionHolds) {
+  const Series s = squares();
+  EXPECT_DOUBLE_EQ(reduce_series(s, declared({{"reduce", "first_time"}, {"above", 5}})), 3);
+  EXPECT_DOUBLE_EQ(reduce_series(s, declared({{"reduce", "first_time"}, {"above", 4}})), 3) << "strictly above";
+  EXPECT_DOUBLE_EQ(reduce_series(s, declared({{"reduce", "first_time"}, {"below", 0.5}})), 0);
+  EXPECT_TRUE(std::isnan(reduce_series(s, declared({{"reduce", "first_time"}, {"above", 100}})))) << "never";
+}
+
+TEST(StudySummaryColumn, RefusesKeysThatDoNotFitTogether) {
+  auto refused = [](const nlohmann::json& d) {
+    try {
+      declared(d);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(refused({{"reduce", "first_time"}}).rfind("reduce:", 0), 0u) << "first_time without a condition";
+  EXPECT_EQ(refused({{"reduce", "first_time"}, {"below", 1}, {"above", 2}}).rfind("reduce:", 0), 0u);
+  EXPECT_EQ(refused({{"reduce", "final"}, {"above", 2}}).rfind("above:", 0), 0u);
+  EXPECT_EQ(refused({{"reduce", "final"}, {"from", 1}}).rfind("from:", 0), 0u);
+  EXPECT_EQ(refused({{"reduce", "mean"}, {"from", 2}, {"to", 1}}).rfind("to:", 0), 0u);
+  EXPECT_EQ(refused({{"pointer", "/a"}, {"column", "v"}}).rfind("column/pointer:", 0), 0u);
+  EXPECT_EQ(refused({{"pointer", "/a"}, {"reduce", "mean"}}).rfind("reduce:", 0), 0u);
+  EXPECT_EQ(refused({{"pointer", "/a"}, {"reduce", "final"}}), "") << "final is what a pointer gives";
+}
+
+TEST(StudySummaryColumn, ReadsNumbersAtJsonPointers) {
+  const auto doc = nlohmann::json::parse(R"({"slip_onset": {"time_s": 0.25}, "failed": true, "a/b": 1, "list": [5, 6]})");
+  EXPECT_EQ(number_at(doc, "/slip_onset/time_s"), 0.25);
+  EXPECT_EQ(number_at(doc, "/a~1b"), 1.0);
+  EXPECT_EQ(number_at(doc, "/list/1"), 6.0);
+  EXPECT_FALSE(number_at(doc, "/slip_onset/p_Pa")) << "absent";
+  EXPECT_FALSE(number_at(doc, "/failed")) << "not a number";
+  EXPECT_FALSE(number_at(doc, "slip_onset")) << "malformed";
+  EXPECT_FALSE(number_at(doc, "/list/7"));
+}
+
+TEST(StudySummaryColumn, ReadsSeriesSkippingCutRowsAndNamesWhatIsMissing) {
+  std::istringstream csv("time_s,v,w\n0,1,2\n1,3,4\n2,abc,5\n3\n4,9,1\n");
+  std::string missing;
+  const Series s = read_series(csv, declared({{"column", "v"}}), missing);
+  EXPECT_EQ(missing, "");
+  EXPECT_EQ(s.time, (std::vector<double>{0, 1, 4}));
+  EXPECT_EQ(s.value, (std::vector<double>{1, 3, 9}));
+  std::istringstream no_time("step,v\n10,1\n20,2\n");
+  EXPECT_EQ(read_series(no_time, declared({{"column", "v"}}), missing).time, (std::vector<double>{10, 20}))
+      << "without time_s, the first column";
+  std::istringstream other("time_s,v\n0,1\n");
+  read_series(other, declared({{"column", "kinetic"}}), missing);
+  EXPECT_EQ(missing, "no column 'kinetic' in f.csv");
+  std::istringstream again("time_s,v\n0,1\n");
+  missing.clear();
+  read_series(again, declared({{"column", "v"}, {"time_column", "t"}}), missing);
+  EXPECT_EQ(missing, "no time column 't' in f.csv");
+}
+
+TEST(StudySummaryColumn, EvaluatesFilesAndNeverThrowsForMissingOnes) {
+  const auto dir = std::filesystem::temp_directory_path() / "quicksand_summary_column_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "f.csv") << "time_s,v\n0,1\n1,2\n";
+  std::ofstream(dir / "f.json") << R"({"onset": {"time_s": 0.5}})";
+  EXPECT_EQ(evaluate_column(declared({}), dir).value, 2);
+  const auto pointer = summary_column({{"name", "t"}, {"file", "f.json"}, {"pointer", "/onset/time_s"}});
+  EXPECT_EQ(evaluate_column(pointer, dir).value, 0.5);
+  const auto absent = evaluate_column(declared({}), dir / "nowhere");
+  EXPECT_TRUE(std::isnan(absent.value));
+  EXPECT_EQ(absent.missing, "no file f.csv");
+  const auto never = evaluate_column(declared({{"reduce", "first_time"}, {"above", 3}}), dir);
+  EXPECT_EQ(never.missing, "v never above 3 in f.csv");
+  const auto no_key = evaluate_column(summary_column({{"name", "t"}, {"file", "f.json"}, {"pointer", "/slip"}}), dir);
+  EXPECT_EQ(no_key.missing, "no number at /slip in f.json");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(StudySummaryTable, CsvKeepsEveryColumnMarkdownOnlyTheFilledOnes) {
+  SummaryTable t;
+  const auto name = t.add_column("case", "case", true), filled = t.add_column("ke_J", "KE (J)"),
+             empty = t.add_column("p_f_Pa", "p_f (Pa)"), kept = t.add_column("note", "note", true);
+  t.add_row();
+  t.set(name, "a", "a");
+  t.add_row();
+  t.set(name, "b", "b");
+  t.set(filled, "1.5", "1.50");
+  t.set(empty, "", "");
+  std::ostringstream csv, md;
+  t.write_csv(csv);
+  t.write_markdown(md);
+  EXPECT_EQ(csv.str(), "case,ke_J,p_f_Pa,note\na,,,\nb,1.5,,\n");
+  EXPECT_EQ(md.str(), "| case | KE (J) | note |\n|---|---|---|\n| a |  |  |\n| b | 1.50 |  |\n");
+  EXPECT_EQ(t.find("p_f_Pa"), empty);
+  EXPECT_EQ(t.find("nothing"), t.columns());
+  (void)kept;
 }
 
 }  // namespace

@@ -83,6 +83,7 @@ Csv::Csv(const fs::path& file) {
       const double v = std::strtod(cell.c_str(), &end);
       row.push_back(end != cell.c_str() ? v : std::nan(""));  // a text cell (a name) reads as NaN
     }
+    if (row.size() < header_.size()) row.resize(header_.size(), std::nan(""));  // empty cells at the end of a line
     rows_.push_back(std::move(row));
   }
 }

@@ -2,12 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <fstream>
 #include <stdexcept>
 
 #include "quicksand/config/json_reader.hpp"
 #include "quicksand/config/schema_check.hpp"
 #include "quicksand/errors.hpp"
+#include "study_summary.hpp"
 
 namespace quicksand::cli_schemas {
 std::string_view schema(std::string_view key);  // embedded by quicksand_embed_schemas()
@@ -105,6 +107,38 @@ void check_references(const StudyPlan& plan, const Stage& stage, const fs::path&
       for (const auto& source : stage_tokens(v.get<std::string>())) check(source, json::object(), at + "/set" + pointer);
 }
 
+// A stage's summary declarations, their keys checked together; names unique within the stage.
+std::vector<SummaryColumn> read_summary_columns(const json& declarations, const fs::path& file, const std::string& at) {
+  std::vector<SummaryColumn> columns;
+  for (std::size_t i = 0; i < declarations.size(); ++i) {
+    const std::string pointer = fmt::format("{}/{}", at, i);
+    try {
+      columns.push_back(summary_column(declarations[i]));
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what(), key = what.substr(0, what.find(':'));
+      refuse(file, pointer + "/" + key, what.substr(what.find(':') + 2), "see stages/<i>/summary in docs/studies.md");
+    }
+    for (std::size_t k = 0; k + 1 < columns.size(); ++k)
+      if (columns[k].name == columns.back().name)
+        refuse(file, pointer + "/name", fmt::format("a second summary column named '{}'", columns.back().name), "unique names");
+  }
+  return columns;
+}
+
+// A declared summary column's name must not repeat a matrix key or a built-in column of summary.csv.
+void check_summary_names(const StudyPlan& plan, const fs::path& file) {
+  for (std::size_t s = 0; s < plan.stages.size(); ++s)
+    for (std::size_t i = 0; i < plan.stages[s].summary.size(); ++i) {
+      const std::string& name = plan.stages[s].summary[i].name;
+      const auto built_in = built_in_summary_columns();
+      bool taken = std::find(built_in.begin(), built_in.end(), name) != built_in.end();
+      for (const auto& stage : plan.stages) taken = taken || stage.matrix.contains(name);
+      if (taken)
+        refuse(file, fmt::format("/stages/{}/summary/{}/name", s, i),
+               fmt::format("'{}' is already a column of summary.csv (a matrix key or a built-in column)", name), "another name");
+    }
+}
+
 Stage read_stage(const json& j, const fs::path& dir, const fs::path& file, const std::string& at, const StudyPlan& plan) {
   Stage stage;
   stage.name = j["name"].get<std::string>();
@@ -122,6 +156,7 @@ Stage read_stage(const json& j, const fs::path& dir, const fs::path& file, const
   check_matrix_size(stage.matrix, file, at + "/matrix");
   stage.set = j["set"];
   stage.mohr_coulomb = j["mohr_coulomb"].get<bool>();
+  stage.summary = read_summary_columns(j["summary"], file, at + "/summary");
   for (const auto& variables : combinations(stage.matrix)) {
     StudyCase c{stage.name, case_name(variables), variables, {}};
     c.output = plan.output / stage.name / c.name;
@@ -141,6 +176,7 @@ StudyPlan make_plan(const fs::path& file) {
   plan.output = dir / doc.value("output", file.stem().string() + "_output");
   for (std::size_t s = 0; s < doc["stages"].size(); ++s)
     plan.stages.push_back(read_stage(doc["stages"][s], dir, file, fmt::format("/stages/{}", s), plan));
+  check_summary_names(plan, file);
   return plan;
 }
 

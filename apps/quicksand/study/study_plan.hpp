@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "summary_column.hpp"
+
 namespace quicksand::cli::study {
 
 /// One case of a study: a stage's case file with one combination of its matrix.
@@ -34,6 +36,7 @@ struct Stage {
   nlohmann::json matrix = nlohmann::json::object();
   nlohmann::json set = nlohmann::json::object();  ///< pointer -> value, "= expr" or "${...}" strings
   bool mohr_coulomb = false;
+  std::vector<SummaryColumn> summary;     ///< the columns its cases add to the summary
   std::vector<StudyCase> cases;           ///< filled by make_plan
 };
 

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "mohr_coulomb.hpp"
+#include "summary_table.hpp"
 
 namespace quicksand::cli::study {
 
@@ -95,41 +96,84 @@ std::string num(double x, const char* format) { return std::isnan(x) ? std::stri
 std::string text(const json& v) { return v.is_null() ? "" : v.is_string() ? v.get<std::string>() : v.dump(); }
 }  // namespace
 
-void write_summary(const StudyPlan& plan, const Scope& scope) {
-  std::vector<std::string> keys;  // every matrix key, in the order the stages name them
+namespace {
+// The built-in columns: CSV header, Markdown header, CSV format, Markdown format, the value.
+struct BuiltIn {
+  const char *csv, *markdown, *csv_format, *markdown_format;
+  double Row::*value;
+};
+const BuiltIn built_ins[] = {
+    {"tau_Pa", "τ (Pa)", "{:.6g}", "{:.0f}", &Row::tau},
+    {"sigma_n_Pa", "σ_n (Pa)", "{:.6g}", "{:.0f}", &Row::sigma},
+    {"tau_ss_Pa", "τ_ss (Pa)", "{:.6g}", "{:.0f}", &Row::tau_ss},
+    {"tau_over_tau_ss", "τ/τ_ss", "{:.4f}", "{:.2f}", &Row::ratio},
+    {"p_f_Pa", "p_f (Pa)", "{:.6g}", "{:.0f}", &Row::p_f},
+    {"p_f_predicted_Pa", "p_f predicted (Pa)", "{:.6g}", "{:.0f}", &Row::predicted},
+    {"time_to_failure_s", "time to failure (s)", "{:.6g}", "{:.4f}", &Row::t_f},
+    {"friction_drop", "friction drop", "{:.4f}", "{:.3f}", &Row::drop},
+    {"slip_velocity_m_s", "slip velocity at failure (m/s)", "{:.4g}", "{:.3g}", &Row::v},
+    {"peak_slip_velocity_m_s", "peak slip velocity (m/s)", "{:.4g}", "{:.3g}", &Row::v_peak},
+};
+
+// Every matrix key and every declared column, in the order the stages name them.
+void add_columns(const StudyPlan& plan, SummaryTable& table) {
+  table.add_column("stage", "stage", true);
+  table.add_column("case", "case", true);
+  table.add_column("status", "status");
   for (const auto& stage : plan.stages)
     for (const auto& [key, v] : stage.matrix.items())
-      if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
-  std::ofstream csv(plan.output / "summary.csv"), md(plan.output / "summary.md");
-  std::string head = "stage,case,status";
-  for (const auto& k : keys) head += "," + k;
-  csv << head << ",tau_Pa,sigma_n_Pa,tau_ss_Pa,tau_over_tau_ss,p_f_Pa,p_f_predicted_Pa,time_to_failure_s,friction_drop,"
-                 "slip_velocity_m_s,peak_slip_velocity_m_s\n";
-  std::string md_head = "| stage | case | status |", rule = "|---|---|---|";
-  for (const auto& k : keys) md_head += " " + k + " |", rule += "---|";
-  md << md_head << " τ (Pa) | σ_n (Pa) | τ_ss (Pa) | τ/τ_ss | p_f (Pa) | p_f predicted (Pa) | time to failure (s) | friction drop |"
-                   " slip velocity at failure (m/s) | peak slip velocity (m/s) |\n"
-     << rule << "---|---|---|---|---|---|---|---|---|---|\n";
+      if (table.find(key) == table.columns()) table.add_column(key, key);
+  for (const auto& b : built_ins) table.add_column(b.csv, b.markdown);
   for (const auto& stage : plan.stages)
-    for (const auto& c : stage.cases) {
-      const Row r = stage.mohr_coulomb ? calibration_row(c) : failure_row(c, scope);
-      std::string vars_csv, vars_md;
-      for (const auto& k : keys) {
-        const std::string v = c.variables.contains(k) ? text(c.variables[k]) : "";
-        vars_csv += "," + v, vars_md += " " + v + " |";
-      }
-      const json resolved = read_json(c.output / "resolved.json");
-      const std::string status =
-          resolved.is_object() && resolved.contains("provenance") ? resolved["provenance"].value("status", "") : "";
-      csv << fmt::format("{},{},{}{},{},{},{},{},{},{},{},{},{},{}\n", stage.name, c.name, status, vars_csv, num(r.tau, "{:.6g}"),
-                         num(r.sigma, "{:.6g}"), num(r.tau_ss, "{:.6g}"), num(r.ratio, "{:.4f}"), num(r.p_f, "{:.6g}"),
-                         num(r.predicted, "{:.6g}"), num(r.t_f, "{:.6g}"), num(r.drop, "{:.4f}"), num(r.v, "{:.4g}"),
-                         num(r.v_peak, "{:.4g}"));
-      md << fmt::format("| {} | {} | {} |{} {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", stage.name, c.name, status, vars_md,
-                        num(r.tau, "{:.0f}"), num(r.sigma, "{:.0f}"), num(r.tau_ss, "{:.0f}"), num(r.ratio, "{:.2f}"),
-                        num(r.p_f, "{:.0f}"), num(r.predicted, "{:.0f}"), num(r.t_f, "{:.4f}"), num(r.drop, "{:.3f}"),
-                        num(r.v, "{:.3g}"), num(r.v_peak, "{:.3g}"));
-    }
+    for (const auto& c : stage.summary)
+      if (table.find(c.name) == table.columns()) table.add_column(c.name, c.units.empty() ? c.name : c.name + " (" + c.units + ")");
+}
+
+std::string status_of(const StudyCase& c) {
+  const json resolved = read_json(c.output / "resolved.json");
+  return resolved.is_object() && resolved.contains("provenance") ? resolved["provenance"].value("status", "") : "";
+}
+
+// One case's row; what its declared columns lack goes to `notes`.
+void add_case(const Stage& stage, const StudyCase& c, const Scope& scope, SummaryTable& table, std::vector<std::string>& notes) {
+  table.add_row();
+  const std::string status = status_of(c);
+  table.set(table.find("stage"), stage.name, stage.name);
+  table.set(table.find("case"), c.name, c.name);
+  table.set(table.find("status"), status, status);
+  for (const auto& [key, v] : c.variables.items()) table.set(table.find(key), text(v), text(v));
+  const Row r = stage.mohr_coulomb ? calibration_row(c) : failure_row(c, scope);
+  for (const auto& b : built_ins) table.set(table.find(b.csv), num(r.*b.value, b.csv_format), num(r.*b.value, b.markdown_format));
+  if (!stage.summary.empty() && !fs::exists(c.output)) {
+    notes.push_back(fmt::format("{}/{}: not run (no output folder)", stage.name, c.name));
+    return;
+  }
+  for (const auto& column : stage.summary) {
+    const ColumnValue v = evaluate_column(column, c.output);
+    table.set(table.find(column.name), num(v.value, "{:.6g}"), num(v.value, "{:.6g}"));
+    if (!v.missing.empty()) notes.push_back(fmt::format("{}/{}: {}: {}", stage.name, c.name, column.name, v.missing));
+  }
+}
+}  // namespace
+
+std::vector<std::string> built_in_summary_columns() {
+  std::vector<std::string> names{"stage", "case", "status"};
+  for (const auto& b : built_ins) names.emplace_back(b.csv);
+  return names;
+}
+
+void write_summary(const StudyPlan& plan, const Scope& scope) {
+  SummaryTable table;
+  add_columns(plan, table);
+  std::vector<std::string> notes;
+  for (const auto& stage : plan.stages)
+    for (const auto& c : stage.cases) add_case(stage, c, scope, table, notes);
+  std::ofstream csv(plan.output / "summary.csv"), md(plan.output / "summary.md");
+  table.write_csv(csv);
+  table.write_markdown(md);
+  if (notes.empty()) return;
+  md << "\nMissing values (empty cells):\n\n";
+  for (const auto& n : notes) md << "- " << n << "\n";
 }
 
 }  // namespace quicksand::cli::study
