@@ -42,7 +42,7 @@ endif()
 
 # The shipped studies: their study files and every case of them pass the schemas (--dry-run
 # checks each case file with its values and prints the plan, running nothing).
-foreach(study IN ITEMS reduced full)
+foreach(study IN ITEMS reduced full settling)
   add_test(NAME study.${study}_checks
            COMMAND quicksand study "${PROJECT_SOURCE_DIR}/docs/studies/${study}/study.json" --dry-run)
 endforeach()

@@ -107,6 +107,8 @@ TEST(StudySummaryColumn, FirstTimeIsTheTimeOfTheFirstRowWhereTheConditionHolds) 
   EXPECT_DOUBLE_EQ(reduce_series(s, declared({{"reduce", "first_time"}, {"above", 5}})), 3);
   EXPECT_DOUBLE_EQ(reduce_series(s, declared({{"reduce", "first_time"}, {"above", 4}})), 3) << "strictly above";
   EXPECT_DOUBLE_EQ(reduce_series(s, declared({{"reduce", "first_time"}, {"below", 0.5}})), 0);
+  EXPECT_DOUBLE_EQ(reduce_series(s, declared({{"reduce", "first_time"}, {"below", 2}, {"from", 0.5}})), 1) << "from the window's start";
+  EXPECT_TRUE(std::isnan(reduce_series(s, declared({{"reduce", "first_time"}, {"above", 5}, {"to", 2.5}}))));
   EXPECT_TRUE(std::isnan(reduce_series(s, declared({{"reduce", "first_time"}, {"above", 100}})))) << "never";
 }
 

@@ -32,7 +32,8 @@ json free_fall() {
 
 json study() {
   const json summary = {
-      {{"name", "final_KE"}, {"units", "J"}, {"file", "energy.csv"}, {"column", "kinetic_translational_J"}},
+      {{"name", "final_KE"}, {"units", "J"}, {"file", "energy.csv"}, {"column", "kinetic_translational_J"},
+       {"description", "the kinetic energy at the end"}},
       {{"name", "mean_KE"}, {"units", "J"}, {"file", "energy.csv"}, {"column", "kinetic_translational_J"},
        {"reduce", "mean"}, {"from", window_from}, {"to", window_to}},
       {{"name", "t_KE_above"}, {"units", "s"}, {"file", "energy.csv"}, {"column", "kinetic_translational_J"},
@@ -96,6 +97,7 @@ TEST(StudySummary, DeclaredColumnsReduceEachCasesSeries) {
   EXPECT_THAT(md_header, ::testing::HasSubstr("t_KE_above (s)"));
   for (const char* unfilled : {"p_f", "τ", "σ_n", "friction drop", "onset_s"})
     EXPECT_THAT(md_header, ::testing::Not(::testing::HasSubstr(unfilled)));
+  EXPECT_THAT(md, ::testing::HasSubstr("Columns:\n\n- final_KE: the kinetic energy at the end\n"));
   EXPECT_THAT(md, ::testing::HasSubstr("- fall/g-9.81: onset_s: no file failure.json"));
   EXPECT_THAT(md, ::testing::HasSubstr("- fall/g-6.54: onset_s: no file failure.json"));
 }

@@ -154,6 +154,19 @@ void add_case(const Stage& stage, const StudyCase& c, const Scope& scope, Summar
     if (!v.missing.empty()) notes.push_back(fmt::format("{}/{}: {}: {}", stage.name, c.name, column.name, v.missing));
   }
 }
+// The declared columns' descriptions (each name's first), for the columns printed.
+void write_descriptions(const StudyPlan& plan, const SummaryTable& table, std::ostream& md) {
+  std::vector<std::string> named, lines;
+  for (const auto& stage : plan.stages)
+    for (const auto& c : stage.summary) {
+      if (std::find(named.begin(), named.end(), c.name) != named.end()) continue;
+      named.push_back(c.name);
+      if (!c.description.empty() && table.printed(table.find(c.name))) lines.push_back("- " + c.name + ": " + c.description);
+    }
+  if (lines.empty()) return;
+  md << "\nColumns:\n\n";
+  for (const auto& l : lines) md << l << "\n";
+}
 }  // namespace
 
 std::vector<std::string> built_in_summary_columns() {
@@ -171,6 +184,7 @@ void write_summary(const StudyPlan& plan, const Scope& scope) {
   std::ofstream csv(plan.output / "summary.csv"), md(plan.output / "summary.md");
   table.write_csv(csv);
   table.write_markdown(md);
+  write_descriptions(plan, table, md);
   if (notes.empty()) return;
   md << "\nMissing values (empty cells):\n\n";
   for (const auto& n : notes) md << "- " << n << "\n";

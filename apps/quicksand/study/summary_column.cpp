@@ -86,8 +86,8 @@ ColumnValue from_csv_file(const SummaryColumn& c, const fs::path& path) {
   const double x = reduce_series(s, c);
   if (!std::isnan(x)) return {x, ""};
   if (c.reduce == Reduce::first_time)
-    return {none, fmt::format("{} never {} {:g} in {}", c.column, c.below ? "below" : "above", c.below ? *c.below : *c.above,
-                              c.file)};
+    return {none, fmt::format("{} never {} {:g} in {}{}", c.column, c.below ? "below" : "above", c.below ? *c.below : *c.above,
+                              c.file, window_text(c))};
   return {none, fmt::format("no row of {}{}", c.file, window_text(c))};
 }
 }  // namespace
@@ -96,6 +96,7 @@ SummaryColumn summary_column(const json& d) {
   SummaryColumn c;
   c.name = d.at("name").get<std::string>();
   c.units = d.value("units", "");
+  c.description = d.value("description", "");
   c.file = d.at("file").get<std::string>();
   c.column = d.value("column", "");
   c.pointer = d.value("pointer", "");
@@ -106,14 +107,14 @@ SummaryColumn summary_column(const json& d) {
   if (d.contains("below")) c.below = d["below"].get<double>();
   if (d.contains("above")) c.above = d["above"].get<double>();
   if (c.column.empty() == c.pointer.empty()) throw std::invalid_argument("column/pointer: exactly one of them");
-  const bool windowed = c.reduce == Reduce::mean || c.reduce == Reduce::min || c.reduce == Reduce::max;
+  const bool windowed = c.reduce != Reduce::final;
   if (!c.pointer.empty())
     for (const char* key : {"reduce", "from", "to", "below", "above", "time_column"})
       if (d.contains(key) && !(std::string(key) == "reduce" && c.reduce == Reduce::final))
         throw std::invalid_argument(fmt::format("{}: a JSON pointer's value is taken as it is (no {})", key, key));
   if ((d.contains("from") || d.contains("to")) && !windowed)
-    throw std::invalid_argument(d.contains("from") ? "from: a window needs reduce mean, min or max"
-                                                   : "to: a window needs reduce mean, min or max");
+    throw std::invalid_argument(d.contains("from") ? "from: a window needs reduce mean, min, max or first_time"
+                                                   : "to: a window needs reduce mean, min, max or first_time");
   if (c.from > c.to) throw std::invalid_argument("to: the window ends before it starts (from > to)");
   const bool conditioned = c.below.has_value() || c.above.has_value();
   if (c.reduce == Reduce::first_time && (c.below.has_value() == c.above.has_value()))
@@ -134,8 +135,11 @@ double reduce_series(const Series& s, const SummaryColumn& c) {
     case Reduce::max:
       return window_extreme(s, c.from, c.to, true);
     case Reduce::first_time:
-      for (std::size_t i = 0; i < s.value.size(); ++i)
-        if ((c.below && s.value[i] < *c.below) || (c.above && s.value[i] > *c.above)) return s.time[i];
+      for (std::size_t i = 0; i < s.value.size(); ++i) {
+        const bool in_window = s.time[i] >= c.from && s.time[i] <= c.to;
+        const bool holds = (c.below && s.value[i] < *c.below) || (c.above && s.value[i] > *c.above);
+        if (in_window && holds) return s.time[i];
+      }
       return none;
   }
   return none;

@@ -16,7 +16,7 @@ enum class Reduce {
   mean,       ///< the time-weighted (trapezoidal) mean over the window's rows
   min,        ///< the smallest value over the window's rows
   max,        ///< the largest value over the window's rows
-  first_time  ///< the time of the first row where the condition holds, s
+  first_time  ///< the time of the first row in the window where the condition holds, s
 };
 
 /// A summary column declared in a stage's "summary" (schemas/study.schema.json): a number per
@@ -24,6 +24,7 @@ enum class Reduce {
 struct SummaryColumn {
   std::string name;         ///< its header in summary.csv and summary.md
   std::string units;        ///< shown beside the name in summary.md ("J"); may be empty
+  std::string description;  ///< listed under summary.md's table; may be empty
   std::string file;         ///< relative to the case's output folder
   std::string column;       ///< the CSV column reduced; empty when `pointer` is set
   std::string pointer;      ///< a JSON pointer into `file`; empty for a CSV column
@@ -48,12 +49,13 @@ struct ColumnValue {
 
 /// The declaration at a stage's /summary/<i> (already checked by the schema) as a column.
 /// Throws std::invalid_argument naming the key when its keys do not fit together (a pointer
-/// with a reduction's keys, first_time without exactly one of below/above, a window outside
-/// mean/min/max, from > to).
+/// with a reduction's keys, first_time without exactly one of below/above, a window with final,
+/// from > to).
 SummaryColumn summary_column(const nlohmann::json& declaration);
 
-/// Reduces `s` as `c` says: final, mean, min or max over the rows with from <= t <= to, or the
-/// time of the first row where the value is below/above the threshold. NaN when no row qualifies.
+/// Reduces `s` as `c` says: the last row's value (final); over the rows with from <= t <= to, the
+/// mean, min or max, or the time of the first row where the value is below/above the threshold
+/// (first_time). NaN when no row qualifies.
 double reduce_series(const Series& s, const SummaryColumn& c);
 
 /// The number at JSON pointer `pointer` in `doc`; nullopt when absent, not a number or when

@@ -22,6 +22,8 @@ class SummaryTable {
   void add_row();
   /// Sets a cell of the last row: its CSV text and its Markdown text.
   void set(std::size_t column, const std::string& csv, const std::string& markdown);
+  /// Whether write_markdown prints the column: marked always, or some row fills it.
+  bool printed(std::size_t column) const { return printed(columns_.at(column)); }
   /// Writes the header and the rows as CSV, every column.
   void write_csv(std::ostream& out) const;
   /// Writes a Markdown table of the columns that some row fills.
