@@ -16,10 +16,11 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-constexpr double every = 5e-4;                                  // energy.csv's sample interval, s
-constexpr double mass = 27 * 2500 * M_PI / 6 * 1e-9;            // 27 glass spheres of 1 mm, kg
-constexpr double threshold = 0.5 * mass * (9.81 * 3.25e-3) * (9.81 * 3.25e-3);  // E_k at 3.25 ms under 9.81 m/s^2, J
-constexpr double window_from = 1.75e-3, window_to = 6.25e-3;   // s, between samples
+constexpr double every = 5e-4;                        // energy.csv's sample interval, s
+constexpr double mass = 27 * 2500 * M_PI / 6 * 1e-9;  // 27 glass spheres of 1 mm, kg
+constexpr double threshold =
+    0.5 * mass * (9.81 * 3.25e-3) * (9.81 * 3.25e-3);         // E_k at 3.25 ms under 9.81 m/s^2, J
+constexpr double window_from = 1.75e-3, window_to = 6.25e-3;  // s, between samples
 
 json free_fall() {
   json c = json::parse(read_file(QUICKSAND_EXAMPLES_DIR "/free_fall.json"));
@@ -32,15 +33,31 @@ json free_fall() {
 
 json study() {
   const json summary = {
-      {{"name", "final_KE"}, {"units", "J"}, {"file", "energy.csv"}, {"column", "kinetic_translational_J"},
+      {{"name", "final_KE"},
+       {"units", "J"},
+       {"file", "energy.csv"},
+       {"column", "kinetic_translational_J"},
        {"description", "the kinetic energy at the end"}},
-      {{"name", "mean_KE"}, {"units", "J"}, {"file", "energy.csv"}, {"column", "kinetic_translational_J"},
-       {"reduce", "mean"}, {"from", window_from}, {"to", window_to}},
-      {{"name", "t_KE_above"}, {"units", "s"}, {"file", "energy.csv"}, {"column", "kinetic_translational_J"},
-       {"reduce", "first_time"}, {"above", threshold}},
+      {{"name", "mean_KE"},
+       {"units", "J"},
+       {"file", "energy.csv"},
+       {"column", "kinetic_translational_J"},
+       {"reduce", "mean"},
+       {"from", window_from},
+       {"to", window_to}},
+      {{"name", "t_KE_above"},
+       {"units", "s"},
+       {"file", "energy.csv"},
+       {"column", "kinetic_translational_J"},
+       {"reduce", "first_time"},
+       {"above", threshold}},
       {{"name", "onset_s"}, {"file", "failure.json"}, {"pointer", "/slip_onset/time_s"}}};
-  return {{"stages", {{{"name", "fall"}, {"case", "fall.json"}, {"matrix", {{"g", {9.81, 6.54}}}},
-                       {"set", {{"/run/gravity/2", "= -g"}}}, {"summary", summary}}}}};
+  return {{"stages",
+           {{{"name", "fall"},
+             {"case", "fall.json"},
+             {"matrix", {{"g", {9.81, 6.54}}}},
+             {"set", {{"/run/gravity/2", "= -g"}}},
+             {"summary", summary}}}}};
 }
 
 // The time-weighted (trapezoidal) mean of energy.csv's kinetic energy over the rows in the window.
@@ -49,8 +66,10 @@ double trapezoid_mean(const Csv& energy) {
   double area = 0, first = -1, last = -1;
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (t[i] < window_from || t[i] > window_to) continue;
-    if (first < 0) first = t[i];
-    else area += 0.5 * (e[i] + e[i - 1]) * (t[i] - t[i - 1]);
+    if (first < 0)
+      first = t[i];
+    else
+      area += 0.5 * (e[i] + e[i - 1]) * (t[i] - t[i - 1]);
     last = t[i];
   }
   return area / (last - first);
@@ -65,21 +84,25 @@ TEST(StudySummary, DeclaredColumnsReduceEachCasesSeries) {
   const fs::path out = dir.path() / "study_output";
   const Csv summary(out / "summary.csv");
   ASSERT_EQ(summary.rows(), 2u);
-  const auto g = summary.column("g"), final_ke = summary.column("final_KE"), mean_ke = summary.column("mean_KE"),
-             t_above = summary.column("t_KE_above"), onset = summary.column("onset_s");
+  const auto g = summary.column("g"), final_ke = summary.column("final_KE"),
+             mean_ke = summary.column("mean_KE"), t_above = summary.column("t_KE_above"),
+             onset = summary.column("onset_s");
   const char* folders[] = {"g-9.81", "g-6.54"};  // the matrix's order
   for (std::size_t row = 0; row < 2; ++row) {
     const Csv energy(out / "fall" / folders[row] / "energy.csv");
     const auto t = energy.column("time_s"), e = energy.column("kinetic_translational_J");
     SCOPED_TRACE("g = " + std::to_string(g[row]));
-    // final: energy.csv's last row (printed with %.6g: 5e-6 relative), which is the closed form at its time.
+    // final: energy.csv's last row (printed with %.6g: 5e-6 relative), which is the closed form at
+    // its time.
     EXPECT_NEAR(final_ke[row], e.back(), 5e-6 * e.back());
     EXPECT_NEAR(final_ke[row], 0.5 * mass * std::pow(g[row] * t.back(), 2), 6e-6 * e.back());
     // mean: the file's trapezoid over the window's rows; the closed form's mean over
-    // [2, 6] ms, M g^2 (b^3 - a^3) / (6 (b - a)), within the trapezoid's error (h^2/6 of t^2: 0.3 %).
+    // [2, 6] ms, M g^2 (b^3 - a^3) / (6 (b - a)), within the trapezoid's error (h^2/6 of t^2: 0.3
+    // %).
     EXPECT_NEAR(mean_ke[row], trapezoid_mean(energy), 5e-6 * mean_ke[row]);
     const double a = 2e-3, b = 6e-3;
-    EXPECT_NEAR(mean_ke[row], mass * g[row] * g[row] * (b * b * b - a * a * a) / (6 * (b - a)), 0.01 * mean_ke[row]);
+    EXPECT_NEAR(mean_ke[row], mass * g[row] * g[row] * (b * b * b - a * a * a) / (6 * (b - a)),
+                0.01 * mean_ke[row]);
     // first_time above: t* = sqrt(2 E / M) / g, taken at the first sample after it (within one
     // sample interval and one DEM step, 3 us).
     const double t_star = std::sqrt(2 * threshold / mass) / g[row];

@@ -86,8 +86,8 @@ ColumnValue from_csv_file(const SummaryColumn& c, const fs::path& path) {
   const double x = reduce_series(s, c);
   if (!std::isnan(x)) return {x, ""};
   if (c.reduce == Reduce::first_time)
-    return {none, fmt::format("{} never {} {:g} in {}{}", c.column, c.below ? "below" : "above", c.below ? *c.below : *c.above,
-                              c.file, window_text(c))};
+    return {none, fmt::format("{} never {} {:g} in {}{}", c.column, c.below ? "below" : "above",
+                              c.below ? *c.below : *c.above, c.file, window_text(c))};
   return {none, fmt::format("no row of {}{}", c.file, window_text(c))};
 }
 }  // namespace
@@ -106,21 +106,26 @@ SummaryColumn summary_column(const json& d) {
   if (d.contains("to")) c.to = d["to"].get<double>();
   if (d.contains("below")) c.below = d["below"].get<double>();
   if (d.contains("above")) c.above = d["above"].get<double>();
-  if (c.column.empty() == c.pointer.empty()) throw std::invalid_argument("column/pointer: exactly one of them");
+  if (c.column.empty() == c.pointer.empty())
+    throw std::invalid_argument("column/pointer: exactly one of them");
   const bool windowed = c.reduce != Reduce::final;
   if (!c.pointer.empty())
     for (const char* key : {"reduce", "from", "to", "below", "above", "time_column"})
       if (d.contains(key) && !(std::string(key) == "reduce" && c.reduce == Reduce::final))
-        throw std::invalid_argument(fmt::format("{}: a JSON pointer's value is taken as it is (no {})", key, key));
+        throw std::invalid_argument(
+            fmt::format("{}: a JSON pointer's value is taken as it is (no {})", key, key));
   if ((d.contains("from") || d.contains("to")) && !windowed)
-    throw std::invalid_argument(d.contains("from") ? "from: a window needs reduce mean, min, max or first_time"
-                                                   : "to: a window needs reduce mean, min, max or first_time");
-  if (c.from > c.to) throw std::invalid_argument("to: the window ends before it starts (from > to)");
+    throw std::invalid_argument(d.contains("from")
+                                    ? "from: a window needs reduce mean, min, max or first_time"
+                                    : "to: a window needs reduce mean, min, max or first_time");
+  if (c.from > c.to)
+    throw std::invalid_argument("to: the window ends before it starts (from > to)");
   const bool conditioned = c.below.has_value() || c.above.has_value();
   if (c.reduce == Reduce::first_time && (c.below.has_value() == c.above.has_value()))
     throw std::invalid_argument("reduce: first_time needs exactly one of below and above");
   if (conditioned && c.reduce != Reduce::first_time)
-    throw std::invalid_argument(c.below ? "below: a condition needs reduce first_time" : "above: a condition needs reduce first_time");
+    throw std::invalid_argument(c.below ? "below: a condition needs reduce first_time"
+                                        : "above: a condition needs reduce first_time");
   return c;
 }
 
@@ -164,11 +169,14 @@ Series read_series(std::istream& csv, const SummaryColumn& c, std::string& missi
     return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
   };
   std::size_t t = index(c.time_column.empty() ? "time_s" : c.time_column);
-  if (t == header.size() && c.time_column.empty() && !header.empty()) t = 0;  // no time_s: the first column
+  if (t == header.size() && c.time_column.empty() && !header.empty())
+    t = 0;  // no time_s: the first column
   const std::size_t v = index(c.column);
   Series s;
-  if (t == header.size()) missing = fmt::format("no time column '{}' in {}", c.time_column, c.file);
-  else if (v == header.size()) missing = fmt::format("no column '{}' in {}", c.column, c.file);
+  if (t == header.size())
+    missing = fmt::format("no time column '{}' in {}", c.time_column, c.file);
+  else if (v == header.size())
+    missing = fmt::format("no column '{}' in {}", c.column, c.file);
   if (!missing.empty()) return s;
   while (std::getline(csv, line)) {
     const auto row = cells(line);

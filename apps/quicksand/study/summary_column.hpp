@@ -2,11 +2,10 @@
 #include <filesystem>
 #include <istream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace quicksand::cli::study {
 

@@ -4,14 +4,17 @@
 
 namespace quicksand::cli::study {
 
-std::size_t SummaryTable::add_column(const std::string& csv_name, const std::string& markdown_name, bool always) {
-  Column c{csv_name, markdown_name, always, std::vector<std::string>(rows_), std::vector<std::string>(rows_)};
+std::size_t SummaryTable::add_column(const std::string& csv_name, const std::string& markdown_name,
+                                     bool always) {
+  Column c{csv_name, markdown_name, always, std::vector<std::string>(rows_),
+           std::vector<std::string>(rows_)};
   columns_.push_back(std::move(c));
   return columns_.size() - 1;
 }
 
 std::size_t SummaryTable::find(const std::string& csv_name) const {
-  const auto it = std::find_if(columns_.begin(), columns_.end(), [&](const Column& c) { return c.csv_name == csv_name; });
+  const auto it = std::find_if(columns_.begin(), columns_.end(),
+                               [&](const Column& c) { return c.csv_name == csv_name; });
   return static_cast<std::size_t>(it - columns_.begin());
 }
 
@@ -27,7 +30,8 @@ void SummaryTable::set(std::size_t column, const std::string& csv, const std::st
 }
 
 bool SummaryTable::printed(const Column& c) const {
-  return c.always || std::any_of(c.markdown.begin(), c.markdown.end(), [](const std::string& s) { return !s.empty(); });
+  return c.always || std::any_of(c.markdown.begin(), c.markdown.end(),
+                                 [](const std::string& s) { return !s.empty(); });
 }
 
 void SummaryTable::write_csv(std::ostream& out) const {

@@ -13,7 +13,8 @@ class SummaryTable {
  public:
   /// Adds a column with its CSV and Markdown headers; returns its index. `always`: printed in
   /// Markdown even when every cell is empty.
-  std::size_t add_column(const std::string& csv_name, const std::string& markdown_name, bool always = false);
+  std::size_t add_column(const std::string& csv_name, const std::string& markdown_name,
+                         bool always = false);
   /// The index of the column whose CSV header is `csv_name`, or columns() when there is none.
   std::size_t find(const std::string& csv_name) const;
   /// The number of columns.
