@@ -42,7 +42,8 @@ int study_command(const std::vector<std::string>& args) {
       "Runs a study: its stages in order, each stage's case for every combination of its matrix, up to\n"
       "N cases at once, into the study's output folder. Rerun it to resume: completed cases are skipped\n"
       "and interrupted ones continue from their last checkpoint. Writes study.log, each Mohr-Coulomb\n"
-      "stage's mohr_coulomb.json, and summary.csv and summary.md. The study file (schemas/study.schema.json)\n"
+      "stage's mohr_coulomb.json, and summary.csv and summary.md (with the columns the stages declare\n"
+      "in their summary). The study file (schemas/study.schema.json)\n"
       "and every case's file with its values are checked before the first case runs.\n\noptions");
   opts.add_options()("help,h", "show this help")("jobs", po::value<std::string>(), "cases at once, 1 to 1024 (default: the study's jobs)")(
       "most-cases", po::value<std::string>(), "start at most this many case runs, then stop (a partial run)")(
