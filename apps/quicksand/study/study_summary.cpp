@@ -94,9 +94,7 @@ Row calibration_row(const StudyCase& c) {
 std::string num(double x, const char* format) { return std::isnan(x) ? std::string() : fmt::format(fmt::runtime(format), x); }
 
 std::string text(const json& v) { return v.is_null() ? "" : v.is_string() ? v.get<std::string>() : v.dump(); }
-}  // namespace
 
-namespace {
 // The built-in columns: CSV header, Markdown header, CSV format, Markdown format, the value.
 struct BuiltIn {
   const char *csv, *markdown, *csv_format, *markdown_format;
@@ -115,7 +113,8 @@ const BuiltIn built_ins[] = {
     {"peak_slip_velocity_m_s", "peak slip velocity (m/s)", "{:.4g}", "{:.3g}", &Row::v_peak},
 };
 
-// Every matrix key and every declared column, in the order the stages name them.
+// The table's columns: stage, case, status, every matrix key, the built-in columns, every declared
+// column (matrix keys and declared columns in the order the stages name them).
 void add_columns(const StudyPlan& plan, SummaryTable& table) {
   table.add_column("stage", "stage", true);
   table.add_column("case", "case", true);
@@ -154,6 +153,7 @@ void add_case(const Stage& stage, const StudyCase& c, const Scope& scope, Summar
     if (!v.missing.empty()) notes.push_back(fmt::format("{}/{}: {}: {}", stage.name, c.name, column.name, v.missing));
   }
 }
+
 // The declared columns' descriptions (each name's first), for the columns printed.
 void write_descriptions(const StudyPlan& plan, const SummaryTable& table, std::ostream& md) {
   std::vector<std::string> named, lines;
