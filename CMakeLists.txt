@@ -39,6 +39,9 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_path(VALIJSON_INCLUDE_DIR valijson/validator.hpp REQUIRED)
 
 include(QuicksandAddPlugin)
+include(QuicksandPluginTest)
+# The CLI that quicksand_add_plugin_test()'s tests run (the installed one out of tree).
+set(QUICKSAND_CLI "$<TARGET_FILE:quicksand>")
 
 if(QUICKSAND_BUILD_TESTS)
   enable_testing()
@@ -50,6 +53,7 @@ if(QUICKSAND_BUILD_TESTS)
 endif()
 
 add_subdirectory(core)
+add_subdirectory(core/testing)
 add_subdirectory(plugins)
 add_subdirectory(apps)
 

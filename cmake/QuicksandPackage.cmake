@@ -8,7 +8,7 @@ write_basic_package_version_file("${PROJECT_BINARY_DIR}/QuicksandConfigVersion.c
   COMPATIBILITY SameMinorVersion)
 install(FILES "${PROJECT_BINARY_DIR}/QuicksandConfig.cmake"
               "${PROJECT_BINARY_DIR}/QuicksandConfigVersion.cmake"
-              cmake/QuicksandAddPlugin.cmake cmake/QuicksandEmbedSchemas.cmake
+              cmake/QuicksandAddPlugin.cmake cmake/QuicksandEmbedSchemas.cmake cmake/QuicksandPluginTest.cmake
         DESTINATION "${config_dir}")
 install(FILES schemas/case.schema.json schemas/study.schema.json DESTINATION "${QUICKSAND_SCHEMA_SUBDIR}")
 
