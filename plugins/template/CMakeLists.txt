@@ -6,7 +6,15 @@ if(NOT TARGET Quicksand::core)
   if(NOT CMAKE_BUILD_TYPE)
     set(CMAKE_BUILD_TYPE Release)
   endif()
+  option(QUICKSAND_BUILD_TESTS "Build the plugin's tests (GoogleTest: libgtest-dev)" ON)
 endif()
 quicksand_add_plugin(template
   SOURCES src/template_energy.cpp src/plugin.cpp
   SCHEMAS schemas/probe/template_energy.schema.json)
+
+# The plugin's own tests, with Quicksand's test support (docs/plugins.md, "Testing a plugin").
+if(QUICKSAND_BUILD_TESTS)
+  enable_testing()
+  quicksand_add_plugin_test(template_tests PLUGIN template
+    SOURCES tests/template_energy_test.cpp src/template_energy.cpp)
+endif()
