@@ -1,20 +1,19 @@
 #!/usr/bin/env bash
-# Installs the build, builds plugins/template out of tree against the installed package
-# (find_package(Quicksand) + quicksand_add_plugin), loads that library and runs a case with it;
-# checks that the docs, examples and plotting scripts are installed.
+# Builds plugins/template out of tree against the package installed in PREFIX (by the fixture
+# install.package, which removed the installed copy of the template) with find_package(Quicksand)
+# + quicksand_add_plugin, runs the template's own tests (ctest in that build; they use the
+# installed test support), loads the library and runs a case with it; checks that the docs,
+# examples and plotting scripts are installed.
 set -euo pipefail
-build=$1 source=$2 work=$3
+prefix=$1 source=$2 work=$3 launcher=${4:-}
 rm -rf "$work" && mkdir -p "$work"
-prefix=$work/prefix
 
-cmake --install "$build" --prefix "$prefix" >"$work/install.log"
-# The installed copy of the template would be found first; take it out so that only the
-# out-of-tree build can provide "template_energy".
-rm "$prefix/lib/quicksand/plugins/libquicksand_template.so"
-
-cmake -S "$source/plugins/template" -B "$work/template-build" -DCMAKE_PREFIX_PATH="$prefix" \
-      -DCMAKE_BUILD_TYPE=Release >"$work/configure.log"
+args=(-DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release)
+[ -n "$launcher" ] && args+=(-DCMAKE_CXX_COMPILER_LAUNCHER="$launcher")
+cmake -S "$source/plugins/template" -B "$work/template-build" "${args[@]}" >"$work/configure.log"
 cmake --build "$work/template-build" -j 2 >"$work/build.log"
+ctest --test-dir "$work/template-build" --output-on-failure >"$work/ctest.log" 2>&1 || { cat "$work/ctest.log"; exit 1; }
+grep -q "100% tests passed" "$work/ctest.log" || { echo "FAIL: the template's own tests did not run"; cat "$work/ctest.log"; exit 1; }
 library=$(find "$work/template-build" -name libquicksand_template.so)
 [ -n "$library" ] || { echo "FAIL: the out-of-tree build made no libquicksand_template.so"; exit 1; }
 
