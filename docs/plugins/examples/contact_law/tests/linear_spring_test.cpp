@@ -1,5 +1,6 @@
-// The example contact law against a closed form: an undamped head-on collision of two equal
-// spheres lasts half a period of the spring, t_c = pi sqrt(m* / k), and gives back the speed.
+// The example contact law against closed forms: an undamped head-on collision of two equal
+// spheres lasts half a period of the spring, t_c = pi sqrt(m* / k), and gives back the speed;
+// a sphere settled on a floor in a run through the CLI overlaps it by m g / k.
 #include <cmath>
 #include <numbers>
 
@@ -58,6 +59,33 @@ TEST(LinearSpring, AHeadOnCollisionLastsHalfASpringPeriod) {
       "error is O((omega dt)^2) = 2.5e-6");
   QUICKSAND_EXPECT_WITHIN_RELATIVE(law->max_stable_time_step(state), t_c / 5, 1e-12,
                                    "t_c / 5 by definition");
+}
+
+TEST(LinearSpring, ASphereSettledOnTheFloorOverlapsItByMgOverK) {
+  const double d = 0.01, rho = 1000, k = 1000, g = 9.81;
+  const nlohmann::json doc = {
+      {"run", {{"duration", 0.05}, {"output", {{"every", 0.01}}}}},
+      {"materials",
+       {{"glass",
+         {{"density", rho},
+          {"youngs_modulus", 1e8},
+          {"poisson_ratio", 0.23},
+          {"friction", 0.5},
+          {"restitution", 0.9}}}}},
+      {"walls", {{{"point", {0, 0, 0}}, {"normal", {0, 0, 1}}, {"material", "glass"}}}},
+      {"contact", {{"type", "linear_spring"}, {"stiffness", k}, {"damping_ratio", 0.7}}},
+      {"sources",
+       {{{"type", "list"},
+         {"particles", {{{"position", {0, 0, d / 2}}, {"diameter", d}, {"material", "glass"}}}}}}},
+      {"probes", {{{"type", "particle_trace"}, {"every", 0.01}}}}};
+  const auto run = qt::run_case(doc, qt::work_dir(""));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto z = qt::csv_column(run.output / "trace.csv", "z_m");
+  ASSERT_FALSE(z.empty());
+  const double m = rho * std::numbers::pi * d * d * d / 6;
+  QUICKSAND_EXPECT_WITHIN(d / 2 - z.back(), m * g / k, 1e-12,
+                          "static balance k delta = m g; the released oscillation has decayed as "
+                          "exp(-zeta omega t) = exp(-48) by t = 0.05 s");
 }
 
 }  // namespace
