@@ -5,6 +5,10 @@ cd "$(dirname "$0")/.."
 # The tests read the VTK output with VTK's own reader, draw a study's plots and check the editor
 # case schema with an independent validator (python3-jsonschema).
 QUICKSAND_EXTRA_PACKAGES="python3-vtk9 python3-matplotlib python3-jsonschema" scripts/setup.sh
+# setup.sh keeps configure quiet, so its one line about the optional peer data is repeated here.
+shared=$(sed -n 's/^QUICKSAND_SHARED_DIR:PATH=//p' build/CMakeCache.txt)
+[ -f "$shared/peers/data/settled_10k_mu0.5.data.gz" ] ||
+  echo "test.sh: no optional peer data in $shared/peers: the 4 peer-bed checks are not registered (README, Optional peer data)"
 # CTest's own last line is the total time; the pass/fail count is repeated after it, as the last.
 set +e
 ctest --test-dir build --output-on-failure -j "$(nproc)" | tee build/ctest_last.log
