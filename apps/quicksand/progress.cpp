@@ -31,12 +31,13 @@ std::optional<double> pressure_time_left(const SimulationState& state, const nlo
   return left > 0 ? std::optional<double>(left / *rate) : std::nullopt;
 }
 
-// Criteria whose end cannot be foreseen from the current rates (or that are not rate-driven).
-bool unforeseeable_criteria(const nlohmann::json& stop) {
+// The stop criteria a case sets ("after" and "plate" qualify them and are not criteria).
+int stop_criteria(const nlohmann::json& stop) {
+  int n = 0;
   for (const char* key : {"kinetic_energy_per_particle", "plate_speed", "plate_speed_below", "contacts_ended",
                           "particle_speed", "slip", "base_pressure"})
-    if (stop.contains(key)) return true;
-  return false;
+    n += stop.contains(key) ? 1 : 0;
+  return n;
 }
 
 }  // namespace
@@ -48,7 +49,8 @@ TimeLeft simulated_time_left(const SimulationState& state, double duration, cons
     left = {*slip, "slip at the current speed", false};
   if (const auto p = pressure_time_left(state, stop, pressure_rate); p && *p < left.seconds)
     left = {*p, "base pressure at the current rate", false};
-  left.may_end_sooner = left.bound == "duration" ? unforeseeable_criteria(stop) : true;
+  // Another criterion than the one bounding the estimate could end the run first.
+  left.may_end_sooner = stop_criteria(stop) > (left.bound == "duration" ? 0 : 1);
   return left;
 }
 

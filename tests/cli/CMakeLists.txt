@@ -19,3 +19,10 @@ target_include_directories(study_kernels_test PRIVATE ${PROJECT_SOURCE_DIR}/apps
 target_link_libraries(study_kernels_test PRIVATE GTest::gtest_main fmt::fmt nlohmann_json::nlohmann_json)
 quicksand_set_warnings(study_kernels_test)
 gtest_discover_tests(study_kernels_test DISCOVERY_MODE PRE_TEST)
+
+# The progress display's ETA estimate, compiled from the CLI's source.
+add_executable(progress_kernels_test progress_kernels_test.cpp ${PROJECT_SOURCE_DIR}/apps/quicksand/progress.cpp)
+target_include_directories(progress_kernels_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/quicksand)
+target_link_libraries(progress_kernels_test PRIVATE Quicksand::core GTest::gtest_main)
+quicksand_set_warnings(progress_kernels_test)
+gtest_discover_tests(progress_kernels_test DISCOVERY_MODE PRE_TEST)
