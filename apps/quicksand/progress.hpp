@@ -13,7 +13,7 @@ namespace quicksand::cli {
 struct TimeLeft {
   double seconds = 0;  ///< s of simulated time
   std::string bound;   ///< "duration", "slip at the current speed", "base pressure at the current rate"
-  bool may_end_sooner = false;  ///< a stop criterion this estimate cannot foresee could end it sooner
+  bool may_end_sooner = false;  ///< another stop criterion than the bounding one could end it sooner
 };
 
 /// Estimates the simulated time left to the end of a run of `duration` s with the stop criteria
