@@ -6,11 +6,11 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
-#include <sstream>
 #include <tuple>
 #include <utility>
 
 #include "mohr_coulomb.hpp"
+#include "summary_column.hpp"
 #include "summary_table.hpp"
 
 namespace quicksand::cli::study {
@@ -34,28 +34,19 @@ double controller_value(const json& resolved, const std::string& type, const std
   return none;
 }
 
-std::vector<std::string> cells(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream in(line);
-  for (std::string cell; std::getline(in, cell, ',');) out.push_back(cell);
-  return out;
-}
-
 // The sheared plate's velocity (shear.csv's plate_vx_m_s) at the first sample at or after t, and
-// its largest magnitude from then on, m/s.
+// its largest magnitude from then on, m/s (NaN without the file or column).
 std::pair<double, double> velocities_from(const fs::path& shear_csv, double t) {
   std::ifstream in(shear_csv);
-  std::string line;
-  std::getline(in, line);
-  const auto header = cells(line);
-  const auto column = static_cast<std::size_t>(std::find(header.begin(), header.end(), "plate_vx_m_s") - header.begin());
+  SummaryColumn plate_vx;
+  plate_vx.file = shear_csv.filename().string(), plate_vx.column = "plate_vx_m_s";
+  std::string missing;
+  const Series s = read_series(in, plate_vx, missing);
   double first = none, peak = none;
-  while (column < header.size() && std::getline(in, line)) {
-    const auto row = cells(line);
-    if (row.size() <= column || std::stod(row[0]) < t - 1e-12) continue;
-    const double v = std::stod(row[column]);
-    if (std::isnan(first)) first = v, peak = std::abs(v);
-    peak = std::max(peak, std::abs(v));
+  for (std::size_t i = 0; i < s.time.size(); ++i) {
+    if (s.time[i] < t - 1e-12) continue;
+    if (std::isnan(first)) first = s.value[i], peak = std::abs(s.value[i]);
+    peak = std::max(peak, std::abs(s.value[i]));
   }
   return {first, peak};
 }
