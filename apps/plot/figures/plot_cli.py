@@ -34,11 +34,11 @@ except ImportError as missing:  # one line, not a traceback
           "(scripts/test.sh does), or set QUICKSAND_PYTHON to a python3 that has them", file=sys.stderr)
     sys.exit(5)
 
+from figures.output import write_figure  # noqa: E402
 from figures.study import MissingInput, Study, number_or_text  # noqa: E402
 
 EXIT_USAGE = 1
 EXIT_NOTHING = 5
-DPI = 100
 
 
 def parse(argv):
@@ -101,10 +101,6 @@ def group_value(case, group):
     return f"{value:g}" if isinstance(value, float) else str(value)
 
 
-class ColumnAbsent(Exception):
-    """A case's file lacks a column asked for (the message lists the columns it has)."""
-
-
 def value_order(text):
     """Numbers first, ascending, then text."""
     value = number_or_text(text)
@@ -112,12 +108,9 @@ def value_order(text):
 
 
 def read_columns(case, args):
-    """(x, y) of the case; MissingInput naming an absent file, ColumnAbsent an absent column."""
+    """(x, y) of the case; MissingInput naming an absent file, MissingColumn (a MissingInput) an
+    absent column with the columns the file has."""
     columns = case.csv(args.file)
-    for name in (args.x, args.y):
-        if name not in columns:
-            raise ColumnAbsent(f"{case.stage}/{case.name}/{args.file} has no column {name!r}; it has "
-                               + ", ".join(columns))
     return columns[args.x], columns[args.y]
 
 
@@ -132,7 +125,7 @@ def draw(study, cases, args):
     for c in cases:
         try:
             x, y = read_columns(c, args)
-        except (MissingInput, ColumnAbsent) as e:
+        except MissingInput as e:
             problems.append(str(e))
             continue
         v = str(group_value(c, group))
@@ -152,15 +145,11 @@ def draw(study, cases, args):
     ax.legend(fontsize=7)
     ax.set_title(f"{args.y} against {args.x} ({args.file}, {len(drawn)} case(s))", fontsize=9)
     out = args.out or os.path.join(study.root, "plots", f"{args.y}_vs_{args.x}.png")
-    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
-    fmt = os.path.splitext(out)[1].lstrip(".").lower() or "png"
-    fig.tight_layout()
-    fig.savefig(out, format=fmt, dpi=DPI)
-    plt.close(fig)
-    caption = (f"{os.path.basename(out)}: {args.y} against {args.x} from {args.file} of {len(drawn)} case(s)"
+    stem, extension = os.path.splitext(os.path.abspath(out))
+    caption = (f"{args.y} against {args.x} from {args.file} of {len(drawn)} case(s)"
                + (f", coloured by {group}" if group else "") + ".")
-    with open(os.path.splitext(out)[0] + ".txt", "w") as f:
-        f.write(caption + "\ninputs:\n" + "".join(f"  {p}\n" for p in study.files_read()))
+    out = write_figure(fig, study, os.path.dirname(stem), os.path.basename(stem),
+                       extension.lstrip(".").lower() or "png", caption)[0]
     return out, drawn, problems
 
 

@@ -67,9 +67,10 @@ class MissingInput(Exception):
 class MissingColumn(MissingInput):
     """An input file lacks a column a figure reads (an older or differently configured probe)."""
 
-    def __init__(self, path, column, case_name=None):
+    def __init__(self, path, column, case_name=None, present=()):
         super().__init__(path, case_name)
-        self.args = (f"{path} has no column {column!r}: it is written by {self.probe} "
+        has = f"; it has {', '.join(present)}" if present else ""
+        self.args = (f"{path} has no column {column!r}{has}: it is written by {self.probe} "
                      f"(docs/plugins/{self.probe.replace('.', '/')}.md lists its columns)",)
 
 
@@ -81,7 +82,7 @@ class Columns(dict):
         self.path, self.case_name = path, case_name
 
     def __missing__(self, column):
-        raise MissingColumn(self.path, column, self.case_name)
+        raise MissingColumn(self.path, column, self.case_name, list(self))
 
 
 class NothingToPlot(Exception):
