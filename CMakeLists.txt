@@ -36,6 +36,8 @@ find_package(Boost 1.74 REQUIRED COMPONENTS filesystem program_options)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
+# Shared-memory threads (docs/parallel.md): GCC's libgomp, part of every g++ installation.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_path(VALIJSON_INCLUDE_DIR valijson/validator.hpp REQUIRED)
 
 include(QuicksandAddPlugin)

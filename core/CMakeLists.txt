@@ -40,6 +40,7 @@ add_library(quicksand_core SHARED
   src/loop/particle_stop_events.cpp
   src/loop/phase_timer.cpp
   src/loop/run_settings.cpp
+  src/parallel/threads.cpp
   src/state/material_table.cpp
   src/state/particle_arrays.cpp
   src/state/particle_measures.cpp src/state/layer_measures.cpp src/state/height_bins.cpp)
@@ -62,7 +63,7 @@ target_compile_definitions(quicksand_core PRIVATE
   QUICKSAND_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${QUICKSAND_PLUGIN_SUBDIR}"
   QUICKSAND_INSTALL_SCHEMA_DIR="${CMAKE_INSTALL_PREFIX}/${QUICKSAND_SCHEMA_SUBDIR}")
 target_link_libraries(quicksand_core
-  PUBLIC nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog Boost::headers
+  PUBLIC nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog Boost::headers OpenMP::OpenMP_CXX
   PRIVATE Boost::filesystem ${CMAKE_DL_LIBS})
 
 quicksand_embed_schemas(quicksand_core quicksand::core_schemas ${PROJECT_SOURCE_DIR}/schemas/case.schema.json)

@@ -65,9 +65,10 @@ int bench(const fs::path& file, const std::vector<std::string>& sets, std::uint6
   std::cout << fmt::format(
       "BENCH particles={} steps={:.0f} seconds={:.3f} particle_steps_per_s={:.4g} bytes_per_particle={:.0f} "
       "neighbour_s={:.3f} contact_s={:.3f} integration_s={:.3f} fluid_s={:.3f} coupling_s={:.3f} other_s={:.3f} "
-      "neighbour_builds={} Z={:.3f}\n",
+      "neighbour_builds={} Z={:.3f} threads={}\n",
       state.particles.size(), substeps, seconds, n * substeps / seconds, peak_memory_bytes() / n, split.neighbour,
-      split.contact, split.integration, split.fluid, split.coupling, split.other, loop.neighbour_builds(), z);
+      split.contact, split.integration, split.fluid, split.coupling, split.other, loop.neighbour_builds(), z,
+      loop.threads().threads);
   loop.finalize();
   fs::remove_all(scratch);
   return exit_ok;

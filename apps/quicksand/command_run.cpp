@@ -187,6 +187,9 @@ int execute(const RunOptions& o, const std::vector<std::string>& args) {
   spdlog::info("case {}: {} particles, DEM step {:.4g} s x {} per fluid step of {:.4g} s, {} fluid steps",
                o.case_file.string(), loop.state().particles.size(), steps.dem, steps.substeps, steps.fluid,
                steps.fluid_steps);
+  const auto& threads = loop.threads();
+  spdlog::info("threads: {} (from {}; {} core(s) available to this process)", threads.threads, threads.source,
+               threads.cores_available);
   const auto& run = session.validated.resolved["run"];
   Progress progress(run["output"]["progress"].get<std::string>(), run["output"]["log_every"].get<double>(),
                     loop.state().particles.size(), run["stop"]);

@@ -50,7 +50,9 @@ json derived_record(const CoupledLoop& loop) {
           {"fluid_steps", t.fluid_steps}, {"neighbour_skin_m", t.skin},
           {"neighbour_builds", loop.neighbour_builds()}, {"particles", loop.state().particles.size()},
           {"end_time_s", loop.state().step.time}, {"stopped_at_rest", loop.stopped_at_rest()},
-          {"stop_reason", loop.stop_reason()}};
+          {"stop_reason", loop.stop_reason()},
+          {"threads", {{"used", loop.threads().threads}, {"cores_available", loop.threads().cores_available},
+                       {"from", loop.threads().source}}}};
 }
 
 }  // namespace

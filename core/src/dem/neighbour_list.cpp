@@ -1,6 +1,7 @@
 #include "quicksand/dem/neighbour_list.hpp"
 
 #include "quicksand/errors.hpp"
+#include "quicksand/parallel/threads.hpp"
 
 #include <fmt/format.h>
 
@@ -55,10 +56,14 @@ NeighbourList::NeighbourList(NeighbourSettings settings) : settings_(settings) {
 bool NeighbourList::needs_rebuild(const ParticleArrays& p, const Domain& domain) const {
   if (builds_ == 0 || x0_.size() != p.size() || wall0_.size() != domain.walls.size()) return true;
   const double limit = 0.25 * settings_.skin * settings_.skin;  // (skin/2)^2
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  const std::size_t n = p.size();
+  int moved = 0;  // an "or" over the particles: the same answer whatever the threads
+#pragma omp parallel for schedule(static) reduction(| : moved) if (n >= parallel::parallel_threshold)
+  for (std::size_t i = 0; i < n; ++i) {
     const double dx = p.x[i] - x0_[i], dy = p.y[i] - y0_[i], dz = p.z[i] - z0_[i];
-    if (!(dx * dx + dy * dy + dz * dz <= limit)) return true;  // NaN too: build() refuses it
+    moved |= !(dx * dx + dy * dy + dz * dz <= limit);  // NaN too: build() refuses it
   }
+  if (moved) return true;
   for (std::size_t w = 0; w < wall0_.size(); ++w) {  // only motion along the normal matters
     double along = 0;
     for (int k = 0; k < 3; ++k) along += (domain.walls[w].point[k] - wall0_[w][k]) * domain.walls[w].normal[k];
@@ -161,13 +166,23 @@ void NeighbourList::reorder(ParticleArrays& p) {
   p.permute(order);
 }
 
+// Each thread lists the pairs of a contiguous range of first particles `a`; the ranges are then
+// joined in order, so the list is the serial one whatever the threads.
 void NeighbourList::make_pairs(const ParticleArrays& p) {
-  pairs_.i.clear();
-  pairs_.j.clear();
   const std::size_t local = p.size();
   const double skin = settings_.skin;
   const std::int64_t nx = cells_[0], ny = cells_[1], nz = cells_[2];
-  for (std::size_t a = 0; a < p.total(); ++a) {
+  const std::size_t threads = p.total() >= parallel::parallel_threshold ? parallel::threads_in_use() : 1;
+  std::vector<std::vector<std::uint32_t>> found_i(threads), found_j(threads);
+#pragma omp parallel num_threads(threads)
+  {
+    const auto [first, last] = parallel::my_share(p.total());
+    const std::size_t me = parallel::my_thread();
+    std::vector<std::uint32_t>& out_i = found_i[me];
+    std::vector<std::uint32_t>& out_j = found_j[me];
+    out_i.reserve(8 * (last - first));
+    out_j.reserve(8 * (last - first));
+  for (std::size_t a = first; a < last; ++a) {
     const std::uint32_t c = cell_of_[a];
     const std::int64_t cx = c % nx, cy = (c / nx) % ny, cz = c / (nx * ny);
     for (std::int64_t dz = -1; dz <= 1; ++dz) {
@@ -192,12 +207,19 @@ void NeighbourList::make_pairs(const ParticleArrays& p) {
             const double rx = p.x[b] - p.x[a], ry = p.y[b] - p.y[a], rz = p.z[b] - p.z[a];
             const double reach = p.radius[a] + p.radius[b] + skin;
             if (rx * rx + ry * ry + rz * rz >= reach * reach) continue;
-            pairs_.i.push_back(static_cast<std::uint32_t>(a_local && b_local ? a : l));
-            pairs_.j.push_back(static_cast<std::uint32_t>(a_local && b_local ? b : o));
+            out_i.push_back(static_cast<std::uint32_t>(a_local && b_local ? a : l));
+            out_j.push_back(static_cast<std::uint32_t>(a_local && b_local ? b : o));
           }
         }
       }
     }
+  }
+  }
+  pairs_.i.clear();
+  pairs_.j.clear();
+  for (std::size_t t = 0; t < threads; ++t) {
+    pairs_.i.insert(pairs_.i.end(), found_i[t].begin(), found_i[t].end());
+    pairs_.j.insert(pairs_.j.end(), found_j[t].begin(), found_j[t].end());
   }
 }
 
@@ -294,7 +316,9 @@ void NeighbourList::carry_history(const ParticleArrays& p) {
     std::copy_n(old_history_.begin() + static_cast<std::ptrdiff_t>(entry * h), h,
                 to.begin() + static_cast<std::ptrdiff_t>(k * h));
   };
-  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+  const std::size_t n = pairs_.size();
+#pragma omp parallel for schedule(static) if (n >= parallel::parallel_threshold)
+  for (std::size_t k = 0; k < n; ++k) {
     const auto ta = p.tag[pairs_.i[k]], tb = p.tag[pairs_.j[k]];
     copy(index.find(std::min(ta, tb), std::max(ta, tb)), pairs_.history, k);
   }

@@ -2,10 +2,16 @@
 
 #include <cmath>
 
+#include "quicksand/parallel/threads.hpp"
+
 namespace quicksand::dem {
 
+using parallel::parallel_threshold;
+
 // The loops read and write through restrict-qualified pointers and weigh each update by
-// `free` (1 or 0) instead of branching, so that the compiler vectorises them.
+// `free` (1 or 0) instead of branching, so that the compiler vectorises them. Each particle is
+// updated on its own, so the loops are split among the threads (static chunks) with no effect
+// on the result.
 
 void half_kick(ParticleArrays& p, const std::array<double, 3>& gravity, double dt) {
   const double h = 0.5 * dt, gx = gravity[0], gy = gravity[1], gz = gravity[2];
@@ -25,6 +31,7 @@ void half_kick(ParticleArrays& p, const std::array<double, 3>& gravity, double d
   const double* __restrict mass = p.mass.data();
   const double* __restrict inertia = p.inertia.data();
   const ParticleMotion* __restrict motion = p.motion.data();
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
   for (std::size_t i = 0; i < n; ++i) {
     const double weight = motion[i] == ParticleMotion::free ? h : 0.0;
     const double inv_m = 1.0 / mass[i], inv_i = 1.0 / inertia[i];
@@ -53,6 +60,7 @@ void drift(ParticleArrays& p, double dt) {
   const double* __restrict wy = p.wy.data();
   const double* __restrict wz = p.wz.data();
   const ParticleMotion* __restrict motion = p.motion.data();
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
   for (std::size_t i = 0; i < n; ++i) {
     const double step = motion[i] == ParticleMotion::free ? dt : 0.0;
     x[i] += step * vx[i];
@@ -78,16 +86,19 @@ void add_fluid_forces(ParticleArrays& p) {
   const double* __restrict gx = p.fluid_fx.data();
   const double* __restrict gy = p.fluid_fy.data();
   const double* __restrict gz = p.fluid_fz.data();
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
   for (std::size_t i = 0; i < n; ++i) fx[i] += gx[i], fy[i] += gy[i], fz[i] += gz[i];
 }
 
 std::size_t first_non_finite(const ParticleArrays& p) {
   const std::size_t n = p.size();
+  std::size_t first = n;  // the smallest such index whatever the threads: a min reduction
+#pragma omp parallel for schedule(static) reduction(min : first) if (n >= parallel_threshold)
   for (std::size_t i = 0; i < n; ++i) {
     const double sum = p.x[i] + p.y[i] + p.z[i] + p.vx[i] + p.vy[i] + p.vz[i];
-    if (!std::isfinite(sum)) return i;
+    if (!std::isfinite(sum) && i < first) first = i;
   }
-  return n;
+  return first;
 }
 
 }  // namespace quicksand::dem

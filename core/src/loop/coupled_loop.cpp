@@ -94,6 +94,8 @@ double CoupledLoop::choose_skin() const {
 
 void CoupledLoop::prepare() {
   ScopedPhase timed(timer_, Phase::setup);
+  threads_ = parallel::choose_threads(settings_.threads);
+  parallel::use_threads(threads_.threads);
   if (stage_ && !models_.sources.empty())
     throw ParameterError({"/sources", "a stage started from a checkpoint takes its particles from it",
                           {"remove /sources, or start without --from and /run/start"}});

@@ -7,6 +7,7 @@ namespace quicksand {
 RunSettings RunSettings::from_json(const nlohmann::json& run) {
   RunSettings s;
   s.duration = run.at("duration").get<double>();
+  s.threads = run.at("threads").get<std::size_t>();
   const auto& dem = run.at("dem");
   if (dem.contains("time_step")) s.dem_time_step = dem["time_step"].get<double>();
   s.rayleigh_fraction = dem.at("rayleigh_fraction").get<double>();

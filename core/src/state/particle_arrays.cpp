@@ -7,6 +7,8 @@
 #include <numbers>
 #include <string>
 
+#include "quicksand/parallel/threads.hpp"
+
 namespace quicksand {
 
 namespace {
@@ -63,7 +65,11 @@ void ParticleArrays::add(const ParticleSeed& seed, double density) {
 }
 
 void ParticleArrays::clear_forces() {
-  for (auto* v : {&fx, &fy, &fz, &tx, &ty, &tz}) std::fill(v->begin(), v->end(), 0.0);
+  const std::size_t n = total();
+  double* __restrict f[6] = {fx.data(), fy.data(), fz.data(), tx.data(), ty.data(), tz.data()};
+#pragma omp parallel for schedule(static) if (n >= parallel::parallel_threshold)
+  for (std::size_t i = 0; i < n; ++i)
+    for (auto* component : f) component[i] = 0.0;
 }
 
 void ParticleArrays::clear_ghosts() {
@@ -91,6 +97,7 @@ void ParticleArrays::add_ghost(std::size_t i, const std::array<double, 3>& shift
 
 void ParticleArrays::update_ghosts() {
   const std::size_t n = owner.size();
+#pragma omp parallel for schedule(static) if (n >= parallel::parallel_threshold)
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t g = local_ + k, i = owner[k];
     x[g] = x[i] + ghost_shift[k][0];
@@ -105,16 +112,25 @@ void ParticleArrays::update_ghosts() {
   }
 }
 
+// A particle may own several ghosts (an edge or a corner of the box). Each thread takes the
+// owners of one index range and goes through all the ghosts in order, folding those it owns:
+// every owner adds its ghosts in ghost order, as the serial loop does, whatever the threads.
 void ParticleArrays::fold_ghost_forces() {
   const std::size_t n = owner.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t g = local_ + k, i = owner[k];
-    fx[i] += fx[g];
-    fy[i] += fy[g];
-    fz[i] += fz[g];
-    tx[i] += tx[g];
-    ty[i] += ty[g];
-    tz[i] += tz[g];
+  const std::uint32_t* __restrict own = owner.data();
+#pragma omp parallel if (n >= parallel::parallel_threshold)
+  {
+    const auto [lo, hi] = parallel::my_share(local_);
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t g = local_ + k, i = own[k];
+      if (i < lo || i >= hi) continue;
+      fx[i] += fx[g];
+      fy[i] += fy[g];
+      fz[i] += fz[g];
+      tx[i] += tx[g];
+      ty[i] += ty[g];
+      tz[i] += tz[g];
+    }
   }
 }
 

@@ -224,12 +224,28 @@ inline void gather_lane(PairBlock<C>& b, std::size_t l, const ParticleArrays& p,
   b.coefficients[l] = &table.at(p.material[i], p.material[j]);
 }
 
-/// Writes lane l of `b` back: the history and forces of pair k, and its forces and torques
-/// (with rolling resistance if selected) on both particles.
+/// What touching pair k gives its two particles, N and N m: the force on i (j receives the
+/// opposite) and the torques on i and on j. Both force passes add exactly these numbers, in
+/// the pairs' order for each particle, so their sums have the same bits.
+struct PairShare {
+  double force[3], torque_i[3], torque_j[3];
+};
+
+/// A PairShare as each particle adds it: of[0] for i (force, torque), of[1] for j (the force
+/// negated: x + (-f) is bitwise x - f).
+struct SignedShare {
+  double of[2][6] = {};
+};
+
+inline SignedShare signed_share(const PairShare& s) {
+  return {{{s.force[0], s.force[1], s.force[2], s.torque_i[0], s.torque_i[1], s.torque_i[2]},
+           {-s.force[0], -s.force[1], -s.force[2], s.torque_j[0], s.torque_j[1], s.torque_j[2]}}};
+}
+
+/// Writes lane l of `b` back to pair k of `pairs` (history, forces, sliding state) and returns
+/// what it gives the two particles (with rolling resistance if selected).
 template <class C>
-inline void scatter_lane(const PairBlock<C>& b, std::size_t l, ParticleArrays& p, dem::PairList& pairs, std::size_t k,
-                         Rolling rolling) {
-  const std::size_t i = pairs.i[k], j = pairs.j[k];
+inline PairShare store_lane(const PairBlock<C>& b, std::size_t l, dem::PairList& pairs, std::size_t k, Rolling rolling) {
   double* history = pairs.history.data() + k * pairs.stride;
   history[0] = b.s0[l], history[1] = b.s1[l], history[2] = b.s2[l];
   pairs.normal_force[k] = b.fn[l];
@@ -240,92 +256,128 @@ inline void scatter_lane(const PairBlock<C>& b, std::size_t l, ParticleArrays& p
     const double n[3] = {b.n0[l], b.n1[l], b.n2[l]};
     rolling_torque(w_rel, n, b.coefficients[l]->rolling_friction, b.r_eff[l], b.fn[l], roll);
   }
-  p.fx[i] += b.fx[l], p.fy[i] += b.fy[l], p.fz[i] += b.fz[l];
-  p.fx[j] -= b.fx[l], p.fy[j] -= b.fy[l], p.fz[j] -= b.fz[l];
-  p.tx[i] += b.ai[l] * b.nt0[l] + roll[0], p.ty[i] += b.ai[l] * b.nt1[l] + roll[1], p.tz[i] += b.ai[l] * b.nt2[l] + roll[2];
-  p.tx[j] += b.aj[l] * b.nt0[l] - roll[0], p.ty[j] += b.aj[l] * b.nt1[l] - roll[1], p.tz[j] += b.aj[l] * b.nt2[l] - roll[2];
+  const PairShare share{{b.fx[l], b.fy[l], b.fz[l]},
+                        {b.ai[l] * b.nt0[l] + roll[0], b.ai[l] * b.nt1[l] + roll[1], b.ai[l] * b.nt2[l] + roll[2]},
+                        {b.aj[l] * b.nt0[l] - roll[0], b.aj[l] * b.nt1[l] - roll[1], b.aj[l] * b.nt2[l] - roll[2]}};
   record_tangential(pairs, k, b.fn[l], b.ft[l], b.fx[l] + b.fn[l] * b.n0[l], b.fy[l] + b.fn[l] * b.n1[l],
                     b.fz[l] + b.fn[l] * b.n2[l], b.coefficients[l]->friction);
+  return share;
 }
 
-/// Runs `kernel(input, coefficients, history) -> ContactOutput` over every touching pair and
-/// particle-wall contact of `view`, applying forces and torques (tangential and rolling).
-/// History of pairs that do not touch is reset to zero. `C` must have a `rolling_friction` member.
-/// `touching` and `block` are scratch space kept by the caller between calls. The pairs are
-/// screened first (a branch-free pass) so that the force pass has no unpredictable branch on
-/// contact. With AVX2 the force pass runs in blocks (gather, a vectorised evaluation, scatter);
-/// without, one pair at a time through lane 0 (no round trip through memory). Both paths do the
-/// same arithmetic. The kernel must store 3 doubles of history.
+/// Writes lane l of `b` back: the history and forces of pair k, and its forces and torques on
+/// both particles (the serial force pass).
+template <class C>
+inline void scatter_lane(const PairBlock<C>& b, std::size_t l, ParticleArrays& p, dem::PairList& pairs, std::size_t k,
+                         Rolling rolling) {
+  const std::size_t i = pairs.i[k], j = pairs.j[k];
+  const PairShare s = store_lane(b, l, pairs, k, rolling);
+  p.fx[i] += s.force[0], p.fy[i] += s.force[1], p.fz[i] += s.force[2];
+  p.fx[j] -= s.force[0], p.fy[j] -= s.force[1], p.fz[j] -= s.force[2];
+  p.tx[i] += s.torque_i[0], p.ty[i] += s.torque_i[1], p.tz[i] += s.torque_i[2];
+  p.tx[j] += s.torque_j[0], p.ty[j] += s.torque_j[1], p.tz[j] += s.torque_j[2];
+}
+
+/// Evaluates gathered lanes [0, count) of `b`: the leading run that shares lane 0's material
+/// pair in one vectorised call, the rest lane by lane.
 template <class C, class Kernel>
-void add_contact_forces(ContactView& view, const PairTable<C>& table, Rolling rolling,
-                        std::vector<std::uint32_t>& touching, PairBlock<C>& block, Kernel&& kernel) {
+inline void evaluate_gathered(PairBlock<C>& b, std::size_t count, double dt, Kernel& kernel) {
+  std::size_t run = 1;  // lanes [0, run) share the first lane's material pair
+  while (run < count && b.coefficients[run] == b.coefficients[0]) ++run;
+  evaluate_block(b, run, dt, *b.coefficients[0], kernel);  // vectorised
+  for (std::size_t l = run; l < count; ++l) evaluate_lane(b, l, dt, *b.coefficients[l], kernel);
+}
+
+/// Particle-wall contact k of `view.wall_pairs`: evaluates it and adds its force and torque to
+/// its particle (only that particle is written).
+template <class C, class Kernel>
+inline void add_wall_contact(ContactView& view, const PairTable<C>& table, Rolling rolling, const DashpotVelocities& d,
+                             std::size_t k, Kernel& kernel) {
+  auto& p = view.particles;
+  auto& walls = view.wall_pairs;
+  const std::size_t h = walls.stride;
+  const std::size_t i = walls.particle[k];
+  const Wall& wall = view.domain.walls[walls.wall[k]];
+  double* history = walls.history.data() + k * h;
+  const double s = (p.x[i] - wall.point[0]) * wall.normal[0] + (p.y[i] - wall.point[1]) * wall.normal[1] +
+                   (p.z[i] - wall.point[2]) * wall.normal[2];
+  if (s >= p.radius[i]) {
+    for (std::size_t q = 0; q < h; ++q) history[q] = 0.0;
+    walls.normal_force[k] = walls.tangential_force[k] = 0.0;
+    record_tangential(walls, k, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+    return;
+  }
+  ContactInput in{p.radius[i] - s, {-wall.normal[0], -wall.normal[1], -wall.normal[2]}, {}, p.radius[i], p.mass[i],
+                  view.dt, {}};
+  const double ai = s;  // the contact point lies on the wall plane
+  const double w[3] = {ai * p.wx[i], ai * p.wy[i], ai * p.wz[i]};
+  double spin[3];
+  cross(w, in.normal, spin);
+  for (int q = 0; q < 3; ++q) in.velocity[q] = (q == 0 ? p.vx[i] : q == 1 ? p.vy[i] : p.vz[i]) - wall.velocity[q] + spin[q];
+  const double dw[3] = {ai * d.wx[i], ai * d.wy[i], ai * d.wz[i]};
+  cross(dw, in.normal, spin);
+  for (int q = 0; q < 3; ++q)
+    in.dashpot_velocity[q] = (q == 0 ? d.vx[i] : q == 1 ? d.vy[i] : d.vz[i]) - wall.velocity[q] + spin[q];
+  const std::size_t wall_index = walls.wall[k];
+  const bool rigid = wall_index < view.domain.rigid_walls.size() && view.domain.rigid_walls[wall_index] != 0;
+  const C& c = rigid ? table.rigid_wall(p.material[i], wall.material) : table.at(p.material[i], wall.material);
+  const ContactOutput out = kernel(in, c, history);
+  walls.normal_force[k] = out.normal_force;
+  walls.tangential_force[k] = std::sqrt(out.tangential[0] * out.tangential[0] + out.tangential[1] * out.tangential[1] +
+                                        out.tangential[2] * out.tangential[2]);
+  double nt[3];
+  cross(in.normal, out.tangential, nt);
+  double roll[3] = {0, 0, 0};
+  if (rolling == Rolling::constant_torque) {
+    const double w_rel[3] = {p.wx[i], p.wy[i], p.wz[i]};
+    rolling_torque(w_rel, in.normal, c.rolling_friction, in.r_eff, out.normal_force, roll);
+  }
+  p.fx[i] += -out.normal_force * in.normal[0] + out.tangential[0];
+  p.fy[i] += -out.normal_force * in.normal[1] + out.tangential[1];
+  p.fz[i] += -out.normal_force * in.normal[2] + out.tangential[2];
+  p.tx[i] += ai * nt[0] + roll[0], p.ty[i] += ai * nt[1] + roll[1], p.tz[i] += ai * nt[2] + roll[2];
+  record_tangential(walls, k, out.normal_force, walls.tangential_force[k], out.tangential[0], out.tangential[1],
+                    out.tangential[2], c.friction);
+}
+
+/// Scratch space of a contact law's force passes, kept between calls (sized on first use).
+template <class C>
+struct ContactScratch {
+  std::vector<std::uint32_t> touching;  ///< indices of the touching candidate pairs, in list order
+  PairBlock<C> block;                   ///< the serial pass's block
+  std::vector<PairBlock<C>> blocks;     ///< the threaded pass's blocks, one per thread
+  std::vector<std::uint32_t> listed;    ///< per thread's share of the pairs: touching first, then the others
+  std::vector<std::uint32_t> slot;      ///< per candidate pair: its index in `touching`, or that of the zero share
+  std::vector<SignedShare> shares;      ///< per touching pair what it gives its particles, then a zero share
+  std::vector<std::size_t> counted;     ///< per thread: touching pairs in its share of the list
+  std::vector<std::uint32_t> first_entry, entries;  ///< per particle, its candidate pairs (2k + side)
+  std::uint64_t entries_generation = ~std::uint64_t{0};
+  std::size_t entries_particles = 0;
+};
+
+/// The serial force pass of add_contact_forces(): screening, then the touching pairs in list
+/// order, each one's forces added to its particles as it is evaluated.
+template <class C, class Kernel>
+void add_pair_forces_serial(ContactView& view, const PairTable<C>& table, Rolling rolling, ContactScratch<C>& scratch,
+                            Kernel& kernel) {
   auto& p = view.particles;
   auto& pairs = view.pairs;
-  const std::size_t h = pairs.stride;
+  auto& touching = scratch.touching;
   const std::size_t touching_count = screen_pairs(p, pairs, touching);
   const DashpotVelocities d = dashpot_velocities(view);
-  PairBlock<C>& b = block;
+  PairBlock<C>& b = scratch.block;
   if (!use_avx2_path()) {
     for (std::size_t t = 0; t < touching_count; ++t) {
       gather_lane(b, 0, p, d, pairs, table, touching[t]);
       evaluate_lane(b, 0, view.dt, *b.coefficients[0], kernel);
       scatter_lane(b, 0, p, pairs, touching[t], rolling);
     }
+    return;
   }
-  for (std::size_t first = 0; use_avx2_path() && first < touching_count; first += PairBlock<C>::lanes) {
+  for (std::size_t first = 0; first < touching_count; first += PairBlock<C>::lanes) {
     const std::size_t count = std::min(PairBlock<C>::lanes, touching_count - first);
     for (std::size_t l = 0; l < count; ++l) gather_lane(b, l, p, d, pairs, table, touching[first + l]);
-    std::size_t run = 1;  // lanes [0, run) share the first lane's material pair
-    while (run < count && b.coefficients[run] == b.coefficients[0]) ++run;
-    evaluate_block(b, run, view.dt, *b.coefficients[0], kernel);  // vectorised
-    for (std::size_t l = run; l < count; ++l) evaluate_lane(b, l, view.dt, *b.coefficients[l], kernel);
+    evaluate_gathered(b, count, view.dt, kernel);
     for (std::size_t l = 0; l < count; ++l) scatter_lane(b, l, p, pairs, touching[first + l], rolling);
-  }
-
-  auto& walls = view.wall_pairs;
-  for (std::size_t k = 0; k < walls.size(); ++k) {
-    const std::size_t i = walls.particle[k];
-    const Wall& wall = view.domain.walls[walls.wall[k]];
-    double* history = walls.history.data() + k * h;
-    const double s = (p.x[i] - wall.point[0]) * wall.normal[0] + (p.y[i] - wall.point[1]) * wall.normal[1] +
-                     (p.z[i] - wall.point[2]) * wall.normal[2];
-    if (s >= p.radius[i]) {
-      for (std::size_t q = 0; q < h; ++q) history[q] = 0.0;
-      walls.normal_force[k] = walls.tangential_force[k] = 0.0;
-      record_tangential(walls, k, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-      continue;
-    }
-    ContactInput in{p.radius[i] - s, {-wall.normal[0], -wall.normal[1], -wall.normal[2]}, {}, p.radius[i], p.mass[i],
-                    view.dt, {}};
-    const double ai = s;  // the contact point lies on the wall plane
-    const double w[3] = {ai * p.wx[i], ai * p.wy[i], ai * p.wz[i]};
-    double spin[3];
-    cross(w, in.normal, spin);
-    for (int q = 0; q < 3; ++q) in.velocity[q] = (q == 0 ? p.vx[i] : q == 1 ? p.vy[i] : p.vz[i]) - wall.velocity[q] + spin[q];
-    const double dw[3] = {ai * d.wx[i], ai * d.wy[i], ai * d.wz[i]};
-    cross(dw, in.normal, spin);
-    for (int q = 0; q < 3; ++q)
-      in.dashpot_velocity[q] = (q == 0 ? d.vx[i] : q == 1 ? d.vy[i] : d.vz[i]) - wall.velocity[q] + spin[q];
-    const std::size_t wall_index = walls.wall[k];
-    const bool rigid = wall_index < view.domain.rigid_walls.size() && view.domain.rigid_walls[wall_index] != 0;
-    const C& c = rigid ? table.rigid_wall(p.material[i], wall.material) : table.at(p.material[i], wall.material);
-    const ContactOutput out = kernel(in, c, history);
-    walls.normal_force[k] = out.normal_force;
-    walls.tangential_force[k] = std::sqrt(out.tangential[0] * out.tangential[0] + out.tangential[1] * out.tangential[1] +
-                                          out.tangential[2] * out.tangential[2]);
-    double nt[3];
-    cross(in.normal, out.tangential, nt);
-    double roll[3] = {0, 0, 0};
-    if (rolling == Rolling::constant_torque) {
-      const double w_rel[3] = {p.wx[i], p.wy[i], p.wz[i]};
-      rolling_torque(w_rel, in.normal, c.rolling_friction, in.r_eff, out.normal_force, roll);
-    }
-    p.fx[i] += -out.normal_force * in.normal[0] + out.tangential[0];
-    p.fy[i] += -out.normal_force * in.normal[1] + out.tangential[1];
-    p.fz[i] += -out.normal_force * in.normal[2] + out.tangential[2];
-    p.tx[i] += ai * nt[0] + roll[0], p.ty[i] += ai * nt[1] + roll[1], p.tz[i] += ai * nt[2] + roll[2];
-    record_tangential(walls, k, out.normal_force, walls.tangential_force[k], out.tangential[0], out.tangential[1],
-                      out.tangential[2], c.friction);
   }
 }
 

@@ -80,7 +80,7 @@ void HertzMindlin::check(const SimulationState& state) const {
 }
 
 void HertzMindlin::add_forces(ContactView& view) {
-  add_contact_forces(view, table_, rolling_, touching_, block_, [](const ContactInput& in, const Coefficients& c, double* history) {
+  add_contact_forces(view, table_, rolling_, scratch_, [](const ContactInput& in, const Coefficients& c, double* history) {
     return hertz_mindlin(in, c, history);
   });
 }

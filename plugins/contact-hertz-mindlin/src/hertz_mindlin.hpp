@@ -2,7 +2,7 @@
 #include <utility>
 #include <vector>
 
-#include "contact_loop.hpp"
+#include "contact_forces.hpp"
 #include "hertz_mindlin_kernel.hpp"
 #include "material_pairs.hpp"
 #include "quicksand/interfaces/contact_model.hpp"
@@ -39,8 +39,7 @@ class HertzMindlin final : public ContactModel {
   std::vector<PairOverride> pairs_;
   std::string pointer_;  ///< where the parameters sit in the case, for messages
   PairTable<Coefficients> table_;
-  std::vector<std::uint32_t> touching_;  ///< scratch: indices of the touching pairs
-  PairBlock<Coefficients> block_;        ///< scratch: one block of the force pass
+  ContactScratch<Coefficients> scratch_;  ///< the force passes' scratch (per model: no state shared between cases)
 };
 
 }  // namespace quicksand::contact

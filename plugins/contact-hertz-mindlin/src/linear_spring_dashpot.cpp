@@ -50,7 +50,7 @@ void LinearSpringDashpot::initialize(const SimulationState& state) {
 }
 
 void LinearSpringDashpot::add_forces(ContactView& view) {
-  add_contact_forces(view, table_, rolling_, touching_, block_, [](const ContactInput& in, const LinearCoefficients& c, double* history) {
+  add_contact_forces(view, table_, rolling_, scratch_, [](const ContactInput& in, const LinearCoefficients& c, double* history) {
     return linear_spring_dashpot(in, c, history);
   });
 }

@@ -2,7 +2,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "contact_loop.hpp"
+#include "contact_forces.hpp"
 #include "material_pairs.hpp"
 #include "quicksand/interfaces/contact_model.hpp"
 #include "quicksand/parameters.hpp"
@@ -57,8 +57,7 @@ class LinearSpringDashpot final : public ContactModel {
   Rolling rolling_;
   std::vector<PairOverride> pairs_;
   PairTable<LinearCoefficients> table_;
-  std::vector<std::uint32_t> touching_;  ///< scratch: indices of the touching pairs
-  PairBlock<LinearCoefficients> block_;  ///< scratch: one block of the force pass
+  ContactScratch<LinearCoefficients> scratch_;  ///< the force passes' scratch (per model: no state shared between cases)
 };
 
 }  // namespace quicksand::contact

@@ -19,6 +19,7 @@
 #include "quicksand/loop/particle_stop_events.hpp"
 #include "quicksand/loop/phase_timer.hpp"
 #include "quicksand/loop/run_settings.hpp"
+#include "quicksand/parallel/threads.hpp"
 #include "quicksand/loop/snapshot_triggers.hpp"
 #include "quicksand/state/simulation_state.hpp"
 
@@ -101,6 +102,8 @@ class CoupledLoop {
   std::uint64_t neighbour_builds() const { return neighbours_ ? neighbours_->builds() : 0; }
   const SimulationState& state() const { return state_; }
   const PhaseTimer& timer() const { return timer_; }
+  /// The threads of the run's parallel loops, chosen by prepare() (docs/parallel.md).
+  const parallel::ThreadChoice& threads() const { return threads_; }
 
  private:
   /// One fluid step of the current number of substeps, or `most_substeps` if fewer.
@@ -150,6 +153,7 @@ class CoupledLoop {
   double choose_skin() const;
 
   RunSettings settings_;
+  parallel::ThreadChoice threads_;
   CaseModels models_;
   SimulationState state_;
   RunContext run_;

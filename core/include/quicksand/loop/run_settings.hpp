@@ -11,6 +11,7 @@ namespace quicksand {
 /// The validated `run` block of a case (SI units).
 struct RunSettings {
   double duration = 0;                    ///< simulated time to run, s
+  std::size_t threads = 0;                ///< /run/threads: 0 for OMP_NUM_THREADS or the cores available
   std::optional<double> dem_time_step;    ///< fixed DEM step, s; else from the Rayleigh time
   double rayleigh_fraction = 0.2;         ///< DEM step = fraction x Rayleigh time of the smallest
   bool allow_unstable_time_step = false;  ///< accept a fixed DEM step above the contact law's stability bound

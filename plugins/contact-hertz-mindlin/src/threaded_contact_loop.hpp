@@ -1,0 +1,198 @@
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "contact_loop.hpp"
+#include "quicksand/parallel/threads.hpp"
+
+namespace quicksand::contact {
+
+// The threaded force pass (docs/parallel.md). A pair's force cannot be added to its particles
+// by whichever thread evaluates it: two threads would write one particle, and the order of the
+// additions, hence the last bits of the sums, would depend on the schedule. Instead every
+// touching pair stores its share (PairShare), and every particle then adds the shares of its
+// pairs itself, in the order of the pair list, which is the order the serial pass adds them in.
+// Starting from the same value and adding the same numbers in the same order gives the same
+// bits, for any number of threads.
+
+/// Lists, for every particle (locals and ghosts, `particles` of them), its candidate pairs in
+/// the order of `pairs`: entry 2k for pair k where it is i, 2k + 1 where it is j. Rebuilt only
+/// when the list changed (PairList::generation).
+template <class C>
+void index_pairs_by_particle(const dem::PairList& pairs, std::size_t particles, ContactScratch<C>& s) {
+  if (s.entries_generation == pairs.generation && s.entries_particles == particles &&
+      s.entries.size() == 2 * pairs.size())
+    return;
+  const std::size_t n = pairs.size();
+  s.first_entry.assign(particles + 1, 0);
+  for (std::size_t k = 0; k < n; ++k) ++s.first_entry[pairs.i[k] + 1], ++s.first_entry[pairs.j[k] + 1];
+  for (std::size_t q = 0; q < particles; ++q) s.first_entry[q + 1] += s.first_entry[q];
+  std::vector<std::uint32_t> next(s.first_entry.begin(), s.first_entry.end() - 1);
+  s.entries.resize(2 * n);
+  for (std::size_t k = 0; k < n; ++k) {
+    s.entries[next[pairs.i[k]]++] = static_cast<std::uint32_t>(2 * k);
+    s.entries[next[pairs.j[k]]++] = static_cast<std::uint32_t>(2 * k + 1);
+  }
+  s.entries_generation = pairs.generation;
+  s.entries_particles = particles;
+}
+
+/// Screening by the calling thread of its share [first, last) of the candidate pairs, in two
+/// steps with a barrier between. screen_share() is screen_pairs() on the share: it lists the
+/// share's touching pairs at the front of its part of `s.listed`, the others at the back, resets
+/// the history and forces of the others, and returns how many touch. place_share() then gives
+/// every touching pair its index in the whole touching list (`offset`: the touching pairs of
+/// the lower shares), and every other pair the index of the zero share (no_share()).
+template <class C>
+std::size_t screen_share(const ParticleArrays& p, dem::PairList& pairs, ContactScratch<C>& s, std::size_t first,
+                         std::size_t last) {
+  const std::uint32_t* __restrict pi = pairs.i.data();
+  const std::uint32_t* __restrict pj = pairs.j.data();
+  const double *__restrict x = p.x.data(), *__restrict y = p.y.data(), *__restrict z = p.z.data();
+  const double* __restrict radius = p.radius.data();
+  std::uint32_t* __restrict out = s.listed.data() + first;
+  const std::size_t n = last - first, h = pairs.stride;
+  std::size_t count = 0, apart = n;  // touching from the front, apart from the back
+  for (std::size_t k = first; k < last; ++k) {
+    const std::uint32_t i = pi[k], j = pj[k];
+    const double rx = x[j] - x[i], ry = y[j] - y[i], rz = z[j] - z[i];
+    const double reach = radius[i] + radius[j];
+    const bool touch = rx * rx + ry * ry + rz * rz < reach * reach;
+    out[count] = static_cast<std::uint32_t>(k);
+    out[apart - 1] = static_cast<std::uint32_t>(k);
+    count += touch;
+    apart -= !touch;
+  }
+  for (std::size_t a = count; a < n; ++a) {  // not touching: forget the history
+    const std::size_t k = out[a];
+    double* history = pairs.history.data() + k * h;
+    bool stale = pairs.normal_force[k] != 0.0 || pairs.tangential_force[k] != 0.0;
+    for (std::size_t q = 0; q < h; ++q) stale = stale || history[q] != 0.0;
+    if (stale) {
+      for (std::size_t q = 0; q < h; ++q) history[q] = 0.0;
+      pairs.normal_force[k] = pairs.tangential_force[k] = 0.0;
+      record_tangential(pairs, k, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+    }
+  }
+  return count;
+}
+
+template <class C>
+void place_share(ContactScratch<C>& s, std::size_t first, std::size_t last, std::size_t count, std::size_t offset,
+                 std::uint32_t no_share) {
+  const std::uint32_t* __restrict listed = s.listed.data() + first;
+  std::uint32_t* __restrict slot = s.slot.data();
+  std::uint32_t* __restrict touching = s.touching.data() + offset;
+  for (std::size_t c = 0; c < count; ++c) {
+    touching[c] = listed[c];
+    slot[listed[c]] = static_cast<std::uint32_t>(offset + c);
+  }
+  for (std::size_t c = count; c < last - first; ++c) slot[listed[c]] = no_share;
+}
+
+/// Evaluates touching pairs [first, first + count) of `s.touching` (count <= lanes) in `b` and
+/// stores their shares.
+template <class C, class Kernel>
+void evaluate_touching(ContactView& view, const PairTable<C>& table, Rolling rolling, const DashpotVelocities& d,
+                       ContactScratch<C>& s, PairBlock<C>& b, std::size_t first, std::size_t count, Kernel& kernel) {
+  auto& p = view.particles;
+  auto& pairs = view.pairs;
+  if (!use_avx2_path()) {
+    for (std::size_t t = first; t < first + count; ++t) {
+      gather_lane(b, 0, p, d, pairs, table, s.touching[t]);
+      evaluate_lane(b, 0, view.dt, *b.coefficients[0], kernel);
+      s.shares[t] = signed_share(store_lane(b, 0, pairs, s.touching[t], rolling));
+    }
+    return;
+  }
+  for (std::size_t l = 0; l < count; ++l) gather_lane(b, l, p, d, pairs, table, s.touching[first + l]);
+  evaluate_gathered(b, count, view.dt, kernel);
+  for (std::size_t l = 0; l < count; ++l)
+    s.shares[first + l] = signed_share(store_lane(b, l, pairs, s.touching[first + l], rolling));
+}
+
+/// Adds to particles [first, last) the shares of their candidate pairs, in the pairs' order:
+/// without a branch, a pair that does not touch adding the zero share (a sum of contact forces
+/// starts at +0 and so never is -0, the one value that adding +0 changes).
+template <class C>
+void add_shares(ParticleArrays& p, const ContactScratch<C>& s, std::size_t first, std::size_t last) {
+  const std::uint32_t* __restrict entries = s.entries.data();
+  const std::uint32_t* __restrict slot = s.slot.data();
+  const SignedShare* __restrict shares = s.shares.data();
+  for (std::size_t q = first; q < last; ++q) {
+    double f[3] = {p.fx[q], p.fy[q], p.fz[q]}, t[3] = {p.tx[q], p.ty[q], p.tz[q]};
+    for (std::uint32_t e = s.first_entry[q]; e < s.first_entry[q + 1]; ++e) {
+      const double* share = shares[slot[entries[e] >> 1]].of[entries[e] & 1u];
+      f[0] += share[0], f[1] += share[1], f[2] += share[2];
+      t[0] += share[3], t[1] += share[4], t[2] += share[5];
+    }
+    p.fx[q] = f[0], p.fy[q] = f[1], p.fz[q] = f[2];
+    p.tx[q] = t[0], p.ty[q] = t[1], p.tz[q] = t[2];
+  }
+}
+
+/// The pairs' part of add_contact_forces() on the threads of parallel::threads_in_use():
+/// screening, evaluation in blocks, and each particle's sum of its shares, each split among the
+/// threads; bitwise what add_pair_forces_serial() gives.
+template <class C, class Kernel>
+void add_pair_forces_threaded(ContactView& view, const PairTable<C>& table, Rolling rolling, ContactScratch<C>& s,
+                              Kernel& kernel) {
+  auto& p = view.particles;
+  auto& pairs = view.pairs;
+  const std::size_t n = pairs.size(), threads = parallel::threads_in_use();
+  index_pairs_by_particle(pairs, p.total(), s);
+  const auto no_share = static_cast<std::uint32_t>(n);  // shares[n] stays zero
+  if (s.slot.size() < n) s.slot.resize(n);
+  if (s.touching.size() < n) s.touching.resize(n);
+  if (s.listed.size() < n) s.listed.resize(n);
+  if (s.shares.size() < n + 1) s.shares.resize(n + 1);
+  s.shares[n] = SignedShare{};
+  if (s.blocks.size() < threads) s.blocks.resize(threads);
+  s.counted.assign(threads, 0);
+  const DashpotVelocities d = dashpot_velocities(view);
+  constexpr std::size_t lanes = PairBlock<C>::lanes;
+#pragma omp parallel num_threads(threads)
+  {
+    const std::size_t me = parallel::my_thread();
+    const auto [first, last] = parallel::my_share(n);
+    const std::size_t count = screen_share(p, pairs, s, first, last);
+    s.counted[me] = count;
+#pragma omp barrier
+    std::size_t offset = 0, touching = 0;
+    for (std::size_t t = 0; t < threads; ++t) (t < me ? offset : touching) += s.counted[t];
+    touching += offset;
+    place_share(s, first, last, count, offset, no_share);
+#pragma omp barrier
+    const std::size_t blocks = (touching + lanes - 1) / lanes;
+#pragma omp for schedule(static)
+    for (std::size_t block = 0; block < blocks; ++block) {
+      const std::size_t from = block * lanes;
+      evaluate_touching(view, table, rolling, d, s, s.blocks[me], from, std::min(lanes, touching - from), kernel);
+    }  // (a barrier: every share is stored before any particle sums them)
+    const auto [lo, hi] = parallel::my_share(p.size());  // the locals as the integration splits them
+    add_shares(p, s, lo, hi);
+    const auto [glo, ghi] = parallel::my_share(p.total() - p.size());  // the ghosts as update_ghosts() does
+    add_shares(p, s, p.size() + glo, p.size() + ghi);
+  }
+}
+
+/// The particle-wall contacts of add_contact_forces(). The list holds each wall's contacts
+/// together, a particle at most once per wall (the neighbour list's build), so each wall's run
+/// is split among the threads and the runs follow each other: every particle adds its walls'
+/// forces in list order, as the serial loop does.
+template <class C, class Kernel>
+void add_wall_forces(ContactView& view, const PairTable<C>& table, Rolling rolling, bool threaded, Kernel& kernel) {
+  auto& walls = view.wall_pairs;
+  const DashpotVelocities d = dashpot_velocities(view);
+  const std::size_t n = walls.size();
+  for (std::size_t first = 0; first < n;) {
+    std::size_t last = first + 1;
+    while (last < n && walls.wall[last] == walls.wall[first]) ++last;
+#pragma omp parallel for schedule(static) if (threaded && last - first >= parallel::parallel_threshold)
+    for (std::size_t k = first; k < last; ++k) add_wall_contact(view, table, rolling, d, k, kernel);
+    first = last;
+  }
+}
+
+}  // namespace quicksand::contact
