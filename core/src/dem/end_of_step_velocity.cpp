@@ -17,7 +17,7 @@ void estimate_component(const std::vector<double>& v, const std::vector<double>&
   const double* __restrict mi = inertia.data();
   const ParticleMotion* __restrict motion = p.motion.data();
   double* __restrict o = out.data();
-#pragma omp parallel for schedule(static) if (n >= parallel::parallel_threshold)
+#pragma omp parallel for schedule(static) if (n >= parallel::threshold())
   for (std::size_t i = 0; i < n; ++i) {
     const double weight = motion[i] == ParticleMotion::free ? h : 0.0;
     o[i] = vi[i] + weight * (fi[i] / mi[i] + g);

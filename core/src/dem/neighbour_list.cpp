@@ -58,7 +58,7 @@ bool NeighbourList::needs_rebuild(const ParticleArrays& p, const Domain& domain)
   const double limit = 0.25 * settings_.skin * settings_.skin;  // (skin/2)^2
   const std::size_t n = p.size();
   int moved = 0;  // an "or" over the particles: the same answer whatever the threads
-#pragma omp parallel for schedule(static) reduction(| : moved) if (n >= parallel::parallel_threshold)
+#pragma omp parallel for schedule(static) reduction(| : moved) if (n >= parallel::threshold())
   for (std::size_t i = 0; i < n; ++i) {
     const double dx = p.x[i] - x0_[i], dy = p.y[i] - y0_[i], dz = p.z[i] - z0_[i];
     moved |= !(dx * dx + dy * dy + dz * dz <= limit);  // NaN too: build() refuses it
@@ -172,7 +172,7 @@ void NeighbourList::make_pairs(const ParticleArrays& p) {
   const std::size_t local = p.size();
   const double skin = settings_.skin;
   const std::int64_t nx = cells_[0], ny = cells_[1], nz = cells_[2];
-  const std::size_t threads = p.total() >= parallel::parallel_threshold ? parallel::threads_in_use() : 1;
+  const std::size_t threads = p.total() >= parallel::threshold() ? parallel::threads_in_use() : 1;
   std::vector<std::vector<std::uint32_t>> found_i(threads), found_j(threads);
 #pragma omp parallel num_threads(threads)
   {
@@ -317,7 +317,7 @@ void NeighbourList::carry_history(const ParticleArrays& p) {
                 to.begin() + static_cast<std::ptrdiff_t>(k * h));
   };
   const std::size_t n = pairs_.size();
-#pragma omp parallel for schedule(static) if (n >= parallel::parallel_threshold)
+#pragma omp parallel for schedule(static) if (n >= parallel::threshold())
   for (std::size_t k = 0; k < n; ++k) {
     const auto ta = p.tag[pairs_.i[k]], tb = p.tag[pairs_.j[k]];
     copy(index.find(std::min(ta, tb), std::max(ta, tb)), pairs_.history, k);

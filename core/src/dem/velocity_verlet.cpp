@@ -6,8 +6,6 @@
 
 namespace quicksand::dem {
 
-using parallel::parallel_threshold;
-
 // The loops read and write through restrict-qualified pointers and weigh each update by
 // `free` (1 or 0) instead of branching, so that the compiler vectorises them. Each particle is
 // updated on its own, so the loops are split among the threads (static chunks) with no effect
@@ -31,7 +29,7 @@ void half_kick(ParticleArrays& p, const std::array<double, 3>& gravity, double d
   const double* __restrict mass = p.mass.data();
   const double* __restrict inertia = p.inertia.data();
   const ParticleMotion* __restrict motion = p.motion.data();
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
+#pragma omp parallel for schedule(static) if (n >= parallel::threshold())
   for (std::size_t i = 0; i < n; ++i) {
     const double weight = motion[i] == ParticleMotion::free ? h : 0.0;
     const double inv_m = 1.0 / mass[i], inv_i = 1.0 / inertia[i];
@@ -60,7 +58,7 @@ void drift(ParticleArrays& p, double dt) {
   const double* __restrict wy = p.wy.data();
   const double* __restrict wz = p.wz.data();
   const ParticleMotion* __restrict motion = p.motion.data();
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
+#pragma omp parallel for schedule(static) if (n >= parallel::threshold())
   for (std::size_t i = 0; i < n; ++i) {
     const double step = motion[i] == ParticleMotion::free ? dt : 0.0;
     x[i] += step * vx[i];
@@ -86,14 +84,14 @@ void add_fluid_forces(ParticleArrays& p) {
   const double* __restrict gx = p.fluid_fx.data();
   const double* __restrict gy = p.fluid_fy.data();
   const double* __restrict gz = p.fluid_fz.data();
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
+#pragma omp parallel for schedule(static) if (n >= parallel::threshold())
   for (std::size_t i = 0; i < n; ++i) fx[i] += gx[i], fy[i] += gy[i], fz[i] += gz[i];
 }
 
 std::size_t first_non_finite(const ParticleArrays& p) {
   const std::size_t n = p.size();
   std::size_t first = n;  // the smallest such index whatever the threads: a min reduction
-#pragma omp parallel for schedule(static) reduction(min : first) if (n >= parallel_threshold)
+#pragma omp parallel for schedule(static) reduction(min : first) if (n >= parallel::threshold())
   for (std::size_t i = 0; i < n; ++i) {
     const double sum = p.x[i] + p.y[i] + p.z[i] + p.vx[i] + p.vy[i] + p.vz[i];
     if (!std::isfinite(sum) && i < first) first = i;

@@ -36,6 +36,17 @@ std::size_t omp_num_threads_variable() {
 }
 }  // namespace
 
+std::size_t threshold() {
+  static const std::size_t value = [] {
+    const char* text = std::getenv("QUICKSAND_PARALLEL_THRESHOLD");
+    if (!text) return std::size_t{2048};
+    const std::string v(text);
+    if (v.empty() || v.size() > 12 || v.find_first_not_of("0123456789") != std::string::npos) return std::size_t{2048};
+    return static_cast<std::size_t>(std::stoull(v));
+  }();
+  return value;
+}
+
 ThreadChoice choose_threads(std::size_t requested) {
   ThreadChoice c;
   c.cores_available = cores_available();

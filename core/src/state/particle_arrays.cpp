@@ -67,7 +67,7 @@ void ParticleArrays::add(const ParticleSeed& seed, double density) {
 void ParticleArrays::clear_forces() {
   const std::size_t n = total();
   double* __restrict f[6] = {fx.data(), fy.data(), fz.data(), tx.data(), ty.data(), tz.data()};
-#pragma omp parallel for schedule(static) if (n >= parallel::parallel_threshold)
+#pragma omp parallel for schedule(static) if (n >= parallel::threshold())
   for (std::size_t i = 0; i < n; ++i)
     for (auto* component : f) component[i] = 0.0;
 }
@@ -97,7 +97,7 @@ void ParticleArrays::add_ghost(std::size_t i, const std::array<double, 3>& shift
 
 void ParticleArrays::update_ghosts() {
   const std::size_t n = owner.size();
-#pragma omp parallel for schedule(static) if (n >= parallel::parallel_threshold)
+#pragma omp parallel for schedule(static) if (n >= parallel::threshold())
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t g = local_ + k, i = owner[k];
     x[g] = x[i] + ghost_shift[k][0];
@@ -118,7 +118,7 @@ void ParticleArrays::update_ghosts() {
 void ParticleArrays::fold_ghost_forces() {
   const std::size_t n = owner.size();
   const std::uint32_t* __restrict own = owner.data();
-#pragma omp parallel if (n >= parallel::parallel_threshold)
+#pragma omp parallel if (n >= parallel::threshold())
   {
     const auto [lo, hi] = parallel::my_share(local_);
     for (std::size_t k = 0; k < n; ++k) {

@@ -18,7 +18,7 @@ namespace quicksand::contact {
 template <class C, class Kernel>
 void add_contact_forces(ContactView& view, const PairTable<C>& table, Rolling rolling, ContactScratch<C>& scratch,
                         Kernel&& kernel) {
-  const bool threaded = parallel::threads_in_use() > 1 && view.pairs.size() >= parallel::parallel_threshold;
+  const bool threaded = parallel::threads_in_use() > 1 && view.pairs.size() >= parallel::threshold();
   if (threaded)
     add_pair_forces_threaded(view, table, rolling, scratch, kernel);
   else

@@ -189,7 +189,7 @@ void add_wall_forces(ContactView& view, const PairTable<C>& table, Rolling rolli
   for (std::size_t first = 0; first < n;) {
     std::size_t last = first + 1;
     while (last < n && walls.wall[last] == walls.wall[first]) ++last;
-#pragma omp parallel for schedule(static) if (threaded && last - first >= parallel::parallel_threshold)
+#pragma omp parallel for schedule(static) if (threaded && last - first >= parallel::threshold())
     for (std::size_t k = first; k < last; ++k) add_wall_contact(view, table, rolling, d, k, kernel);
     first = last;
   }

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "quicksand/fluid/fluid_audit.hpp"
+#include "quicksand/parallel/threads.hpp"
 
 namespace quicksand::coupling {
 
@@ -104,8 +105,12 @@ void VolumeCoupling::compute_fluid_forces(SimulationState& state) {
       }
   const auto axes = grid_axes(g);
   const double rho = g.fluid.density;
-  for (double& f : g.drag_on_particles) f = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  // Each particle on its own, split among the threads; the drag's total is then summed in
+  // particle order, so that it has the same bits whatever the threads.
+  const std::size_t particles = p.size();
+  for (auto& d : drag_) d.assign(g.carries_velocity ? particles : 0, 0.0);
+#pragma omp parallel for schedule(static) if (particles >= parallel::threshold())
+  for (std::size_t i = 0; i < particles; ++i) {
     p.fluid_fx[i] = p.fluid_fy[i] = p.fluid_fz[i] = 0.0;
     if (!in_fluid_domain(g, p, i)) continue;
     const double v = sphere_volume(p.radius[i]);
@@ -118,9 +123,14 @@ void VolumeCoupling::compute_fluid_forces(SimulationState& state) {
     if (g.carries_velocity) {  // drag f_i (u_f - v_i), f_i of the deposit
       const double drag[3] = {p.drag_coefficient[i] * (u[0] - p.vx[i]), p.drag_coefficient[i] * (u[1] - p.vy[i]),
                               p.drag_coefficient[i] * (u[2] - p.vz[i])};
-      for (int k = 0; k < 3; ++k) f[k] += drag[k], g.drag_on_particles[k] += drag[k];
+      for (int k = 0; k < 3; ++k) f[k] += drag[k], drag_[k][i] = drag[k];
     }
     p.fluid_fx[i] = f[0], p.fluid_fy[i] = f[1], p.fluid_fz[i] = f[2];
+  }
+  for (int k = 0; k < 3; ++k) {
+    double sum = 0;
+    for (const double d : drag_[k]) sum += d;
+    g.drag_on_particles[k] = sum;
   }
   for (auto& plate : state.plates) plate.fluid_force = {0, 0, 0};
   if (g.top == TopCondition::undrained && g.top_plate >= 0)

@@ -30,6 +30,7 @@ class VolumeCoupling : public ParticleGridCoupling {
   void for_each_cell(const std::array<Axis, 3>& axes, const ParticleArrays& p, std::size_t i, const FluidGrid& g,
                      auto&& visit) const;
   std::vector<double> force_density_[3];  // scratch: grad p / (1 - phi) per cell, Pa/m
+  std::vector<double> drag_[3];           // scratch: each particle's drag force, N (with a fluid velocity)
 };
 
 }  // namespace quicksand::coupling

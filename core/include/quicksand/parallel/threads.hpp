@@ -7,11 +7,13 @@ namespace quicksand::parallel {
 
 /// Loops over fewer items than this run on one thread: waking the threads costs a few
 /// microseconds, more than such a loop saves. Larger loops are split in the same contiguous
-/// ranges in every phase (parallel::my_share), so that a thread mostly reads what it wrote: on
-/// the 2-core machine of docs/benchmarks.md, running the element-wise loops of 10 000 particles
-/// on one thread while the contact pass ran on two made the step slower, as each core then reads
-/// lines the other wrote. It decides only who computes, never what.
-inline constexpr std::size_t parallel_threshold = 2048;
+/// ranges in every phase (my_share()), so that a thread mostly reads what it wrote: on the
+/// 2-core machine of docs/benchmarks.md, element-wise loops left on one thread while the
+/// contact pass ran on two made the step slower, each core then reading lines the other wrote.
+/// It decides only who computes, never what. 2048, or the environment variable
+/// QUICKSAND_PARALLEL_THRESHOLD (read once: a switch for the tests, which set 1 so that even
+/// a small case splits every loop).
+std::size_t threshold();
 
 /// How many threads a run uses and where the number came from (docs/parallel.md).
 struct ThreadChoice {

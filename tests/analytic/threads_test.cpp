@@ -1,0 +1,94 @@
+// Threads do not change the result (docs/parallel.md): a sheared, fluid-coupled bed run on 1, 2
+// and 3 threads (3 oversubscribes this 2-core machine) ends with checkpoints equal byte for byte.
+// QUICKSAND_PARALLEL_THRESHOLD=1 makes every parallel loop split even this small case, so each
+// thread's share boundary falls inside the particles, pairs, ghosts and walls many times.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "analytic_cases.hpp"
+
+namespace quicksand::test {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// Six layers of 10 x 10 spheres, neighbours in a layer just touching (spacing 0.9999 d), odd
+// layers shifted by 0.05 d, in a periodic box under gravity, between a fixed bottom plate and a
+// top plate driven along x and free along z: the contacts press, stick and slide (the plates
+// feel forces all along). Darcy flow from a base pressure rising at 2e5 Pa/s under an undrained
+// top, or VANS, through the smoothed coupling. A small skin and reordering every other build
+// make rebuilds, reorderings and ghost changes frequent.
+json threaded_bed(const json& fluid) {
+  const double d = Glass::diameter, a = 0.9999 * d, duration = 0.0016;
+  json particles = json::array();
+  for (int k = 0; k < 6; ++k)
+    for (int i = 0; i < 10; ++i)
+      for (int j = 0; j < 10; ++j)
+        particles.push_back({{"position", {a * (i + 0.5) + 0.05 * d * (k % 2), a * (j + 0.5), d * (0.5 + k)}},
+                             {"diameter", d},
+                             {"material", "glass"}});
+  json c = contact_case(particles, 0.5, 0.5, {{"type", "hertz_mindlin"}}, duration);
+  c.erase("probes");
+  c["domain"] = {{"lower", {0, 0, 0}}, {"upper", {10 * a, 10 * a, 10 * d}}, {"periodic", {true, true, false}}};
+  c["run"]["gravity"] = {0, 0, -9.81};
+  c["run"]["dem"] = {{"rayleigh_fraction", 0.2}, {"skin_fraction", 0.004}, {"reorder_every", 2}};
+  c["run"]["fluid"] = {{"time_step", 2e-5}, {"adaptive", false}};
+  c["run"]["checkpoint"] = {{"every", duration / 2}, {"at_end", true}};
+  c["plates"] = {{{"name", "bottom"}, {"region", {{"lower", {-1, -1, 0}}, {"upper", {1, 1, 0.6 * d}}}}},
+                 {{"name", "top"},
+                  {"region", {{"lower", {-1, -1, 5.3 * d}}, {"upper", {1, 1, 1}}}},
+                  {"free_axes", {false, false, true}},
+                  {"velocity", {0.002, 0, 0}}}};
+  c["grid"] = {{"cell_size", 2.5e-3}, {"bottom", {{"plate", "bottom"}}}, {"top", {{"plate", "top"}}}};
+  c["fluid"] = fluid;
+  c["coupling"] = {{"type", "smoothed"}};
+  c["probes"] = {{{"type", "plates"}, {"every", duration / 4}}};
+  return c;
+}
+
+std::vector<fs::path> checkpoints(const fs::path& out) {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(out / "checkpoints")) files.push_back(e.path().filename());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+void expect_same_bits_on_1_2_and_3_threads(const std::string& name, const json& fluid) {
+  TempDir dir("threads");
+  dir.write(name + ".json", threaded_bed(fluid));
+  for (int threads : {1, 2, 3}) {
+    const auto o = run_shell("QUICKSAND_PARALLEL_THRESHOLD=1 " + cli() + " run " + name + ".json --output t" +
+                                 std::to_string(threads) + " --set /run/threads=" + std::to_string(threads),
+                             dir.path());
+    ASSERT_EQ(o.exit_code, 0) << o.err;
+    const json resolved = json::parse(read_file(dir.path() / ("t" + std::to_string(threads)) / "resolved.json"));
+    EXPECT_EQ(resolved["provenance"]["derived"]["threads"]["used"], threads);
+    EXPECT_EQ(resolved["provenance"]["derived"]["threads"]["from"], "/run/threads");
+  }
+  const auto names = checkpoints(dir.path() / "t1");
+  ASSERT_EQ(names.size(), 2u) << "one at half time, one at the end";
+  for (int threads : {2, 3}) {
+    const fs::path other = dir.path() / ("t" + std::to_string(threads));
+    ASSERT_EQ(checkpoints(other), names);
+    for (const auto& file : names)
+      EXPECT_TRUE(read_file(dir.path() / "t1" / "checkpoints" / file) == read_file(other / "checkpoints" / file))
+          << file << ": " << threads << " threads end differently from one";
+  }
+  // The case did what it should exercise: rebuilds and a plate that moved.
+  const json resolved = json::parse(read_file(dir.path() / "t1" / "resolved.json"));
+  EXPECT_GE(resolved["provenance"]["derived"]["neighbour_builds"].get<double>(), 3);
+}
+
+TEST(Threads, ADarcyCoupledShearEndsBitwiseEqualOnOneTwoAndThreeThreads) {
+  expect_same_bits_on_1_2_and_3_threads(
+      "darcy", {{"type", "darcy_compressible"}, {"top", "undrained"}, {"base_pressure", {{"type", "ramp"}, {"rate", 2e5}}}});
+}
+
+TEST(Threads, AVansCoupledShearEndsBitwiseEqualOnOneTwoAndThreeThreads) {
+  expect_same_bits_on_1_2_and_3_threads("vans", {{"type", "vans_incompressible"}});
+}
+
+}  // namespace
+}  // namespace quicksand::test
