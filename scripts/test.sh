@@ -11,7 +11,9 @@ shared=$(sed -n 's/^QUICKSAND_SHARED_DIR:PATH=//p' build/CMakeCache.txt)
   echo "test.sh: no optional peer data in $shared/peers: the 4 peer-bed checks are not registered (README, Optional peer data)"
 # CTest's own last line is the total time; the pass/fail count is repeated after it, as the last.
 set +e
-ctest --test-dir build --output-on-failure -j "$(nproc)" | tee build/ctest_last.log
+# ctest runs as many tests at once as there are cores: each on one thread (the threads tests set
+# their own counts), so that the runs do not oversubscribe the cores.
+OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} ctest --test-dir build --output-on-failure -j "$(nproc)" | tee build/ctest_last.log
 status=${PIPESTATUS[0]}
 set -e
 grep -E '^[0-9]+% tests passed' build/ctest_last.log || echo "test.sh: ctest ended with status $status before its summary"

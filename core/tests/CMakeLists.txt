@@ -17,6 +17,7 @@ set_target_properties(not_a_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${test_p
                                               OUTPUT_NAME quicksand_not_a_plugin)
 
 add_executable(core_tests
+  thread_choice_test.cpp
   did_you_mean_test.cpp
   json_pointer_test.cpp
   loader_test.cpp

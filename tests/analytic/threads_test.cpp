@@ -90,5 +90,20 @@ TEST(Threads, AVansCoupledShearEndsBitwiseEqualOnOneTwoAndThreeThreads) {
   expect_same_bits_on_1_2_and_3_threads("vans", {{"type", "vans_incompressible"}});
 }
 
+// Without /run/threads and OMP_NUM_THREADS a run takes the CPUs its affinity mask allows: one
+// under `taskset -c 0`; the log says so.
+TEST(Threads, ARunTakesTheCpusOfItsAffinityMask) {
+  TempDir dir("threads");
+  dir.write("small.json", small_case());
+  const auto o = run_shell("env -u OMP_NUM_THREADS taskset -c 0 " + cli() + " run small.json --output out", dir.path());
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const json t = json::parse(read_file(dir.path() / "out" / "resolved.json"))["provenance"]["derived"]["threads"];
+  EXPECT_EQ(t["used"], 1);
+  EXPECT_EQ(t["cores_available"], 1);
+  EXPECT_EQ(t["from"], "cores available");
+  EXPECT_NE(read_file(dir.path() / "out" / "run.log").find("threads: 1 (from cores available; 1 core(s) available"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace quicksand::test

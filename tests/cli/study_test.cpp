@@ -3,7 +3,9 @@
 // whose shear stress refers to the fit. Partial runs resume, interrupted cases continue from
 // their checkpoints, and at most `jobs` cases run at once.
 #include <gmock/gmock.h>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <sched.h>
 
 #include <algorithm>
 #include <fstream>
@@ -81,6 +83,36 @@ int count(const std::vector<std::string>& lines, const std::string& what) {
   int n = 0;
   for (const auto& l : lines) n += l.find(what) != std::string::npos;
   return n;
+}
+
+// The cases of a stage share the cores: each gets OMP_NUM_THREADS = max(1, cores / cases at
+// once) (docs/parallel.md), or --threads; study.log says which, and each case's resolved.json
+// records the threads it used.
+TEST(Study, CasesShareTheCoresOrTakeTheThreadsTheyAreGiven) {
+  TempDir dir("study");
+  write_cases(dir);
+  const fs::path out = dir.path() / "study_output";
+  auto used = [&](const std::string& folder) {
+    const auto r = json::parse(read_file(out / folder / "resolved.json"))["provenance"]["derived"]["threads"];
+    return std::make_pair(r["used"].get<int>(), r["from"].get<std::string>());
+  };
+  // --threads 3 (more than this machine's cores: told otherwise), one case only.
+  auto o = run_shell("env -u OMP_NUM_THREADS " + cli() + " study study.json --most-cases 1 --threads 3", dir.path());
+  EXPECT_EQ(used("consolidate/case"), std::make_pair(3, std::string("OMP_NUM_THREADS")));
+  EXPECT_EQ(count(log_lines(out / "study.log"), "# stage consolidate: 1 case(s) at once, 3 thread(s) each"), 1);
+  // By default: the two calibrations run side by side (jobs 2) and split the cores.
+  cpu_set_t mask;
+  CPU_ZERO(&mask);
+  ASSERT_EQ(sched_getaffinity(0, sizeof mask, &mask), 0);
+  const int each = std::max(1, CPU_COUNT(&mask) / 2);
+  o = run_shell("env -u OMP_NUM_THREADS " + cli() + " study study.json --most-cases 2", dir.path());
+  EXPECT_EQ(count(log_lines(out / "study.log"), fmt::format("# stage calibrate: 2 case(s) at once, {} thread(s) each", each)), 1);
+  for (const auto& e : fs::directory_iterator(out / "calibrate"))
+    if (fs::exists(e.path() / "resolved.json"))
+      EXPECT_EQ(used("calibrate/" + e.path().filename().string()), std::make_pair(each, std::string("OMP_NUM_THREADS")));
+  // The driver's own OMP_NUM_THREADS is passed on untouched.
+  o = run_shell("OMP_NUM_THREADS=1 " + cli() + " study study.json --most-cases 1", dir.path());
+  EXPECT_EQ(count(log_lines(out / "study.log"), "OMP_NUM_THREADS as set"), 1);
 }
 
 TEST(Study, RunsResumesAndFitsMohrCoulomb) {

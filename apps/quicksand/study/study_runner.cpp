@@ -27,6 +27,7 @@
 #include "../output_folder.hpp"
 #include "../signals.hpp"
 #include "quicksand/errors.hpp"
+#include "quicksand/parallel/threads.hpp"
 
 namespace quicksand::cli::study {
 
@@ -90,12 +91,14 @@ bool wait_for_folder(const fs::path& output, double most) {
 // Runs `command` with /bin/sh in a child process that gets SIGTERM when the study's driver dies
 // (a killed driver leaves no orphaned case: each ends cleanly, with its checkpoint); the first
 // SIGINT, SIGTERM or SIGHUP the driver receives is passed on. The case learns the driver's pid
-// (QUICKSAND_STUDY_DRIVER): the death signal comes once for each of the driver's threads as they
+// (QUICKSAND_STUDY_DRIVER) and, unless `threads` is 0, its OMP_NUM_THREADS: the death signal comes once for each of the driver's threads as they
 // die (the worker thread that forked, then the others), and only the first may count. Returns the
 // child's wait status.
-int run_case_process(const std::string& command) {
+int run_case_process(const std::string& command, std::size_t threads) {
   const pid_t parent = ::getpid();
-  const std::string script = "QUICKSAND_STUDY_DRIVER=" + std::to_string(parent) + "; export QUICKSAND_STUDY_DRIVER; exec " + command;
+  std::string script = "QUICKSAND_STUDY_DRIVER=" + std::to_string(parent) + "; export QUICKSAND_STUDY_DRIVER; ";
+  if (threads > 0) script += "OMP_NUM_THREADS=" + std::to_string(threads) + "; export OMP_NUM_THREADS; ";
+  script += "exec " + command;
   const pid_t child = ::fork();
   if (child < 0) return -1;
   if (child == 0) {
@@ -206,6 +209,14 @@ std::string case_command(const Stage& stage, const StudyCase& c, const Scope& sc
   return command;
 }
 
+// OMP_NUM_THREADS for the cases of a stage run `workers` at a time: --threads, else the cores
+// divided among them; 0 (the cases inherit the variable) where the driver's environment sets it.
+std::size_t threads_per_case(const RunLimits& limits, std::size_t workers) {
+  if (limits.threads) return *limits.threads;
+  if (std::getenv("OMP_NUM_THREADS") != nullptr) return 0;
+  return case_threads(parallel::cores_available(), workers);
+}
+
 Scope base_scope() {
   Scope scope;
   scope.functions["sqrt"] = [](double x) { return std::sqrt(x); };
@@ -219,6 +230,11 @@ class Log {
     std::lock_guard<std::mutex> lock(mutex_);
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     out_ << fmt::format("{:.3f} {} {}/{} running={}\n", t, event, c.stage, c.name, running) << std::flush;
+  }
+  /// A line about the study itself, as "# TEXT".
+  void note(const std::string& text) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    out_ << "# " << text << "\n" << std::flush;
   }
 
  private:
@@ -251,6 +267,7 @@ std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const Ru
   const std::size_t jobs = limits.jobs.value_or(plan.jobs);
   std::size_t started = 0, incomplete = 0;
   std::atomic<bool> stop{false};  // Ctrl-C (or a TERM, a HUP) ended a case or reached the driver: start no other
+  std::size_t threads = 0;        // OMP_NUM_THREADS of the stage's cases (0: inherited)
   Scope scope = base_scope();
   for (const auto& stage : plan.stages) {
     std::vector<const StudyCase*> todo;
@@ -285,16 +302,20 @@ std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const Ru
           command += " --restart " + quote(checkpoint->string());
         fs::create_directories(c.output.parent_path());
         log.line(checkpoint ? "resume" : "start", c, ++running);
-        const int rc = run_case_process(command + " > " + quote(c.output.string() + ".log") + " 2>&1");
+        const int rc = run_case_process(command + " > " + quote(c.output.string() + ".log") + " 2>&1", threads);
         if (interrupted_by_user(rc) || pending_signal() != 0) stop = true;
         log.line(rc == 0 ? "done" : stop ? "interrupted" : fmt::format("exit-{}", rc), c, --running);
       }
     };
-    std::vector<std::thread> threads;
+    std::vector<std::thread> workers_running;
     // No more threads than cases: a study's "jobs": 1e9 must not start a billion threads.
     const std::size_t workers = std::clamp<std::size_t>(jobs, 1, std::max<std::size_t>(1, todo.size()));
-    for (std::size_t w = 0; w < workers; ++w) threads.emplace_back(worker);
-    for (auto& t : threads) t.join();
+    threads = threads_per_case(limits, workers);
+    if (!todo.empty())
+      log.note(fmt::format("stage {}: {} case(s) at once, {}", stage.name, workers,
+                           threads ? fmt::format("{} thread(s) each", threads) : "OMP_NUM_THREADS as set"));
+    for (std::size_t w = 0; w < workers; ++w) workers_running.emplace_back(worker);
+    for (auto& t : workers_running) t.join();
     bool complete = true;
     for (const auto& c : stage.cases) {
       const std::string status = status_of(c.output);
@@ -305,6 +326,10 @@ std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const Ru
   }
   write_summary(plan, scope);
   return incomplete;
+}
+
+std::size_t case_threads(std::size_t cores, std::size_t workers) {
+  return std::max<std::size_t>(1, cores / std::max<std::size_t>(1, workers));
 }
 
 std::vector<std::string> checkable_sets(const Stage& stage, const StudyCase& c, const StudyPlan& plan) {

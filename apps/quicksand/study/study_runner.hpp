@@ -14,7 +14,12 @@ namespace quicksand::cli::study {
 struct RunLimits {
   std::optional<std::size_t> jobs;        ///< overrides the study's jobs
   std::optional<std::size_t> most_cases;  ///< stop after starting this many case runs (a partial run)
+  std::optional<std::size_t> threads;     ///< threads per case; absent: case_threads()
 };
+
+/// The threads each case gets when `workers` cases run at once on `cores` cores:
+/// max(1, cores / workers), so that workers x threads <= cores (a case's own /run/threads wins).
+std::size_t case_threads(std::size_t cores, std::size_t workers);
 
 /// Runs the plan's stages in order, the cases of a stage up to `jobs` at a time, each as
 /// `quicksand run` into its output folder. A case whose folder says "completed" (or "diverged")
@@ -22,7 +27,9 @@ struct RunLimits {
 /// mohr_coulomb fits tau = c + mu sigma_n over its cases' steady states, and later stages may
 /// use tau_ss(sigma), mu_mc and c_mc in their expressions. Writes study.log (every start and
 /// end), mohr_coulomb.json and summary.csv / summary.md in the plan's output folder. Returns the
-/// number of cases that did not complete.
+/// number of cases that did not complete. Each case runs with OMP_NUM_THREADS set to
+/// `limits.threads`, else case_threads() of the cores available and the cases at once, unless
+/// the driver's environment sets OMP_NUM_THREADS itself (then the cases inherit it).
 std::size_t run_study(const StudyPlan& plan, const std::filesystem::path& quicksand, const RunLimits& limits);
 
 /// The `--set` texts of case `c` that can be computed before any stage has run (an expression
