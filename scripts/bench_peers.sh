@@ -1,15 +1,20 @@
 #!/usr/bin/env bash
 # DEM throughput side by side with LIGGGHTS and LAMMPS (Debian packages) on the peers' settled
-# beds, in one sitting: for each repeat and bed size, the peers' own bench run
-# (their driver, 1 rank) and `quicksand bench` with the same model and step counts, then medians
-# and ratios as a Markdown table. Needs a built tree (scripts/setup.sh) and the optional peer
-# benchmark data with their driver (not part of this repository; PEERS, by default
-# ../shared/peers beside the checkout).
-# Usage: scripts/bench_peers.sh [SIZES="10k 50k 100k"] [REPS=3] [WORK=build/bench] [PEERS=../shared/peers]
+# beds, in one sitting: for each repeat, bed size and core count, the peers' own bench run
+# (their driver, on that many MPI ranks) and `quicksand bench` with the same model and step
+# counts on that many threads, then medians and ratios as a Markdown table. Needs a built tree
+# (scripts/setup.sh) and the optional peer benchmark data with their driver (not part of this
+# repository; PEERS, by default ../shared/peers beside the checkout). SCALAR=1 adds the scalar
+# contact path (QUICKSAND_NO_AVX2=1) on one thread.
+# Usage: scripts/bench_peers.sh [SIZES="10k 50k 100k"] [CORES="1 2"] [REPS=3] [SCALAR=0] [WORK=build/bench] [PEERS=../shared/peers]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 sizes=${SIZES:-"10k 50k 100k"}
 reps=${REPS:-3}
+cores=${CORES:-"1 2"}
+scalar=${SCALAR:-0}
+# The peers' driver starts mpirun for more than one rank; this machine's sessions run as root.
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 work=$(mkdir -p "${WORK:-$root/build/bench}" && cd "${WORK:-$root/build/bench}" && pwd)
 peers_src=${PEERS:-$root/../shared/peers}
 cli=$root/build/bin/quicksand
@@ -36,21 +41,25 @@ make_case() { python3 "$root/scripts/peer_case.py" "$1" "$2"; }
 for rep in $(seq 1 "$reps"); do
   for size in $sizes; do
     read -r neq nrun <<<"$(steps_of "$size")"
-    for code in liggghts lammps; do
-      (cd "$work/peers" && ./run_bench.sh bench "$code" "$size" 1 "$rep" > /dev/null)
-      cp "$work/peers/logs/bench_${code}_${size}_mu0.0_np1_rep${rep}.log" "$work/"
-    done
     make_case "$work/peers/data/settled_${size}_mu0.0.data" "$work/case_${size}.json"
-    "$cli" bench "$work/case_${size}.json" --warmup "$neq" --steps "$nrun" | tee "$work/bench_quicksand_${size}_rep${rep}.txt"
-    # The same binary with its run-time AVX2 contact path switched off (the scalar path).
-    QUICKSAND_NO_AVX2=1 "$cli" bench "$work/case_${size}.json" --warmup "$neq" --steps "$nrun" |
-      tee "$work/bench_scalar_${size}_rep${rep}.txt"
+    for np in $cores; do
+      for code in liggghts lammps; do
+        (cd "$work/peers" && ./run_bench.sh bench "$code" "$size" "$np" "$rep" > /dev/null)
+        cp "$work/peers/logs/bench_${code}_${size}_mu0.0_np${np}_rep${rep}.log" "$work/"
+      done
+      "$cli" bench "$work/case_${size}.json" --warmup "$neq" --steps "$nrun" --set /run/threads="$np" |
+        tee "$work/bench_quicksand_${size}_np${np}_rep${rep}.txt"
+    done
+    if [ "$scalar" = 1 ]; then  # the same binary with its run-time AVX2 contact path switched off
+      QUICKSAND_NO_AVX2=1 "$cli" bench "$work/case_${size}.json" --warmup "$neq" --steps "$nrun" --set /run/threads=1 |
+        tee "$work/bench_scalar_${size}_rep${rep}.txt"
+    fi
   done
 done
 
-python3 - "$work" "$sizes" <<'PY'
+python3 - "$work" "$sizes" "$cores" <<'PY'
 import glob, os, re, statistics, sys
-work, sizes = sys.argv[1], sys.argv[2].split()
+work, sizes, cores = sys.argv[1], sys.argv[2].split(), sys.argv[3].split()
 def peer(path):
     t = open(path).read().split("TIMED_RUN_BEGIN", 1)[1]
     m = re.search(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", t)
@@ -59,21 +68,31 @@ def peer(path):
 def ours(path):
     line = open(path).read()
     return float(re.search(r"particle_steps_per_s=(\S+)", line).group(1)), line
-print("| bed | N | LIGGGHTS 1 core | LAMMPS 1 core | quicksand 1 core | quicksand / best peer | quicksand, scalar path | scalar / best peer | quicksand phase split (neighbour / contact / integration s) | Z at end (quicksand) | peak memory per particle |")
+def median(paths, read):
+    values = [read(p) for p in sorted(glob.glob(paths))]
+    return values
+print("| bed | N | cores | LIGGGHTS (ranks) | LAMMPS (ranks) | quicksand (threads) | quicksand / best peer | quicksand vs its 1 thread | quicksand phase split (neighbour / contact / integration s) | Z at end (quicksand) | peak memory per particle |")
 print("|---|---|---|---|---|---|---|---|---|---|---|")
+one = {}
 for size in sizes:
-    lig = [peer(p) for p in sorted(glob.glob(f"{work}/bench_liggghts_{size}_mu0.0_np1_rep*.log"))]
-    lmp = [peer(p) for p in sorted(glob.glob(f"{work}/bench_lammps_{size}_mu0.0_np1_rep*.log"))]
-    qs = [ours(p) for p in sorted(glob.glob(f"{work}/bench_quicksand_{size}_rep*.txt"))]
-    sc = [ours(p)[0] for p in sorted(glob.glob(f"{work}/bench_scalar_{size}_rep*.txt"))]
-    if not (lig and lmp and qs and sc):
-        continue
-    m_lig, m_lmp, m_qs = statistics.median(lig), statistics.median(lmp), statistics.median([q[0] for q in qs])
-    m_sc, best = statistics.median(sc), max(m_lig, m_lmp)
-    last = qs[-1][1]
-    get = lambda k: re.search(k + r"=(\S+)", last).group(1)
-    print(f"| {size} | {get('particles')} | {m_lig:.3g} | {m_lmp:.3g} | {m_qs:.3g} | {m_qs / best:.2f} | {m_sc:.3g} | "
-          f"{m_sc / best:.2f} | {get('neighbour_s')} / {get('contact_s')} / {get('integration_s')} | {get('Z')} | "
-          f"{float(get('bytes_per_particle')) / 1000:.1f} kB |")
-print(f"\nmedians of {len(qs)} repeats, particle-steps per second, one sitting")
+    for np in cores:
+        lig = median(f"{work}/bench_liggghts_{size}_mu0.0_np{np}_rep*.log", peer)
+        lmp = median(f"{work}/bench_lammps_{size}_mu0.0_np{np}_rep*.log", peer)
+        qs = median(f"{work}/bench_quicksand_{size}_np{np}_rep*.txt", ours)
+        if not (lig and lmp and qs):
+            continue
+        m_lig, m_lmp, m_qs = statistics.median(lig), statistics.median(lmp), statistics.median([q[0] for q in qs])
+        best = max(m_lig, m_lmp)
+        if np == "1":
+            one[size] = m_qs
+        scaling = f"{m_qs / one[size]:.2f}" if size in one else "-"
+        last = qs[-1][1]
+        get = lambda k: re.search(k + r"=(\S+)", last).group(1)
+        print(f"| {size} | {get('particles')} | {np} | {m_lig:.3g} | {m_lmp:.3g} | {m_qs:.3g} | {m_qs / best:.2f} | {scaling} | "
+              f"{get('neighbour_s')} / {get('contact_s')} / {get('integration_s')} | {get('Z')} | "
+              f"{float(get('bytes_per_particle')) / 1000:.1f} kB |")
+    sc = median(f"{work}/bench_scalar_{size}_rep*.txt", ours)
+    if sc:
+        print(f"| {size} | scalar path, 1 thread | 1 | | | {statistics.median([q[0] for q in sc]):.3g} | | | | | |")
+print(f"\nmedians of {len(glob.glob(work + '/bench_quicksand_*_np1_rep*.txt')) // max(1, len(sizes))} repeats, particle-steps per second, one sitting")
 PY

@@ -22,7 +22,9 @@ void estimate_component(const std::vector<double>& v, const std::vector<double>&
     const double weight = motion[i] == ParticleMotion::free ? h : 0.0;
     o[i] = vi[i] + weight * (fi[i] / mi[i] + g);
   }
-  for (std::size_t k = 0; k < total - n; ++k) o[n + k] = o[p.owner[k]];
+  const std::size_t ghosts = total - n;
+#pragma omp parallel for schedule(static) if (ghosts >= parallel::threshold())
+  for (std::size_t k = 0; k < ghosts; ++k) o[n + k] = o[p.owner[k]];
 }
 }  // namespace
 

@@ -64,12 +64,20 @@ void ParticleArrays::add(const ParticleSeed& seed, double density) {
   body[i] = -1;
 }
 
+// Locals and ghosts are split among the threads separately, as the loops that then add the
+// forces split them, so that each thread clears the lines it writes next.
 void ParticleArrays::clear_forces() {
-  const std::size_t n = total();
+  const std::size_t n = local_, g = total() - local_;
   double* __restrict f[6] = {fx.data(), fy.data(), fz.data(), tx.data(), ty.data(), tz.data()};
-#pragma omp parallel for schedule(static) if (n >= parallel::threshold())
-  for (std::size_t i = 0; i < n; ++i)
-    for (auto* component : f) component[i] = 0.0;
+#pragma omp parallel if (total() >= parallel::threshold())
+  {
+#pragma omp for schedule(static) nowait
+    for (std::size_t i = 0; i < n; ++i)
+      for (auto* component : f) component[i] = 0.0;
+#pragma omp for schedule(static)
+    for (std::size_t k = 0; k < g; ++k)
+      for (auto* component : f) component[n + k] = 0.0;
+  }
 }
 
 void ParticleArrays::clear_ghosts() {

@@ -105,9 +105,11 @@ inline std::size_t screen_pairs(const ParticleArrays& p, dem::PairList& pairs, s
 
 /// One block of touching pairs in structure-of-arrays form: the force pass gathers a block,
 /// evaluates it lane by lane in a loop without indirection or branches (which the compiler
-/// vectorises), then scatters it.
+/// vectorises), then scatters it. Page-aligned: with the threads' blocks side by side in one
+/// vector, a block at another offset within its page ran its arithmetic 45 % slower (stores
+/// falsely aliasing loads 4 kB apart), which made one thread of two the straggler.
 template <class C>
-struct PairBlock {
+struct alignas(4096) PairBlock {
   static constexpr std::size_t lanes = 32;
   // gathered: centre offset j - i, radii, masses and whether free (1/0), relative velocity, spins, spring
   double rx[lanes], ry[lanes], rz[lanes], ri[lanes], rj[lanes], mi[lanes], mj[lanes], free_i[lanes], free_j[lanes];
