@@ -1,5 +1,7 @@
 #include "quicksand/dem/rigid_plates.hpp"
 
+#include "quicksand/parallel/threads.hpp"
+
 namespace quicksand::dem {
 
 void gather_plate_forces(const ParticleArrays& p, std::vector<RigidPlate>& plates) {
@@ -27,7 +29,9 @@ void plate_drift(ParticleArrays& p, std::vector<RigidPlate>& plates, double dt) 
   if (plates.empty()) return;
   for (auto& plate : plates)
     for (int k = 0; k < 3; ++k) plate.displacement[k] += dt * plate.velocity[k];
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  const std::size_t n = p.size();
+#pragma omp parallel for schedule(static) if (n >= parallel::threshold())  // each member on its own
+  for (std::size_t i = 0; i < n; ++i) {
     if (p.body[i] < 0) continue;
     const auto& v = plates[static_cast<std::size_t>(p.body[i])].velocity;
     p.vx[i] = v[0], p.vy[i] = v[1], p.vz[i] = v[2];
