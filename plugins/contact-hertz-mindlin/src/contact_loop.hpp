@@ -354,6 +354,12 @@ struct ContactScratch {
   std::vector<std::uint32_t> first_entry, entries;  ///< per particle, its candidate pairs (2k + side)
   std::uint64_t entries_generation = ~std::uint64_t{0};
   std::size_t entries_particles = 0;
+  // The split by owner (threaded_contact_loop.hpp), for `owner_threads` threads and this list:
+  bool by_owner = false;                 ///< the list is ordered by i, all i local: the split applies
+  std::size_t owner_threads = 0;
+  std::vector<std::size_t> first_pair;   ///< per thread: its first pair (i in its range of the locals)
+  std::vector<std::uint8_t> interior;    ///< per particle: 1 when every partner is in its thread's range or a ghost
+  std::vector<std::uint32_t> boundary;   ///< the particles that are not interior (ghosts included), ascending
 };
 
 /// The serial force pass of add_contact_forces(): screening, then the touching pairs in list

@@ -18,12 +18,12 @@ namespace quicksand::contact {
 
 /// Lists, for every particle (locals and ghosts, `particles` of them), its candidate pairs in
 /// the order of `pairs`: entry 2k for pair k where it is i, 2k + 1 where it is j. Rebuilt only
-/// when the list changed (PairList::generation).
+/// when the list changed (PairList::generation); returns whether it was.
 template <class C>
-void index_pairs_by_particle(const dem::PairList& pairs, std::size_t particles, ContactScratch<C>& s) {
+bool index_pairs_by_particle(const dem::PairList& pairs, std::size_t particles, ContactScratch<C>& s) {
   if (s.entries_generation == pairs.generation && s.entries_particles == particles &&
       s.entries.size() == 2 * pairs.size())
-    return;
+    return false;
   const std::size_t n = pairs.size();
   s.first_entry.assign(particles + 1, 0);
   for (std::size_t k = 0; k < n; ++k) ++s.first_entry[pairs.i[k] + 1], ++s.first_entry[pairs.j[k] + 1];
@@ -36,6 +36,43 @@ void index_pairs_by_particle(const dem::PairList& pairs, std::size_t particles, 
   }
   s.entries_generation = pairs.generation;
   s.entries_particles = particles;
+  return true;
+}
+
+/// Splits the pairs by the owner of i when the list allows it (ordered by i, every i local, as
+/// the neighbour build makes it): thread t owns the locals of parallel::my_share() and the pairs
+/// whose i it owns. A particle is interior when every partner is owned by its thread or is a
+/// ghost; then only that thread ever adds to it, in the pairs' order, so it can add each force
+/// as it is evaluated. The others (and every ghost) take the stored shares. Recomputed with the
+/// pair index or when the thread count changes.
+template <class C>
+void split_by_owner(const dem::PairList& pairs, std::size_t locals, std::size_t particles, std::size_t threads,
+                    ContactScratch<C>& s, bool index_rebuilt) {
+  if (!index_rebuilt && s.owner_threads == threads) return;
+  s.owner_threads = threads;
+  const std::size_t n = pairs.size();
+  s.by_owner = true;
+  for (std::size_t k = 0; k < n && s.by_owner; ++k)
+    s.by_owner = pairs.i[k] < locals && (k == 0 || pairs.i[k - 1] <= pairs.i[k]);
+  if (!s.by_owner) return;
+  std::vector<std::uint32_t> owner(locals);
+  for (std::size_t t = 0; t < threads; ++t)
+    for (std::size_t q = locals * t / threads; q < locals * (t + 1) / threads; ++q) owner[q] = static_cast<std::uint32_t>(t);
+  s.interior.assign(particles, 0);
+  std::fill(s.interior.begin(), s.interior.begin() + static_cast<std::ptrdiff_t>(locals), 1);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = pairs.i[k], j = pairs.j[k];
+    if (j < locals && owner[i] != owner[j]) s.interior[i] = s.interior[j] = 0;
+  }
+  s.boundary.clear();
+  for (std::size_t q = 0; q < particles; ++q)
+    if (!s.interior[q]) s.boundary.push_back(static_cast<std::uint32_t>(q));
+  s.first_pair.assign(threads + 1, n);
+  for (std::size_t t = 0, k = 0; t < threads; ++t) {
+    const std::size_t lo = locals * t / threads;
+    while (k < n && pairs.i[k] < lo) ++k;
+    s.first_pair[t] = k;
+  }
 }
 
 /// Screening by the calling thread of its share [first, last) of the candidate pairs, in two
@@ -112,6 +149,40 @@ void evaluate_touching(ContactView& view, const PairTable<C>& table, Rolling rol
     s.shares[first + l] = signed_share(store_lane(b, l, pairs, s.touching[first + l], rolling));
 }
 
+/// evaluate_touching() for the split by owner: the calling thread owns the pairs, so it adds
+/// each force to an interior end at once and stores the share only where an end is not interior.
+template <class C, class Kernel>
+void evaluate_owned(ContactView& view, const PairTable<C>& table, Rolling rolling, const DashpotVelocities& d,
+                    ContactScratch<C>& s, PairBlock<C>& b, std::size_t first, std::size_t count, Kernel& kernel) {
+  auto& p = view.particles;
+  auto& pairs = view.pairs;
+  const std::uint8_t* interior = s.interior.data();
+  auto apply = [&](std::size_t l, std::size_t t) {
+    const std::size_t k = s.touching[t], i = pairs.i[k], j = pairs.j[k];
+    const PairShare share = store_lane(b, l, pairs, k, rolling);
+    if (interior[i]) {
+      p.fx[i] += share.force[0], p.fy[i] += share.force[1], p.fz[i] += share.force[2];
+      p.tx[i] += share.torque_i[0], p.ty[i] += share.torque_i[1], p.tz[i] += share.torque_i[2];
+    }
+    if (interior[j]) {
+      p.fx[j] -= share.force[0], p.fy[j] -= share.force[1], p.fz[j] -= share.force[2];
+      p.tx[j] += share.torque_j[0], p.ty[j] += share.torque_j[1], p.tz[j] += share.torque_j[2];
+    }
+    if (!(interior[i] & interior[j])) s.shares[t] = signed_share(share);
+  };
+  if (!use_avx2_path()) {
+    for (std::size_t t = first; t < first + count; ++t) {
+      gather_lane(b, 0, p, d, pairs, table, s.touching[t]);
+      evaluate_lane(b, 0, view.dt, *b.coefficients[0], kernel);
+      apply(0, t);
+    }
+    return;
+  }
+  for (std::size_t l = 0; l < count; ++l) gather_lane(b, l, p, d, pairs, table, s.touching[first + l]);
+  evaluate_gathered(b, count, view.dt, kernel);
+  for (std::size_t l = 0; l < count; ++l) apply(l, first + l);
+}
+
 /// Adds to particles [first, last) the shares of their candidate pairs, in the pairs' order:
 /// without a branch, a pair that does not touch adding the zero share (a sum of contact forces
 /// starts at +0 and so never is -0, the one value that adding +0 changes).
@@ -132,6 +203,12 @@ void add_shares(ParticleArrays& p, const ContactScratch<C>& s, std::size_t first
   }
 }
 
+/// add_shares() for the particles boundary[first, last).
+template <class C>
+void add_boundary_shares(ParticleArrays& p, const ContactScratch<C>& s, std::size_t first, std::size_t last) {
+  for (std::size_t b = first; b < last; ++b) add_shares(p, s, s.boundary[b], s.boundary[b] + 1);
+}
+
 /// The pairs' part of add_contact_forces() on the threads of parallel::threads_in_use():
 /// screening, evaluation in blocks, and each particle's sum of its shares, each split among the
 /// threads; bitwise what add_pair_forces_serial() gives.
@@ -141,7 +218,8 @@ void add_pair_forces_threaded(ContactView& view, const PairTable<C>& table, Roll
   auto& p = view.particles;
   auto& pairs = view.pairs;
   const std::size_t n = pairs.size(), threads = parallel::threads_in_use();
-  index_pairs_by_particle(pairs, p.total(), s);
+  const bool rebuilt = index_pairs_by_particle(pairs, p.total(), s);
+  split_by_owner(pairs, p.size(), p.total(), threads, s, rebuilt);
   const auto no_share = static_cast<std::uint32_t>(n);  // shares[n] stays zero
   if (s.slot.size() < n) s.slot.resize(n);
   if (s.touching.size() < n) s.touching.resize(n);
@@ -152,10 +230,11 @@ void add_pair_forces_threaded(ContactView& view, const PairTable<C>& table, Roll
   s.counted.assign(threads, 0);
   const DashpotVelocities d = dashpot_velocities(view);
   constexpr std::size_t lanes = PairBlock<C>::lanes;
+  const bool by_owner = s.by_owner;
 #pragma omp parallel num_threads(threads)
   {
     const std::size_t me = parallel::my_thread();
-    const auto [first, last] = parallel::my_share(n);
+    const auto [first, last] = by_owner ? std::pair{s.first_pair[me], s.first_pair[me + 1]} : parallel::my_share(n);
     const std::size_t count = screen_share(p, pairs, s, first, last);
     s.counted[me] = count;
 #pragma omp barrier
@@ -163,17 +242,25 @@ void add_pair_forces_threaded(ContactView& view, const PairTable<C>& table, Roll
     for (std::size_t t = 0; t < threads; ++t) (t < me ? offset : touching) += s.counted[t];
     touching += offset;
     place_share(s, first, last, count, offset, no_share);
+    if (by_owner) {  // each thread its own pairs, in order; no barrier needed before: only it reads them
+      for (std::size_t from = offset; from < offset + count; from += lanes)
+        evaluate_owned(view, table, rolling, d, s, s.blocks[me], from, std::min(lanes, offset + count - from), kernel);
 #pragma omp barrier
-    const std::size_t blocks = (touching + lanes - 1) / lanes;
+      const auto [lo, hi] = parallel::my_share(s.boundary.size());
+      add_boundary_shares(p, s, lo, hi);
+    } else {
+#pragma omp barrier
+      const std::size_t blocks = (touching + lanes - 1) / lanes;
 #pragma omp for schedule(static)
-    for (std::size_t block = 0; block < blocks; ++block) {
-      const std::size_t from = block * lanes;
-      evaluate_touching(view, table, rolling, d, s, s.blocks[me], from, std::min(lanes, touching - from), kernel);
-    }  // (a barrier: every share is stored before any particle sums them)
-    const auto [lo, hi] = parallel::my_share(p.size());  // the locals as the integration splits them
-    add_shares(p, s, lo, hi);
-    const auto [glo, ghi] = parallel::my_share(p.total() - p.size());  // the ghosts as update_ghosts() does
-    add_shares(p, s, p.size() + glo, p.size() + ghi);
+      for (std::size_t block = 0; block < blocks; ++block) {
+        const std::size_t from = block * lanes;
+        evaluate_touching(view, table, rolling, d, s, s.blocks[me], from, std::min(lanes, touching - from), kernel);
+      }  // (a barrier: every share is stored before any particle sums them)
+      const auto [lo, hi] = parallel::my_share(p.size());  // the locals as the integration splits them
+      add_shares(p, s, lo, hi);
+      const auto [glo, ghi] = parallel::my_share(p.total() - p.size());  // the ghosts as update_ghosts() does
+      add_shares(p, s, p.size() + glo, p.size() + ghi);
+    }
   }
 }
 
