@@ -1,5 +1,6 @@
 // Threads do not change the result (docs/parallel.md): a sheared, fluid-coupled bed run on 1, 2
-// and 3 threads (3 oversubscribes this 2-core machine) ends with checkpoints equal byte for byte.
+// and 3 threads (3 oversubscribes this 2-core machine), and on 3 asked for with only 2 allowed,
+// ends with checkpoints equal byte for byte.
 // QUICKSAND_PARALLEL_THRESHOLD=1 makes every parallel loop split even this small case, so each
 // thread's share boundary falls inside the particles, pairs, ghosts and walls many times.
 #include <gtest/gtest.h>
@@ -67,14 +68,20 @@ void expect_same_bits_on_1_2_and_3_threads(const std::string& name, const json& 
     EXPECT_EQ(resolved["provenance"]["derived"]["threads"]["used"], threads);
     EXPECT_EQ(resolved["provenance"]["derived"]["threads"]["from"], "/run/threads");
   }
+  // Three threads asked for, two allowed (OMP_THREAD_LIMIT): a team smaller than the split.
+  const auto limited = run_shell("OMP_THREAD_LIMIT=2 QUICKSAND_PARALLEL_THRESHOLD=1 " + cli() + " run " + name +
+                                     ".json --output t4 --set /run/threads=3",
+                                 dir.path());
+  ASSERT_EQ(limited.exit_code, 0) << limited.err;
   const auto names = checkpoints(dir.path() / "t1");
   ASSERT_EQ(names.size(), 2u) << "one at half time, one at the end";
-  for (int threads : {2, 3}) {
+  for (int threads : {2, 3, 4}) {  // (t4: the limited team)
     const fs::path other = dir.path() / ("t" + std::to_string(threads));
     ASSERT_EQ(checkpoints(other), names);
     for (const auto& file : names)
       EXPECT_TRUE(read_file(dir.path() / "t1" / "checkpoints" / file) == read_file(other / "checkpoints" / file))
-          << file << ": " << threads << " threads end differently from one";
+          << file << ": " << (threads == 4 ? "3 threads asked, 2 allowed" : std::to_string(threads) + " threads")
+          << " end differently from one";
   }
   // The case did what it should exercise: rebuilds and a plate that moved.
   const json resolved = json::parse(read_file(dir.path() / "t1" / "resolved.json"));

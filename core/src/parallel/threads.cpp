@@ -80,6 +80,14 @@ std::size_t my_thread() {
 #endif
 }
 
+std::size_t team_size() {
+#ifdef _OPENMP
+  return static_cast<std::size_t>(omp_get_num_threads());
+#else
+  return 1;
+#endif
+}
+
 void use_threads(std::size_t threads) {
 #ifdef _OPENMP
   omp_set_num_threads(static_cast<int>(threads < 1 ? 1 : threads));

@@ -209,9 +209,11 @@ void add_boundary_shares(ParticleArrays& p, const ContactScratch<C>& s, std::siz
   for (std::size_t b = first; b < last; ++b) add_shares(p, s, s.boundary[b], s.boundary[b] + 1);
 }
 
-/// The pairs' part of add_contact_forces() on the threads of parallel::threads_in_use():
-/// screening, evaluation in blocks, and each particle's sum of its shares, each split among the
-/// threads; bitwise what add_pair_forces_serial() gives.
+/// The pairs' part of add_contact_forces() on the threads of parallel::threads_in_use(),
+/// bitwise what add_pair_forces_serial() gives. Split by owner (split_by_owner()): each thread
+/// screens and evaluates its own pairs in order, adding forces to its interior particles at
+/// once; after a barrier the other particles sum their stored shares. Otherwise (a list not
+/// ordered by i) every pair's share is stored and every particle sums its own.
 template <class C, class Kernel>
 void add_pair_forces_threaded(ContactView& view, const PairTable<C>& table, Rolling rolling, ContactScratch<C>& s,
                               Kernel& kernel) {
@@ -234,21 +236,34 @@ void add_pair_forces_threaded(ContactView& view, const PairTable<C>& table, Roll
 #pragma omp parallel num_threads(threads)
   {
     const std::size_t me = parallel::my_thread();
-    const auto [first, last] = by_owner ? std::pair{s.first_pair[me], s.first_pair[me + 1]} : parallel::my_share(n);
-    const std::size_t count = screen_share(p, pairs, s, first, last);
-    s.counted[me] = count;
+    if (by_owner) {
+      // Range r (of `threads`) is handled by thread r mod team: the team may be smaller than
+      // asked for (OMP_THREAD_LIMIT), and one thread handling several whole ranges keeps every
+      // interior particle to one thread.
+      const std::size_t team = parallel::team_size();
+      for (std::size_t r = me; r < threads; r += team)
+        s.counted[r] = screen_share(p, pairs, s, s.first_pair[r], s.first_pair[r + 1]);
 #pragma omp barrier
-    std::size_t offset = 0, touching = 0;
-    for (std::size_t t = 0; t < threads; ++t) (t < me ? offset : touching) += s.counted[t];
-    touching += offset;
-    place_share(s, first, last, count, offset, no_share);
-    if (by_owner) {  // each thread its own pairs, in order; no barrier needed before: only it reads them
-      for (std::size_t from = offset; from < offset + count; from += lanes)
-        evaluate_owned(view, table, rolling, d, s, s.blocks[me], from, std::min(lanes, offset + count - from), kernel);
+      for (std::size_t r = me; r < threads; r += team) {
+        std::size_t offset = 0;
+        for (std::size_t t = 0; t < r; ++t) offset += s.counted[t];
+        const std::size_t count = s.counted[r];
+        place_share(s, s.first_pair[r], s.first_pair[r + 1], count, offset, no_share);
+        for (std::size_t from = offset; from < offset + count; from += lanes)  // only this thread reads them
+          evaluate_owned(view, table, rolling, d, s, s.blocks[me], from, std::min(lanes, offset + count - from), kernel);
+      }
 #pragma omp barrier
       const auto [lo, hi] = parallel::my_share(s.boundary.size());
       add_boundary_shares(p, s, lo, hi);
     } else {
+      const auto [first, last] = parallel::my_share(n);
+      const std::size_t count = screen_share(p, pairs, s, first, last);
+      s.counted[me] = count;
+#pragma omp barrier
+      std::size_t offset = 0, touching = 0;
+      for (std::size_t t = 0; t < threads; ++t) (t < me ? offset : touching) += s.counted[t];
+      touching += offset;
+      place_share(s, first, last, count, offset, no_share);
 #pragma omp barrier
       const std::size_t blocks = (touching + lanes - 1) / lanes;
 #pragma omp for schedule(static)

@@ -37,6 +37,9 @@ std::pair<std::size_t, std::size_t> my_share(std::size_t n);
 /// The calling thread's number in the current parallel region (0 outside one).
 std::size_t my_thread();
 
+/// The number of threads in the current parallel region (1 outside one).
+std::size_t team_size();
+
 /// Makes the parallel loops of this process use `threads` threads (omp_set_num_threads).
 void use_threads(std::size_t threads);
 
