@@ -11,8 +11,8 @@ The model (docs/benchmarks.md, "Projection"):
 - on T threads the case runs S(T) = 1 / (f + (1 - f) / s(T)) times faster, f the fraction of a
   step on one thread (deposit, fluid solve, controllers, probes, writers: 0.13 of a coupled case)
   and s(T) the speedup of the rest: either T x E^log2(T), E the efficiency of each doubling
-  measured on this machine's first (0.735: 1.47 on two threads, 100k bed, scripts/bench_fluid.sh),
-  or T (ideal);
+  taken as that of this machine's first (0.88: the DEM phases 1.76 times faster on two threads,
+  100k bed, Darcy-coupled, scripts/bench_fluid.sh of 2026-12-18), or T (ideal);
 - stages run one after the other (the pressurization needs the calibration's fit); within a
   stage, J cases at a time on T = C / J threads each, longest first (LPT list scheduling), with
   the J that gives the shortest stage.
@@ -25,7 +25,7 @@ import os
 import sys
 
 SERIAL = 0.13
-DOUBLING = 0.735
+DOUBLING = 0.88
 CALIBRATION_H_PER_S, PRESSURIZATION_H_PER_S = 2.67, 2.49
 CALIBRATION_S = [1.25, 0.89, 0.73, 0.63]
 
