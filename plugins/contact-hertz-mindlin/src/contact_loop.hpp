@@ -66,19 +66,19 @@ inline void record_tangential(Pairs& pairs, std::size_t k, double fn, double ft,
   pairs.sliding[k] = static_cast<std::uint32_t>((fn > 0) & (ft >= (1 - 1e-12) * mu * fn));
 }
 
-/// Indices of the candidate pairs of `pairs` that touch (centre distance below r_i + r_j),
-/// written without a branch per pair into the first (returned) count entries of `touching`; the history and forces of the pairs that
-/// do not touch are reset to zero (written only where they are not zero already).
-inline std::size_t screen_pairs(const ParticleArrays& p, dem::PairList& pairs, std::vector<std::uint32_t>& touching) {
-  const std::size_t n = pairs.size(), h = pairs.stride;
-  if (touching.size() < n) touching.resize(n);  // grows only: no clearing on every call
+/// Indices of the candidate pairs [first, last) of `pairs` that touch (centre distance below
+/// r_i + r_j), written without a branch per pair into the first (returned) count entries of
+/// `out` (last - first entries; the others end up at its back); the history and forces of the
+/// pairs that do not touch are reset to zero (written only where they are not zero already).
+inline std::size_t screen_range(const ParticleArrays& p, dem::PairList& pairs, std::uint32_t* __restrict out,
+                                std::size_t first, std::size_t last) {
+  const std::size_t n = last - first, h = pairs.stride;
   const std::uint32_t* __restrict pi = pairs.i.data();
   const std::uint32_t* __restrict pj = pairs.j.data();
   const double *__restrict x = p.x.data(), *__restrict y = p.y.data(), *__restrict z = p.z.data();
   const double* __restrict radius = p.radius.data();
-  std::uint32_t* __restrict out = touching.data();
   std::size_t count = 0, apart = n;  // touching from the front, apart from the back
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t k = first; k < last; ++k) {
     const std::uint32_t i = pi[k], j = pj[k];
     const double rx = x[j] - x[i], ry = y[j] - y[i], rz = z[j] - z[i];
     const double reach = radius[i] + radius[j];
@@ -101,6 +101,12 @@ inline std::size_t screen_pairs(const ParticleArrays& p, dem::PairList& pairs, s
     }
   }
   return count;
+}
+
+/// screen_range() over the whole list, into `touching` (grown as needed, never cleared).
+inline std::size_t screen_pairs(const ParticleArrays& p, dem::PairList& pairs, std::vector<std::uint32_t>& touching) {
+  if (touching.size() < pairs.size()) touching.resize(pairs.size());
+  return screen_range(p, pairs, touching.data(), 0, pairs.size());
 }
 
 /// One block of touching pairs in structure-of-arrays form: the force pass gathers a block,

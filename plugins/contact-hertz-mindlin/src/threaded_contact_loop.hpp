@@ -84,35 +84,7 @@ void split_by_owner(const dem::PairList& pairs, std::size_t locals, std::size_t 
 template <class C>
 std::size_t screen_share(const ParticleArrays& p, dem::PairList& pairs, ContactScratch<C>& s, std::size_t first,
                          std::size_t last) {
-  const std::uint32_t* __restrict pi = pairs.i.data();
-  const std::uint32_t* __restrict pj = pairs.j.data();
-  const double *__restrict x = p.x.data(), *__restrict y = p.y.data(), *__restrict z = p.z.data();
-  const double* __restrict radius = p.radius.data();
-  std::uint32_t* __restrict out = s.listed.data() + first;
-  const std::size_t n = last - first, h = pairs.stride;
-  std::size_t count = 0, apart = n;  // touching from the front, apart from the back
-  for (std::size_t k = first; k < last; ++k) {
-    const std::uint32_t i = pi[k], j = pj[k];
-    const double rx = x[j] - x[i], ry = y[j] - y[i], rz = z[j] - z[i];
-    const double reach = radius[i] + radius[j];
-    const bool touch = rx * rx + ry * ry + rz * rz < reach * reach;
-    out[count] = static_cast<std::uint32_t>(k);
-    out[apart - 1] = static_cast<std::uint32_t>(k);
-    count += touch;
-    apart -= !touch;
-  }
-  for (std::size_t a = count; a < n; ++a) {  // not touching: forget the history
-    const std::size_t k = out[a];
-    double* history = pairs.history.data() + k * h;
-    bool stale = pairs.normal_force[k] != 0.0 || pairs.tangential_force[k] != 0.0;
-    for (std::size_t q = 0; q < h; ++q) stale = stale || history[q] != 0.0;
-    if (stale) {
-      for (std::size_t q = 0; q < h; ++q) history[q] = 0.0;
-      pairs.normal_force[k] = pairs.tangential_force[k] = 0.0;
-      record_tangential(pairs, k, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-    }
-  }
-  return count;
+  return screen_range(p, pairs, s.listed.data() + first, first, last);
 }
 
 template <class C>
