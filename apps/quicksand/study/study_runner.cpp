@@ -91,9 +91,9 @@ bool wait_for_folder(const fs::path& output, double most) {
 // Runs `command` with /bin/sh in a child process that gets SIGTERM when the study's driver dies
 // (a killed driver leaves no orphaned case: each ends cleanly, with its checkpoint); the first
 // SIGINT, SIGTERM or SIGHUP the driver receives is passed on. The case learns the driver's pid
-// (QUICKSAND_STUDY_DRIVER) and, unless `threads` is 0, its OMP_NUM_THREADS: the death signal comes once for each of the driver's threads as they
-// die (the worker thread that forked, then the others), and only the first may count. Returns the
-// child's wait status.
+// (QUICKSAND_STUDY_DRIVER): the death signal comes once for each of the driver's threads as they
+// die (the worker thread that forked, then the others), and only the first may count. Unless
+// `threads` is 0 the case gets OMP_NUM_THREADS=threads. Returns the child's wait status.
 int run_case_process(const std::string& command, std::size_t threads) {
   const pid_t parent = ::getpid();
   std::string script = "QUICKSAND_STUDY_DRIVER=" + std::to_string(parent) + "; export QUICKSAND_STUDY_DRIVER; ";
