@@ -166,22 +166,13 @@ void NeighbourList::reorder(ParticleArrays& p) {
   p.permute(order);
 }
 
-// Each thread lists the pairs of a contiguous range of first particles `a`; the ranges are then
-// joined in order, so the list is the serial one whatever the threads.
-void NeighbourList::make_pairs(const ParticleArrays& p) {
+// The candidate pairs whose first particle `a` is in [first, last), in the order of a, appended
+// to out_i and out_j.
+void NeighbourList::list_pairs(const ParticleArrays& p, std::size_t first, std::size_t last,
+                               std::vector<std::uint32_t>& out_i, std::vector<std::uint32_t>& out_j) const {
   const std::size_t local = p.size();
   const double skin = settings_.skin;
   const std::int64_t nx = cells_[0], ny = cells_[1], nz = cells_[2];
-  const std::size_t threads = p.total() >= parallel::threshold() ? parallel::threads_in_use() : 1;
-  std::vector<std::vector<std::uint32_t>> found_i(threads), found_j(threads);
-#pragma omp parallel num_threads(threads)
-  {
-    const auto [first, last] = parallel::my_share(p.total());
-    const std::size_t me = parallel::my_thread();
-    std::vector<std::uint32_t>& out_i = found_i[me];
-    std::vector<std::uint32_t>& out_j = found_j[me];
-    out_i.reserve(8 * (last - first));
-    out_j.reserve(8 * (last - first));
   for (std::size_t a = first; a < last; ++a) {
     const std::uint32_t c = cell_of_[a];
     const std::int64_t cx = c % nx, cy = (c / nx) % ny, cz = c / (nx * ny);
@@ -214,6 +205,20 @@ void NeighbourList::make_pairs(const ParticleArrays& p) {
       }
     }
   }
+}
+
+// Each thread lists the pairs of a contiguous range of first particles; the ranges are then
+// joined in order, so the list is the serial one whatever the threads.
+void NeighbourList::make_pairs(const ParticleArrays& p) {
+  const std::size_t threads = p.total() >= parallel::threshold() ? parallel::threads_in_use() : 1;
+  std::vector<std::vector<std::uint32_t>> found_i(threads), found_j(threads);
+#pragma omp parallel num_threads(threads)
+  {
+    const auto [first, last] = parallel::my_share(p.total());
+    const std::size_t me = parallel::my_thread();
+    found_i[me].reserve(8 * (last - first));
+    found_j[me].reserve(8 * (last - first));
+    list_pairs(p, first, last, found_i[me], found_j[me]);
   }
   pairs_.i.clear();
   pairs_.j.clear();

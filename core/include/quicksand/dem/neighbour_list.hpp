@@ -89,6 +89,8 @@ class NeighbourList {
   void bin(const ParticleArrays& p, double cell);
   void reorder(ParticleArrays& p);
   void make_pairs(const ParticleArrays& p);
+  void list_pairs(const ParticleArrays& p, std::size_t first, std::size_t last, std::vector<std::uint32_t>& out_i,
+                  std::vector<std::uint32_t>& out_j) const;
   void pair_walls(const ParticleArrays& p, const Domain& domain);
   void carry_history(const ParticleArrays& p);
   void clear_sliding_state();  // tangential vectors and sliding flags sized to the lists, zero
