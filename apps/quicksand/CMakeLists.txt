@@ -13,6 +13,7 @@ add_executable(quicksand
   command_validate.cpp
   editor_schema.cpp
   exit_codes.cpp
+  launch_check.cpp
   logging.cpp
   output_folder.cpp
   console.cpp

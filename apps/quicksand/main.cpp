@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "launch_check.hpp"
 #include "quicksand/abi.hpp"
 #include "quicksand/version.hpp"
 
@@ -49,6 +50,12 @@ int main(int argc, char** argv) {
   }
   const std::string command = args[0];
   args.erase(args.begin());
+  if (command == "run" || command == "bench" || command == "study") {
+    if (const auto why = refused_parallel_launch()) {
+      std::cerr << "usage error: " << *why << "\n";
+      return exit_usage;
+    }
+  }
   if (command == "run") return run_command(args);
   if (command == "validate") return validate_command(args);
   if (command == "plugins") return plugins_command(args);
