@@ -20,7 +20,7 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 from figures.registry import FIGURES  # noqa: E402
 from figures.missing import MissingInput as MissingProbeOutput  # noqa: E402
-from figures.study import MissingInput, NothingToPlot, Study  # noqa: E402
+from figures.study import MissingInput, NothingToPlot, open_study  # noqa: E402
 
 EXIT_USAGE = 1
 EXIT_NOT_ALL_WRITTEN = 5
@@ -74,10 +74,9 @@ def main(argv=None):
         if isinstance(e.code, str):
             print(e.code, file=sys.stderr)
         return EXIT_USAGE if e.code else 0
-    if not os.path.isdir(args.study):
-        print(f"figures: {args.study} is not a folder (the output folder of `quicksand study`)", file=sys.stderr)
+    study = open_study(args.study, "figures")
+    if study is None:
         return EXIT_USAGE
-    study = Study(args.study)
     out_dir = args.out or os.path.join(args.study, "figures")
     failed = 0
     for name in names:

@@ -35,7 +35,7 @@ except ImportError as missing:  # one line, not a traceback
     sys.exit(5)
 
 from figures.output import write_figure  # noqa: E402
-from figures.study import MissingInput, Study, number_or_text  # noqa: E402
+from figures.study import MissingInput, number_or_text, open_study  # noqa: E402
 
 EXIT_USAGE = 1
 EXIT_NOTHING = 5
@@ -161,10 +161,9 @@ def main(argv=None):
         if isinstance(e.code, str):
             print(e.code, file=sys.stderr)
         return EXIT_USAGE if e.code else 0
-    if not os.path.isdir(args.study):
-        print(f"plot: {args.study} is not a folder (the output folder of `quicksand study`)", file=sys.stderr)
+    study = open_study(args.study, "plot")
+    if study is None:
         return EXIT_USAGE
-    study = Study(args.study)
     if args.stage and args.stage not in study.stages():
         print(f"plot: no stage {args.stage!r}; the study has {', '.join(study.stages())}", file=sys.stderr)
         return EXIT_USAGE

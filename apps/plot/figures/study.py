@@ -37,6 +37,7 @@ import json
 import math
 import os
 import re
+import sys
 
 import numpy as np
 
@@ -181,6 +182,15 @@ class Case:
 
     def json(self, name):
         return self.study.json(os.path.join(self.stage, self.name, name))
+
+
+def open_study(path, command):
+    """The Study of the output folder `path`, or None after a line on stderr (prefixed by
+    `command`) saying that `path` is not a folder."""
+    if not os.path.isdir(path):
+        print(f"{command}: {path} is not a folder (the output folder of `quicksand study`)", file=sys.stderr)
+        return None
+    return Study(path)
 
 
 class Study:

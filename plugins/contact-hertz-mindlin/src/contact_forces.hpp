@@ -12,9 +12,8 @@ namespace quicksand::contact {
 /// pass) so that the force pass has no unpredictable branch on contact. With AVX2 the force pass
 /// runs in blocks (gather, a vectorised evaluation, scatter); without, one pair at a time through
 /// lane 0 (no round trip through memory). Both paths do the same arithmetic. With more than one
-/// thread the pairs' shares are stored and each particle then sums its own in the pairs' order
-/// (add_pair_forces_threaded()): the same bits as one thread. The kernel must store 3 doubles
-/// of history.
+/// thread each thread takes the pairs of its own particles (add_pair_forces_threaded()), with
+/// the same bits as one thread. The kernel must store 3 doubles of history.
 template <class C, class Kernel>
 void add_contact_forces(ContactView& view, const PairTable<C>& table, Rolling rolling, ContactScratch<C>& scratch,
                         Kernel&& kernel) {

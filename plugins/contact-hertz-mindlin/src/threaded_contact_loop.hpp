@@ -10,11 +10,12 @@ namespace quicksand::contact {
 
 // The threaded force pass (docs/parallel.md). A pair's force cannot be added to its particles
 // by whichever thread evaluates it: two threads would write one particle, and the order of the
-// additions, hence the last bits of the sums, would depend on the schedule. Instead every
-// touching pair stores its share (PairShare), and every particle then adds the shares of its
-// pairs itself, in the order of the pair list, which is the order the serial pass adds them in.
-// Starting from the same value and adding the same numbers in the same order gives the same
-// bits, for any number of threads.
+// additions, hence the last bits of the sums, would depend on the schedule. Instead each thread
+// owns a range of particles and the pairs whose i is among them, and evaluates those in list
+// order: a particle only its thread touches (interior) gets each force at once; for the others
+// the pairs store their shares (PairShare), which each such particle adds itself, in the order of
+// the pair list. Either way that is the order the serial pass adds them in, so starting from the
+// same value and adding the same numbers gives the same bits, for any number of threads.
 
 /// Lists, for every particle (locals and ghosts, `particles` of them), its candidate pairs in
 /// the order of `pairs`: entry 2k for pair k where it is i, 2k + 1 where it is j. Rebuilt only
@@ -100,29 +101,9 @@ void place_share(ContactScratch<C>& s, std::size_t first, std::size_t last, std:
   for (std::size_t c = count; c < last - first; ++c) slot[listed[c]] = no_share;
 }
 
-/// Evaluates touching pairs [first, first + count) of `s.touching` (count <= lanes) in `b` and
-/// stores their shares.
-template <class C, class Kernel>
-void evaluate_touching(ContactView& view, const PairTable<C>& table, Rolling rolling, const DashpotVelocities& d,
-                       ContactScratch<C>& s, PairBlock<C>& b, std::size_t first, std::size_t count, Kernel& kernel) {
-  auto& p = view.particles;
-  auto& pairs = view.pairs;
-  if (!use_avx2_path()) {
-    for (std::size_t t = first; t < first + count; ++t) {
-      gather_lane(b, 0, p, d, pairs, table, s.touching[t]);
-      evaluate_lane(b, 0, view.dt, *b.coefficients[0], kernel);
-      s.shares[t] = signed_share(store_lane(b, 0, pairs, s.touching[t], rolling));
-    }
-    return;
-  }
-  for (std::size_t l = 0; l < count; ++l) gather_lane(b, l, p, d, pairs, table, s.touching[first + l]);
-  evaluate_gathered(b, count, view.dt, kernel);
-  for (std::size_t l = 0; l < count; ++l)
-    s.shares[first + l] = signed_share(store_lane(b, l, pairs, s.touching[first + l], rolling));
-}
-
-/// evaluate_touching() for the split by owner: the calling thread owns the pairs, so it adds
-/// each force to an interior end at once and stores the share only where an end is not interior.
+/// Evaluates touching pairs [first, first + count) of `s.touching` (count <= lanes, all owned by
+/// the calling thread) in `b`: adds each force to an interior end at once and stores the share
+/// only where an end is not interior.
 template <class C, class Kernel>
 void evaluate_owned(ContactView& view, const PairTable<C>& table, Rolling rolling, const DashpotVelocities& d,
                     ContactScratch<C>& s, PairBlock<C>& b, std::size_t first, std::size_t count, Kernel& kernel) {
@@ -184,8 +165,8 @@ void add_boundary_shares(ParticleArrays& p, const ContactScratch<C>& s, std::siz
 /// The pairs' part of add_contact_forces() on the threads of parallel::threads_in_use(),
 /// bitwise what add_pair_forces_serial() gives. Split by owner (split_by_owner()): each thread
 /// screens and evaluates its own pairs in order, adding forces to its interior particles at
-/// once; after a barrier the other particles sum their stored shares. Otherwise (a list not
-/// ordered by i) every pair's share is stored and every particle sums its own.
+/// once; after a barrier the other particles sum their stored shares. A list not ordered by i
+/// (the neighbour build never makes one) runs the serial pass instead.
 template <class C, class Kernel>
 void add_pair_forces_threaded(ContactView& view, const PairTable<C>& table, Rolling rolling, ContactScratch<C>& s,
                               Kernel& kernel) {
@@ -194,6 +175,7 @@ void add_pair_forces_threaded(ContactView& view, const PairTable<C>& table, Roll
   const std::size_t n = pairs.size(), threads = parallel::threads_in_use();
   const bool rebuilt = index_pairs_by_particle(pairs, p.total(), s);
   split_by_owner(pairs, p.size(), p.total(), threads, s, rebuilt);
+  if (!s.by_owner) return add_pair_forces_serial(view, table, rolling, s, kernel);
   const auto no_share = static_cast<std::uint32_t>(n);  // shares[n] stays zero
   if (s.slot.size() < n) s.slot.resize(n);
   if (s.touching.size() < n) s.touching.resize(n);
@@ -204,50 +186,26 @@ void add_pair_forces_threaded(ContactView& view, const PairTable<C>& table, Roll
   s.counted.assign(threads, 0);
   const DashpotVelocities d = dashpot_velocities(view);
   constexpr std::size_t lanes = PairBlock<C>::lanes;
-  const bool by_owner = s.by_owner;
 #pragma omp parallel num_threads(threads)
   {
-    const std::size_t me = parallel::my_thread();
-    if (by_owner) {
-      // Range r (of `threads`) is handled by thread r mod team: the team may be smaller than
-      // asked for (OMP_THREAD_LIMIT), and one thread handling several whole ranges keeps every
-      // interior particle to one thread.
-      const std::size_t team = parallel::team_size();
-      for (std::size_t r = me; r < threads; r += team)
-        s.counted[r] = screen_share(p, pairs, s, s.first_pair[r], s.first_pair[r + 1]);
+    // Range r (of `threads`) is handled by thread r mod team: the team may be smaller than asked
+    // for (OMP_THREAD_LIMIT), and one thread handling several whole ranges keeps every interior
+    // particle to one thread.
+    const std::size_t me = parallel::my_thread(), team = parallel::team_size();
+    for (std::size_t r = me; r < threads; r += team)
+      s.counted[r] = screen_share(p, pairs, s, s.first_pair[r], s.first_pair[r + 1]);
 #pragma omp barrier
-      for (std::size_t r = me; r < threads; r += team) {
-        std::size_t offset = 0;
-        for (std::size_t t = 0; t < r; ++t) offset += s.counted[t];
-        const std::size_t count = s.counted[r];
-        place_share(s, s.first_pair[r], s.first_pair[r + 1], count, offset, no_share);
-        for (std::size_t from = offset; from < offset + count; from += lanes)  // only this thread reads them
-          evaluate_owned(view, table, rolling, d, s, s.blocks[me], from, std::min(lanes, offset + count - from), kernel);
-      }
-#pragma omp barrier
-      const auto [lo, hi] = parallel::my_share(s.boundary.size());
-      add_boundary_shares(p, s, lo, hi);
-    } else {
-      const auto [first, last] = parallel::my_share(n);
-      const std::size_t count = screen_share(p, pairs, s, first, last);
-      s.counted[me] = count;
-#pragma omp barrier
-      std::size_t offset = 0, touching = 0;
-      for (std::size_t t = 0; t < threads; ++t) (t < me ? offset : touching) += s.counted[t];
-      touching += offset;
-      place_share(s, first, last, count, offset, no_share);
-#pragma omp barrier
-      const std::size_t blocks = (touching + lanes - 1) / lanes;
-#pragma omp for schedule(static)
-      for (std::size_t block = 0; block < blocks; ++block) {
-        const std::size_t from = block * lanes;
-        evaluate_touching(view, table, rolling, d, s, s.blocks[me], from, std::min(lanes, touching - from), kernel);
-      }  // (a barrier: every share is stored before any particle sums them)
-      const auto [lo, hi] = parallel::my_share(p.size());  // the locals as the integration splits them
-      add_shares(p, s, lo, hi);
-      const auto [glo, ghi] = parallel::my_share(p.total() - p.size());  // the ghosts as update_ghosts() does
-      add_shares(p, s, p.size() + glo, p.size() + ghi);
+    for (std::size_t r = me; r < threads; r += team) {
+      std::size_t offset = 0;
+      for (std::size_t t = 0; t < r; ++t) offset += s.counted[t];
+      const std::size_t count = s.counted[r];
+      place_share(s, s.first_pair[r], s.first_pair[r + 1], count, offset, no_share);
+      for (std::size_t from = offset; from < offset + count; from += lanes)  // only this thread reads them
+        evaluate_owned(view, table, rolling, d, s, s.blocks[me], from, std::min(lanes, offset + count - from), kernel);
     }
+#pragma omp barrier
+    const auto [lo, hi] = parallel::my_share(s.boundary.size());
+    add_boundary_shares(p, s, lo, hi);
   }
 }
 

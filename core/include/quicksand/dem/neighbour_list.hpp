@@ -11,7 +11,8 @@ namespace quicksand::dem {
 
 /// Candidate contacts between particles: each pair once (i < j for two local particles; a local
 /// particle and a ghost only when the local tag is the smaller), with `stride` doubles of
-/// per-contact history each.
+/// per-contact history each. i is always a local particle, and the list is ordered by i (the
+/// threaded contact pass splits it by i's owner thread).
 struct PairList {
   std::vector<std::uint32_t> i, j;  ///< indices into ParticleArrays (j may be a ghost)
   std::vector<double> history;      ///< stride doubles per pair
