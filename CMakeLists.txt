@@ -38,6 +38,15 @@ find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 # Shared-memory threads (docs/parallel.md): GCC's libgomp, part of every g++ installation.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+# Distributed memory (docs/parallel.md, "Ranks"): OpenMPI through CMake's FindMPI. On by default
+# where MPI is installed; without it (or with -DQUICKSAND_MPI=OFF) the build is the serial one,
+# which refuses a launch as several processes.
+find_package(MPI COMPONENTS CXX QUIET)
+option(QUICKSAND_MPI "Build with MPI domain decomposition (needs MPI: libopenmpi-dev)" ${MPI_CXX_FOUND})
+if(QUICKSAND_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "QUICKSAND_MPI is ON but no MPI was found: install libopenmpi-dev, or configure with -DQUICKSAND_MPI=OFF")
+endif()
+message(STATUS "Quicksand: MPI domain decomposition ${QUICKSAND_MPI}")
 find_path(VALIJSON_INCLUDE_DIR valijson/validator.hpp REQUIRED)
 
 include(QuicksandAddPlugin)

@@ -33,6 +33,7 @@ add_library(quicksand_core SHARED
   src/loop/coupled_loop.cpp
   src/loop/coupled_loop_checks.cpp
   src/loop/loop_checkpoints.cpp
+  src/loop/loop_ranks.cpp
   src/loop/loop_schedules.cpp
   src/loop/loop_stages.cpp
   src/loop/snapshot_triggers.cpp
@@ -40,6 +41,9 @@ add_library(quicksand_core SHARED
   src/loop/particle_stop_events.cpp
   src/loop/phase_timer.cpp
   src/loop/run_settings.cpp
+  src/parallel/communicator.cpp
+  src/parallel/decomposition.cpp
+  src/parallel/gathered_state.cpp
   src/parallel/threads.cpp
   src/state/material_table.cpp
   src/state/particle_arrays.cpp
@@ -65,6 +69,12 @@ target_compile_definitions(quicksand_core PRIVATE
 target_link_libraries(quicksand_core
   PUBLIC nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog Boost::headers OpenMP::OpenMP_CXX
   PRIVATE Boost::filesystem ${CMAKE_DL_LIBS})
+
+# MPI (docs/parallel.md, "Ranks"): only the core talks to it, and only its .cpp files include mpi.h.
+if(QUICKSAND_MPI)
+  target_link_libraries(quicksand_core PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(quicksand_core PRIVATE QUICKSAND_HAVE_MPI=1)
+endif()
 
 quicksand_embed_schemas(quicksand_core quicksand::core_schemas ${PROJECT_SOURCE_DIR}/schemas/case.schema.json)
 configure_file(${PROJECT_SOURCE_DIR}/schemas/case.schema.json

@@ -10,7 +10,8 @@ cd "$(dirname "$0")/.."
 
 packages=(cmake g++ make libeigen3-dev libboost-dev libboost-filesystem-dev
           libboost-program-options-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
-          libgtest-dev libgmock-dev libvalijson-dev xz-utils python3 ${QUICKSAND_EXTRA_PACKAGES:-})
+          libgtest-dev libgmock-dev libvalijson-dev xz-utils python3 libopenmpi-dev openmpi-bin
+          ${QUICKSAND_EXTRA_PACKAGES:-})
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -54,21 +54,30 @@ int bench(const fs::path& file, const std::vector<std::string>& sets, std::uint6
   loop.advance(warmup);
   const PhaseTimer before = loop.timer();
   const std::uint64_t first_step = loop.state().step.dem_step;
+  const parallel::Communicator& comm = loop.state().comm;
+  comm.reset_traffic();
   const auto start = std::chrono::steady_clock::now();
   loop.advance(steps);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const parallel::TrafficCount traffic = comm.traffic();
+  // Over ranks: the slowest rank's time, every rank's particles and contacts, rank 0's phases.
+  const double seconds = comm.max(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   const auto split = split_since(loop.timer(), before, seconds);
   const auto& state = loop.state();
-  const double n = static_cast<double>(state.particles.size());
-  const double z = n > 0 ? 2.0 * static_cast<double>(dem::touching_contacts(state).size()) / n : 0.0;
+  const double n = comm.sum(static_cast<double>(state.particles.size()));
+  const double touching = comm.sum(static_cast<double>(dem::touching_contacts(state).size()));
+  const double z = n > 0 ? 2.0 * touching / n : 0.0;
   const double substeps = static_cast<double>(state.step.dem_step - first_step);
-  std::cout << fmt::format(
-      "BENCH particles={} steps={:.0f} seconds={:.3f} particle_steps_per_s={:.4g} bytes_per_particle={:.0f} "
-      "neighbour_s={:.3f} contact_s={:.3f} integration_s={:.3f} fluid_s={:.3f} coupling_s={:.3f} other_s={:.3f} "
-      "neighbour_builds={} Z={:.3f} threads={}\n",
-      state.particles.size(), substeps, seconds, n * substeps / seconds, peak_memory_bytes() / n, split.neighbour,
-      split.contact, split.integration, split.fluid, split.coupling, split.other, loop.neighbour_builds(), z,
-      loop.threads().threads);
+  const double messages = comm.sum(static_cast<double>(traffic.messages)) / comm.size() / substeps;
+  const double bytes = comm.sum(static_cast<double>(traffic.bytes)) / comm.size() / substeps;
+  const double memory = comm.sum(static_cast<double>(peak_memory_bytes()));
+  if (comm.is_root())
+    std::cout << fmt::format(
+        "BENCH particles={:.0f} steps={:.0f} seconds={:.3f} particle_steps_per_s={:.4g} bytes_per_particle={:.0f} "
+        "neighbour_s={:.3f} contact_s={:.3f} integration_s={:.3f} fluid_s={:.3f} coupling_s={:.3f} other_s={:.3f} "
+        "neighbour_builds={} Z={:.3f} threads={} ranks={} messages_per_rank_step={:.1f} bytes_per_rank_step={:.0f}\n",
+        n, substeps, seconds, n * substeps / seconds, memory / n, split.neighbour, split.contact, split.integration,
+        split.fluid, split.coupling, split.other, loop.neighbour_builds(), z, loop.threads().threads, comm.size(),
+        messages, bytes);
   loop.finalize();
   fs::remove_all(scratch);
   return exit_ok;

@@ -2,7 +2,9 @@
 #include <spdlog/spdlog.h>
 
 #include <boost/program_options.hpp>
+#include <functional>
 #include <iostream>
+#include <optional>
 
 #include "case_session.hpp"
 #include "commands.hpp"
@@ -79,16 +81,24 @@ struct Outcome {
 // Runs the loop to its end, a stop criterion or a signal; every failure becomes the outcome.
 Outcome run_loop(CoupledLoop& loop, Progress& progress, Console& console) {
   Outcome outcome;
+  const parallel::Communicator& comm = loop.state().comm;
+  bool signalled = false;
   try {
     loop.initialize();
-    if (console.due(loop.state())) console.print(loop.state());
+    const bool root = comm.is_root();  // the only rank that reports
+    if (root && console.due(loop.state())) console.print(loop.state());
     loop.run([&](const StepInfo&, double d) {
-      if (console.due(loop.state())) {
+      if (root && console.due(loop.state())) {
         progress.clear();
         console.print(loop.state());
       }
-      progress(loop.state(), d);
-      if (const int signal = pending_signal()) loop.request_stop("signal " + signal_name(signal));
+      if (root) progress(loop.state(), d);
+      const int signal = pending_signal();
+      // Over ranks, every rank stops at the same fluid step when any was signalled.
+      if (comm.any(signal != 0)) {
+        signalled = true;
+        loop.request_stop("signal " + (signal ? signal_name(signal) : std::string("on another rank")));
+      }
     });
   } catch (const RunDiverged& e) {
     outcome.failed("diverged", exit_diverged, e.what());
@@ -97,9 +107,16 @@ Outcome run_loop(CoupledLoop& loop, Progress& progress, Console& console) {
   } catch (const std::exception& e) {
     outcome.failed("failed", exit_failure, e.what());
   }
-  progress.done();
-  console.done(loop.state());
-  if (outcome.code == exit_ok && pending_signal()) {
+  // A failure one rank met alone leaves the others waiting for it: all stop, with its code.
+  if (comm.distributed() && outcome.code != exit_ok && !loop.failure_is_collective()) {
+    spdlog::error("rank {} of {} stops every rank (MPI_Abort); what rank 0 wrote so far is kept", comm.rank(), comm.size());
+    comm.abort(outcome.code);
+  }
+  if (comm.is_root()) {
+    progress.done();
+    console.done(loop.state());
+  }
+  if (outcome.code == exit_ok && (comm.distributed() ? signalled : pending_signal() != 0)) {
     outcome.status = "interrupted", outcome.code = exit_interrupted, outcome.ending = RunEnding::interrupted;
   }
   return outcome;
@@ -162,39 +179,56 @@ void report(const Outcome& outcome, const RunOptions& o, const CaseSession& sess
     spdlog::info("resume with: {}", resume_command(o, session, step.dem_step));
 }
 
+// Over MPI ranks only rank 0 touches the output folder: it checks and prepares it, then tells
+// the others whether the run goes ahead (its exit code, 0 for yes).
+int agree_to_start(const parallel::Communicator& comm, const std::function<int()>& prepare) {
+  int code = comm.is_root() ? guarded(prepare) : exit_ok;
+  std::string word = std::to_string(code);
+  comm.broadcast(word);
+  return std::stoi(word);
+}
+
 int execute(const RunOptions& o, const std::vector<std::string>& args) {
   log_to_console(o.verbose);
   install_signal_handlers();
   Framework framework;
   CaseSession session = open_case(framework, o.case_file, o.sets, o.output, o.stage);
   if (!o.restart.empty()) restore_from(session, o.restart);
-  // Checked here, before the output folder is touched: a column needing a missing plate is refused.
-  Console console(session.validated.resolved["run"]["output"]["console"], session.loop->state());
-  const OutputMode mode = check_output_folder(o.output, o.overwrite, case_inputs(session, o), o.restart);
-  if (pending_signal()) return exit_interrupted;  // before anything was written
-  // Validation passed: from here on the run writes into its folder and keeps what it wrote.
-  fs::create_directories(o.output);
-  const OutputLock lock(o.output);
-  if (mode == OutputMode::replace) remove_marked_outputs(o.output);
-  if (mode != OutputMode::fresh) remove_stale_temporaries(o.output);
   auto& loop = *session.loop;
-  if (!o.restart.empty() && mode != OutputMode::resume_in_place) resume_from_earlier_folder(loop, o.restart);
-  also_log_to(o.output / "run.log", mode == OutputMode::resume_in_place);
-  loop.outputs().record("run.log");
+  const parallel::Communicator& comm = loop.state().comm;
+  if (!comm.is_root()) spdlog::set_level(spdlog::level::err);  // rank 0 tells the story
+  // Checked here, before the output folder is touched: a column needing a missing plate is refused.
+  Console console(session.validated.resolved["run"]["output"]["console"], loop.state());
+  std::optional<OutputLock> lock;
   const auto line = command_line(args);
-  write_resolved(loop.outputs(), resolved_record(session, framework, line, "running"));
+  const int refused = agree_to_start(comm, [&] {
+    const OutputMode mode = check_output_folder(o.output, o.overwrite, case_inputs(session, o), o.restart);
+    if (pending_signal()) return static_cast<int>(exit_interrupted);  // before anything was written
+    // Validation passed: from here on the run writes into its folder and keeps what it wrote.
+    fs::create_directories(o.output);
+    lock.emplace(o.output);
+    if (mode == OutputMode::replace) remove_marked_outputs(o.output);
+    if (mode != OutputMode::fresh) remove_stale_temporaries(o.output);
+    if (!o.restart.empty() && mode != OutputMode::resume_in_place) resume_from_earlier_folder(loop, o.restart);
+    also_log_to(o.output / "run.log", mode == OutputMode::resume_in_place);
+    loop.outputs().record("run.log");
+    write_resolved(loop.outputs(), resolved_record(session, framework, line, "running"));
+    return static_cast<int>(exit_ok);
+  });
+  if (refused != exit_ok) return refused;
   const auto& steps = loop.time_steps();
   spdlog::info("case {}: {} particles, DEM step {:.4g} s x {} per fluid step of {:.4g} s, {} fluid steps",
                o.case_file.string(), loop.state().particles.size(), steps.dem, steps.substeps, steps.fluid,
                steps.fluid_steps);
   const auto& threads = loop.threads();
-  spdlog::info("threads: {} (from {}; {} core(s) available to this process)", threads.threads, threads.source,
-               threads.cores_available);
+  spdlog::info("threads: {} (from {}; {} core(s) available to this process){}", threads.threads, threads.source,
+               threads.cores_available, comm.distributed() ? fmt::format(" on each of {} MPI ranks", comm.size()) : "");
   const auto& run = session.validated.resolved["run"];
   Progress progress(run["output"]["progress"].get<std::string>(), run["output"]["log_every"].get<double>(),
                     loop.state().particles.size(), run["stop"]);
   Outcome outcome = run_loop(loop, progress, console);
   finish(loop, outcome);
+  if (!comm.is_root()) return outcome.code;
   try {
     write_resolved(loop.outputs(), resolved_record(session, framework, line, outcome.status));
   } catch (const std::exception& e) {

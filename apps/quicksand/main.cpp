@@ -7,6 +7,7 @@
 #include "exit_codes.hpp"
 #include "launch_check.hpp"
 #include "quicksand/abi.hpp"
+#include "quicksand/parallel/communicator.hpp"
 #include "quicksand/version.hpp"
 
 namespace {
@@ -36,7 +37,14 @@ commands:
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+int dispatch(int argc, char** argv);
+}  // namespace
+
+int main(int argc, char** argv) { return dispatch(argc, argv); }
+
+namespace {
+int dispatch(int argc, char** argv) {
   using namespace quicksand::cli;
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
@@ -45,16 +53,23 @@ int main(int argc, char** argv) {
   }
   if (args[0] == "--version") {
     std::cout << "quicksand " << quicksand::version() << " (" << quicksand::source_revision() << ")\n"
-              << "plugin ABI " << QUICKSAND_ABI_VERSION << ", build tag " << QUICKSAND_BUILD_TAG << "\n";
+              << "plugin ABI " << QUICKSAND_ABI_VERSION << ", build tag " << QUICKSAND_BUILD_TAG << "\n"
+              << "MPI domain decomposition: " << (quicksand::parallel::mpi_built() ? "on" : "off") << "\n";
     return exit_ok;
   }
   const std::string command = args[0];
   args.erase(args.begin());
   if (command == "run" || command == "bench" || command == "study") {
-    if (const auto why = refused_parallel_launch()) {
+    if (const auto why = refused_parallel_launch(command)) {
       std::cerr << "usage error: " << *why << "\n";
       return exit_usage;
     }
+  }
+  if (command == "run" || command == "bench") {  // over MPI ranks when mpirun or srun started several
+    quicksand::parallel::start_mpi(&argc, &argv);
+    const int code = command == "run" ? run_command(args) : bench_command(args);
+    quicksand::parallel::stop_mpi();
+    return code;
   }
   if (command == "run") return run_command(args);
   if (command == "validate") return validate_command(args);
@@ -68,3 +83,4 @@ int main(int argc, char** argv) {
   std::cerr << "usage error: unknown command \"" << command << "\"\n" << usage;
   return exit_usage;
 }
+}  // namespace

@@ -1,7 +1,8 @@
 // A quicksand without MPI started as several processes of a parallel launcher (mpirun, or srun
 // of an MPI program) refuses to run: the copies would each run the whole case into one folder.
-// The launcher is simulated by the variables it sets (OpenMPI: OMPI_COMM_WORLD_SIZE; MPICH and
-// Slurm's PMI: PMI_SIZE), so the test needs no MPI installed.
+// A study is refused in either build (it starts its cases itself). The launcher is simulated by
+// the variables it sets (OpenMPI: OMPI_COMM_WORLD_SIZE; MPICH and Slurm's PMI: PMI_SIZE), so the
+// test needs no MPI installed; an MPI build's real runs over ranks are tests/analytic/ranks_test.cpp.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -13,7 +14,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
+bool mpi_build() {
+  return run_shell(cli() + " --version", fs::current_path()).out.find("MPI domain decomposition: on") != std::string::npos;
+}
+
+TEST(Launch, AStudyAsSeveralLauncherProcessesIsRefused) {
+  TempDir dir("launch");
+  const auto o = run_shell("OMPI_COMM_WORLD_SIZE=4 OMPI_COMM_WORLD_RANK=1 " + cli() + " study none.json", dir.path());
+  EXPECT_EQ(o.exit_code, 1);
+  EXPECT_NE(o.err.find("quicksand study runs as one process and starts its cases itself"), std::string::npos) << o.err;
+}
+
 TEST(Launch, SeveralLauncherProcessesAreRefusedBeforeAnythingIsWritten) {
+  if (mpi_build()) GTEST_SKIP() << "an MPI build runs them over the ranks (tests/analytic/ranks_test.cpp)";
   TempDir dir("launch");
   dir.write("small.json", small_case());
   for (const std::string env : {"OMPI_COMM_WORLD_SIZE=4 OMPI_COMM_WORLD_RANK=1", "PMI_SIZE=2 PMI_RANK=0"}) {

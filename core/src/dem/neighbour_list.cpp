@@ -10,6 +10,7 @@
 #include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <utility>
 
 namespace quicksand::dem {
 
@@ -257,35 +258,71 @@ void NeighbourList::check_finite(const ParticleArrays& p) const {
                                     p.x[i], p.y[i], p.z[i], p.radius[i]));
 }
 
+// Each pair's history, keyed by its tags and turned to point from the smaller tag to the larger
+// (a list orients it from i to j: swapping the two negates it).
+void NeighbourList::append_keyed(const ParticleArrays& p, parallel::KeyedHistory& keyed) const {
+  const std::size_t h = settings_.history_size;
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    const auto ta = p.tag[pairs_.i[k]], tb = p.tag[pairs_.j[k]];
+    keyed.a.push_back(std::min(ta, tb));
+    keyed.b.push_back(std::max(ta, tb));
+    const double sign = ta < tb ? 1.0 : -1.0;
+    for (std::size_t q = 0; q < h; ++q) keyed.values.push_back(sign * pairs_.history[k * h + q]);
+  }
+  for (std::size_t k = 0; k < wall_pairs_.size(); ++k) {
+    keyed.a.push_back(p.tag[wall_pairs_.particle[k]]);
+    keyed.b.push_back(wall_flag | wall_pairs_.wall[k]);
+    keyed.values.insert(keyed.values.end(), wall_pairs_.history.begin() + static_cast<std::ptrdiff_t>(k * h),
+                        wall_pairs_.history.begin() + static_cast<std::ptrdiff_t>((k + 1) * h));
+  }
+}
+
+parallel::KeyedHistory NeighbourList::keyed_history(const ParticleArrays& p) const {
+  parallel::KeyedHistory keyed;
+  keyed.stride = settings_.history_size;
+  if (keyed.stride > 0) append_keyed(p, keyed);
+  return keyed;
+}
+
+void NeighbourList::distribute(ParticleArrays& p, const Domain& domain, parallel::Decomposition& split) {
+  parallel::KeyedHistory keyed = keyed_history(p);
+  split_ = &split;
+  p.clear_ghosts();
+  wrap(p, domain.box);
+  split.balance(p, interaction_distance(p));  // every rank holds every particle: the same cuts
+  split.keep_own(p, keyed);
+  for (auto* v : {&pairs_.i, &pairs_.j, &wall_pairs_.particle, &wall_pairs_.wall}) v->clear();
+  seeded_ = std::move(keyed);
+  build(p, domain);
+}
+
+double NeighbourList::interaction_distance(const ParticleArrays& p) const {
+  const double r = max_radius(p);
+  return 2 * (split_ ? split_->comm().max(r) : r) + settings_.skin;
+}
+
 void NeighbourList::build(ParticleArrays& p, const Domain& domain) {
   check_finite(p);
   const std::size_t h = settings_.history_size;
   // Remember the history of the current lists by tags, before indices change.
-  old_keys_a_.clear();
-  old_keys_b_.clear();
-  old_history_.clear();
-  if (h > 0 && builds_ > 0) {
-    for (std::size_t k = 0; k < pairs_.size(); ++k) {
-      const auto ta = p.tag[pairs_.i[k]], tb = p.tag[pairs_.j[k]];
-      old_keys_a_.push_back(std::min(ta, tb));
-      old_keys_b_.push_back(std::max(ta, tb));
-      old_history_.insert(old_history_.end(), pairs_.history.begin() + k * h, pairs_.history.begin() + (k + 1) * h);
-    }
-    for (std::size_t k = 0; k < wall_pairs_.size(); ++k) {
-      old_keys_a_.push_back(p.tag[wall_pairs_.particle[k]]);
-      old_keys_b_.push_back(wall_flag | wall_pairs_.wall[k]);
-      old_history_.insert(old_history_.end(), wall_pairs_.history.begin() + k * h,
-                          wall_pairs_.history.begin() + (k + 1) * h);
-    }
-  }
-  const double reach = 2 * max_radius(p) + settings_.skin;
+  parallel::KeyedHistory keyed = std::exchange(seeded_, {});
+  keyed.stride = h;
+  if (h > 0 && builds_ > 0) append_keyed(p, keyed);
+  const double reach = interaction_distance(p);
   p.clear_ghosts();
   wrap(p, domain.box);
+  if (split_) {
+    if (split_->imbalance(p) > split_->imbalance_threshold()) split_->balance(p, reach);
+    split_->migrate(p, keyed);
+  }
   if (settings_.reorder_every > 0 && builds_ % settings_.reorder_every == 0 && p.size() > 0) {
     bin(p, reach);
     reorder(p);
   }
-  make_ghosts(p, domain.box, reach);
+  if (split_)
+    split_->make_ghosts(p, reach);
+  else
+    make_ghosts(p, domain.box, reach);
   if (p.total() > 0) {
     bin(p, reach);
     make_pairs(p);
@@ -294,7 +331,7 @@ void NeighbourList::build(ParticleArrays& p, const Domain& domain) {
     pairs_.j.clear();
   }
   pair_walls(p, domain);
-  carry_history(p);
+  carry_history(p, keyed);
   ++pairs_.generation;
   // The reference positions for the displacement check.
   x0_.assign(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(p.size()));
@@ -305,7 +342,7 @@ void NeighbourList::build(ParticleArrays& p, const Domain& domain) {
   ++builds_;
 }
 
-void NeighbourList::carry_history(const ParticleArrays& p) {
+void NeighbourList::carry_history(const ParticleArrays& p, const parallel::KeyedHistory& keyed) {
   const std::size_t h = settings_.history_size;
   pairs_.history.assign(pairs_.size() * h, 0.0);
   wall_pairs_.history.assign(wall_pairs_.size() * h, 0.0);
@@ -314,34 +351,41 @@ void NeighbourList::carry_history(const ParticleArrays& p) {
   wall_pairs_.normal_force.assign(wall_pairs_.size(), 0.0);
   wall_pairs_.tangential_force.assign(wall_pairs_.size(), 0.0);
   clear_sliding_state();
-  if (h == 0 || old_keys_a_.empty()) return;
-  const HistoryIndex index(old_keys_a_, old_keys_b_);
-  auto copy = [&](std::size_t entry, std::vector<double>& to, std::size_t k) {
+  if (h == 0 || keyed.size() == 0) return;
+  const HistoryIndex index(keyed.a, keyed.b);
+  auto copy = [&](std::size_t entry, std::vector<double>& to, std::size_t k, double sign) {
     if (entry == std::string::npos) return;
-    std::copy_n(old_history_.begin() + static_cast<std::ptrdiff_t>(entry * h), h,
-                to.begin() + static_cast<std::ptrdiff_t>(k * h));
+    for (std::size_t q = 0; q < h; ++q) to[k * h + q] = sign * keyed.values[entry * h + q];
   };
   const std::size_t n = pairs_.size();
 #pragma omp parallel for schedule(static) if (n >= parallel::threshold())
   for (std::size_t k = 0; k < n; ++k) {
     const auto ta = p.tag[pairs_.i[k]], tb = p.tag[pairs_.j[k]];
-    copy(index.find(std::min(ta, tb), std::max(ta, tb)), pairs_.history, k);
+    copy(index.find(std::min(ta, tb), std::max(ta, tb)), pairs_.history, k, ta < tb ? 1.0 : -1.0);
   }
   for (std::size_t k = 0; k < wall_pairs_.size(); ++k)
-    copy(index.find(p.tag[wall_pairs_.particle[k]], wall_flag | wall_pairs_.wall[k]), wall_pairs_.history, k);
+    copy(index.find(p.tag[wall_pairs_.particle[k]], wall_flag | wall_pairs_.wall[k]), wall_pairs_.history, k, 1.0);
 }
 
 void NeighbourList::save(io::BinaryWriter& out) const {
-  for (const auto* v : {&pairs_.i, &pairs_.j, &wall_pairs_.particle, &wall_pairs_.wall}) out.vector(*v);
-  for (const auto* v : {&pairs_.history, &pairs_.normal_force, &pairs_.tangential_force, &wall_pairs_.history,
-                        &wall_pairs_.normal_force, &wall_pairs_.tangential_force, &x0_, &y0_, &z0_})
-    out.vector(*v);
-  out.vector(wall0_);
-  out.value(builds_);
+  save_lists(out, {pairs_, wall_pairs_, x0_, y0_, z0_, wall0_, builds_});
+}
+
+void NeighbourList::save_lists(io::BinaryWriter& out, const ListsView& v) {
+  for (const auto* l : {&v.pairs.i, &v.pairs.j, &v.walls.particle, &v.walls.wall}) out.vector(*l);
+  for (const auto* l : {&v.pairs.history, &v.pairs.normal_force, &v.pairs.tangential_force, &v.walls.history,
+                        &v.walls.normal_force, &v.walls.tangential_force, &v.x0, &v.y0, &v.z0})
+    out.vector(*l);
+  out.vector(v.wall0);
+  out.value(v.builds);
 }
 
 void NeighbourList::save_contacts(io::BinaryWriter& out, const ParticleArrays& p) const {
-  const std::size_t h = settings_.history_size;
+  save_contacts_of(out, p, {pairs_, wall_pairs_, x0_, y0_, z0_, wall0_, builds_});
+}
+
+void NeighbourList::save_contacts_of(io::BinaryWriter& out, const ParticleArrays& p, const ListsView& v) {
+  const std::size_t h = v.pairs.stride;
   auto local = [&](std::uint32_t k) { return k < p.size() ? k : p.owner[k - p.size()]; };
   auto carries = [&](const std::vector<double>& history, const std::vector<double>& force, std::size_t k) {
     bool any = force[k] != 0.0;
@@ -350,25 +394,20 @@ void NeighbourList::save_contacts(io::BinaryWriter& out, const ParticleArrays& p
   };
   PairList pairs;
   WallPairList walls;
-  for (std::size_t k = 0; k < pairs_.size(); ++k) {
-    if (!carries(pairs_.history, pairs_.normal_force, k)) continue;
-    pairs.i.push_back(local(pairs_.i[k])), pairs.j.push_back(local(pairs_.j[k]));
-    pairs.history.insert(pairs.history.end(), pairs_.history.begin() + k * h, pairs_.history.begin() + (k + 1) * h);
-    pairs.normal_force.push_back(pairs_.normal_force[k]), pairs.tangential_force.push_back(pairs_.tangential_force[k]);
+  pairs.stride = walls.stride = h;
+  for (std::size_t k = 0; k < v.pairs.size(); ++k) {
+    if (!carries(v.pairs.history, v.pairs.normal_force, k)) continue;
+    pairs.i.push_back(local(v.pairs.i[k])), pairs.j.push_back(local(v.pairs.j[k]));
+    pairs.history.insert(pairs.history.end(), v.pairs.history.begin() + k * h, v.pairs.history.begin() + (k + 1) * h);
+    pairs.normal_force.push_back(v.pairs.normal_force[k]), pairs.tangential_force.push_back(v.pairs.tangential_force[k]);
   }
-  for (std::size_t k = 0; k < wall_pairs_.size(); ++k) {
-    if (!carries(wall_pairs_.history, wall_pairs_.normal_force, k)) continue;
-    walls.particle.push_back(wall_pairs_.particle[k]), walls.wall.push_back(wall_pairs_.wall[k]);
-    walls.history.insert(walls.history.end(), wall_pairs_.history.begin() + k * h, wall_pairs_.history.begin() + (k + 1) * h);
-    walls.normal_force.push_back(wall_pairs_.normal_force[k]), walls.tangential_force.push_back(wall_pairs_.tangential_force[k]);
+  for (std::size_t k = 0; k < v.walls.size(); ++k) {
+    if (!carries(v.walls.history, v.walls.normal_force, k)) continue;
+    walls.particle.push_back(v.walls.particle[k]), walls.wall.push_back(v.walls.wall[k]);
+    walls.history.insert(walls.history.end(), v.walls.history.begin() + k * h, v.walls.history.begin() + (k + 1) * h);
+    walls.normal_force.push_back(v.walls.normal_force[k]), walls.tangential_force.push_back(v.walls.tangential_force[k]);
   }
-  using Doubles = std::initializer_list<const std::vector<double>*>;
-  for (const auto* v : {&pairs.i, &pairs.j, &walls.particle, &walls.wall}) out.vector(*v);
-  for (const auto* v : Doubles{&pairs.history, &pairs.normal_force, &pairs.tangential_force, &walls.history,
-                               &walls.normal_force, &walls.tangential_force, &x0_, &y0_, &z0_})
-    out.vector(*v);
-  out.vector(wall0_);
-  out.value(builds_);
+  save_lists(out, {pairs, walls, v.x0, v.y0, v.z0, v.wall0, v.builds});
 }
 
 void NeighbourList::restore(io::BinaryReader& in, std::size_t particles, std::size_t walls) {

@@ -66,7 +66,7 @@ void write_file_atomically(const fs::path& file, std::string_view bytes, bool du
   }
 }
 
-OutputFiles::OutputFiles(fs::path root) : root_(std::move(root)) {}
+OutputFiles::OutputFiles(fs::path root, bool discard) : root_(std::move(root)), discard_(discard) {}
 
 OutputFiles::~OutputFiles() {
   for (auto& f : open_) f.out->close();
@@ -78,6 +78,7 @@ bool OutputFiles::resumes_in_place() const {
 }
 
 void OutputFiles::record(const std::string& name) {
+  if (discard_) return;
   if (std::find(recorded_.begin(), recorded_.end(), name) != recorded_.end()) return;
   recorded_.push_back(name);
   std::ofstream marker(root_ / output_marker, std::ios::app);
@@ -88,6 +89,10 @@ void OutputFiles::record(const std::string& name) {
 std::ofstream& OutputFiles::open(const std::string& name, std::ios::openmode mode) {
   for (auto& f : open_)
     if (f.name == name) return *f.out;
+  if (discard_) {  // another rank writes this file
+    open_.push_back({name, std::make_unique<std::ofstream>("/dev/null", mode)});
+    return *open_.back().out;
+  }
   const fs::path file = root_ / name;
   std::error_code ec;
   fs::create_directories(file.parent_path(), ec);
@@ -101,7 +106,7 @@ std::ofstream& OutputFiles::open(const std::string& name, std::ios::openmode mod
 std::ostream& OutputFiles::stream(const std::string& name) { return open(name, std::ios::out | std::ios::trunc); }
 
 std::ostream& OutputFiles::series(const std::string& name, const std::string& header) {
-  if (resume_ && copy_rows_before_resume(name, header)) return open(name, std::ios::out | std::ios::app);
+  if (resume_ && !discard_ && copy_rows_before_resume(name, header)) return open(name, std::ios::out | std::ios::app);
   auto& out = open(name, std::ios::out | std::ios::trunc);
   out << header << "\n";
   return out;
@@ -135,6 +140,7 @@ bool OutputFiles::copy_rows_before_resume(const std::string& name, const std::st
 }
 
 void OutputFiles::write_file(const std::string& name, std::string_view bytes, bool durable) {
+  if (discard_) return;
   const fs::path file = root_ / name;
   std::error_code ec;
   fs::create_directories(file.parent_path(), ec);

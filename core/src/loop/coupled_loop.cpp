@@ -19,6 +19,7 @@
 #include "quicksand/fluid/grid_builder.hpp"
 #include "loop_internal.hpp"
 #include "quicksand/state/particle_measures.hpp"
+#include "quicksand/parallel/gathered_state.hpp"
 
 namespace quicksand {
 
@@ -29,9 +30,10 @@ CoupledLoop::CoupledLoop(RunSettings settings, CaseModels models, SimulationStat
       models_(std::move(models)),
       state_(std::move(state)),
       run_(std::move(run)),
-      files_(std::make_unique<io::OutputFiles>(run_.output_dir)),
+      files_(std::make_unique<io::OutputFiles>(run_.output_dir, !parallel::Communicator::world().is_root())),
       stop_events_(settings_) {
   state_.gravity = settings_.gravity;
+  state_.comm = parallel::Communicator::world();
   run_.files = files_.get();
   run_.events = &events_;
 }
@@ -178,8 +180,13 @@ void CoupledLoop::update_neighbours() {
   if (!neighbours_) return;
   auto& p = state_.particles;
   ScopedPhase timed(timer_, Phase::neighbour_update);
-  if (neighbours_->needs_rebuild(p, state_.domain)) neighbours_->build(p, state_.domain);
-  p.update_ghosts();
+  bool rebuild = neighbours_->needs_rebuild(p, state_.domain);
+  if (split_) rebuild = state_.comm.any(rebuild);  // every rank rebuilds at the same substep
+  if (rebuild) neighbours_->build(p, state_.domain);
+  if (split_)
+    split_->update_ghosts(p);
+  else
+    p.update_ghosts();
 }
 
 void CoupledLoop::contact_forces(const dem::EndOfStepVelocity* dashpot_velocity, double step) {
@@ -189,8 +196,18 @@ void CoupledLoop::contact_forces(const dem::EndOfStepVelocity* dashpot_velocity,
   ContactView view{p, state_.materials, state_.domain, neighbours_->pairs(), neighbours_->wall_pairs(), step,
                    dashpot_velocity};
   models_.contact->add_forces(view);
-  p.fold_ghost_forces();
+  if (split_)
+    split_->fold_ghost_forces(p);
+  else
+    p.fold_ghost_forces();
   dem::gather_plate_forces(p, state_.plates);
+  if (split_ && !state_.plates.empty()) {  // members on many ranks: one load, one motion for all
+    std::vector<double> f;
+    for (const auto& plate : state_.plates) f.insert(f.end(), plate.contact_force.begin(), plate.contact_force.end());
+    state_.comm.sum(f);
+    for (std::size_t k = 0; k < state_.plates.size(); ++k)
+      std::copy_n(f.begin() + static_cast<std::ptrdiff_t>(3 * k), 3, state_.plates[k].contact_force.begin());
+  }
 }
 
 void CoupledLoop::freeze(std::size_t first, const FreezeBox& box) {
@@ -236,6 +253,7 @@ void log_fluid_grid(const FluidGrid& g) {
 
 void CoupledLoop::initialize() {
   ScopedPhase timed(timer_, Phase::setup);
+  if (state_.comm.distributed() && !split_) distribute();
   run_.restarted = restored_;
   // A restart's series keep the rows written before the checkpoint (in this folder unless the
   // caller named the earlier run's folder).
@@ -249,9 +267,11 @@ void CoupledLoop::initialize() {
   models_.fluid->initialize(state_, run_, *models_.drag);
   if (state_.fluid.active) open_fluid_audit();
   for (auto& c : models_.controllers) c->initialize(state_, run_);
-  for (auto& p : models_.probes) p.model->initialize(state_, run_);
-  if (restored_) restore_probe_states();
-  for (auto& w : models_.writers) w.model->initialize(state_, run_);
+  if (state_.comm.is_root()) {  // the probes and writers of a run over ranks live on rank 0
+    for (auto& p : models_.probes) p.model->initialize(state_, run_);
+    if (restored_) restore_probe_states();
+    for (auto& w : models_.writers) w.model->initialize(state_, run_);
+  }
   models_.contact->initialize(state_);
   materials_version_ = state_.materials.version();
   if (!restored_) {
@@ -342,7 +362,12 @@ void CoupledLoop::open_fluid_audit() {
 
 void CoupledLoop::fluid_audit_due() {
   if (state_.step.time + time_epsilon * steps_.dem < next_audit_) return;
-  const FluidAudit a = audit_fluid(state_);
+  const auto whole = split_ ? gathered() : nullptr;
+  if (split_ && !whole) {  // rank 0 writes the audit
+    while (next_audit_ <= state_.step.time + time_epsilon * steps_.dem) next_audit_ += settings_.fluid_audit_every;
+    return;
+  }
+  const FluidAudit a = audit_fluid(whole ? whole->state : state_);
   *audit_ << fmt::format("{:.9g},{:.6g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n",
                         state_.step.time, state_.step.fluid_dt, a.particle_force[0], a.particle_force[1],
                         a.particle_force[2], a.expected_particle_force, a.plate_force, a.base_force, a.buoyancy,
@@ -376,6 +401,9 @@ void CoupledLoop::dem_substep() {
   if (settings_.dashpot_end_of_step && neighbours_) {
     ScopedPhase timed(timer_, Phase::integration);
     dem::estimate_end_of_step_velocity(p, state_.gravity, dt, end_of_step_);  // from the forces still in p
+    if (split_)
+      split_->update_ghosts({&end_of_step_.vx, &end_of_step_.vy, &end_of_step_.vz, &end_of_step_.wx, &end_of_step_.wy,
+                             &end_of_step_.wz});
     dashpot_velocity = &end_of_step_;
   }
   p.clear_forces();
@@ -442,8 +470,9 @@ void CoupledLoop::event_stop_due() {
 bool CoupledLoop::at_rest() const {
   if (!settings_.stop_kinetic_energy || state_.step.time < settings_.stop_after) return false;
   const KineticEnergy e = kinetic_energy(state_.particles);
-  return e.particles > 0 &&
-         (e.translational + e.rotational) / static_cast<double>(e.particles) < *settings_.stop_kinetic_energy;
+  double sums[3] = {e.translational + e.rotational, static_cast<double>(e.particles), 0.0};
+  state_.comm.sum(sums, 3);  // over the ranks' shares
+  return sums[1] > 0 && sums[0] / sums[1] < *settings_.stop_kinetic_energy;
 }
 
 void CoupledLoop::finalize(RunEnding ending) {
@@ -455,13 +484,16 @@ void CoupledLoop::finalize(RunEnding ending) {
       write_checkpoint_file();
     if (settings_.stage_at_end && ending == RunEnding::completed) {
       std::ostringstream bytes;
-      save_stage_checkpoint(bytes);
-      files_->write_file("checkpoints/stage.qsc", bytes.str(), true);
+      save_stage_checkpoint(bytes);  // collective over ranks; rank 0 writes it
+      if (state_.comm.is_root()) files_->write_file("checkpoints/stage.qsc", bytes.str(), true);
     }
   }
   ScopedPhase timed(timer_, Phase::finalize);
-  for (auto& p : models_.probes) p.model->finalize();
-  for (auto& w : models_.writers) w.model->finalize(state_);
+  const auto whole = split_ && ending != RunEnding::failed ? gathered() : nullptr;  // not collective after a failure
+  if (state_.comm.is_root()) {
+    for (auto& p : models_.probes) p.model->finalize();
+    for (auto& w : models_.writers) w.model->finalize(whole ? whole->state : state_);
+  }
   models_.fluid->finalize();
   files_->close();
 }

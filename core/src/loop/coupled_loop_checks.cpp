@@ -112,6 +112,17 @@ void CoupledLoop::check_finite() const {
 }
 
 void CoupledLoop::check_blow_up() const {
+  if (!split_) return check_blow_up_here();
+  std::string failure;  // every rank checks its share, then all stop if one fails
+  try {
+    check_blow_up_here();
+  } catch (const RunDiverged& e) {
+    failure = e.what();
+  }
+  agree_on_failure(failure);
+}
+
+void CoupledLoop::check_blow_up_here() const {
   check_finite();
   const auto& p = state_.particles;
   const FastestTravel f = fastest_travel(p, steps_.dem);

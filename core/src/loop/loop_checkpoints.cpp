@@ -11,6 +11,7 @@
 #include "quicksand/errors.hpp"
 #include "quicksand/loop/checkpoint.hpp"
 #include "quicksand/loop/coupled_loop.hpp"
+#include "quicksand/parallel/gathered_state.hpp"
 
 namespace quicksand {
 
@@ -68,7 +69,8 @@ void CoupledLoop::checkpoint_due() {
 void CoupledLoop::write_checkpoint_file() const {
   files_->flush();
   std::ostringstream bytes;
-  save_checkpoint(bytes);
+  save_checkpoint(bytes);  // collective over ranks; rank 0 writes it
+  if (!state_.comm.is_root()) return;
   files_->write_file(fmt::format("checkpoints/step_{:09d}.qsc", state_.step.dem_step), bytes.str(), true);
 }
 
@@ -112,18 +114,26 @@ void CoupledLoop::restore_probe_states() {
   }
 }
 
+// Over ranks, the whole state gathered on rank 0 is written as a serial run's: a checkpoint does
+// not depend on the rank count (it resumes on any, or in one process).
 void CoupledLoop::save_checkpoint(std::ostream& stream) const {
+  const auto whole = split_ ? gathered() : nullptr;
+  if (split_ && !whole) return;
+  const SimulationState& s = whole ? whole->state : state_;
   std::ostringstream buffer;  // the trailer needs the length and checksum of the whole
   io::BinaryWriter out(buffer);
   save_header(out);
-  state_.particles.save(out);
-  save_plates(out, state_.plates);
-  out.vector(state_.domain.walls);
+  s.particles.save(out);
+  save_plates(out, s.plates);
+  out.vector(s.domain.walls);
   out.vector(next_probe_);
   out.vector(next_writer_);
   out.value(next_checkpoint_);
   out.value<std::uint8_t>(neighbours_ ? 1 : 0);
-  if (neighbours_) neighbours_->save(out);
+  if (neighbours_ && whole)
+    dem::NeighbourList::save_lists(out, whole->lists(*neighbours_));
+  else if (neighbours_)
+    neighbours_->save(out);
   save_fluid_tail(out);
   save_probe_states(out);
   stop_events_.save(out);
@@ -131,21 +141,27 @@ void CoupledLoop::save_checkpoint(std::ostream& stream) const {
 }
 
 void CoupledLoop::save_stage_checkpoint(std::ostream& stream) const {
+  const auto whole = split_ ? gathered() : nullptr;
+  if (split_ && !whole) return;
+  const SimulationState& s = whole ? whole->state : state_;
   std::ostringstream buffer;
   io::BinaryWriter out(buffer);
   save_header(out);
-  ParticleArrays particles = state_.particles;
+  ParticleArrays particles = s.particles;
   particles.clear_ghosts();
   particles.clear_forces();
   for (auto* v : {&particles.fluid_fx, &particles.fluid_fy, &particles.fluid_fz}) std::fill(v->begin(), v->end(), 0.0);
   particles.save(out);
-  save_plates(out, state_.plates);
-  out.vector(state_.domain.walls);
+  save_plates(out, s.plates);
+  out.vector(s.domain.walls);
   out.vector(std::vector<double>{});
   out.vector(std::vector<double>{});
   out.value(0.0);
   out.value<std::uint8_t>(neighbours_ ? 1 : 0);
-  if (neighbours_) neighbours_->save_contacts(out, state_.particles);
+  if (neighbours_ && whole)
+    dem::NeighbourList::save_contacts_of(out, s.particles, whole->lists(*neighbours_));
+  else if (neighbours_)
+    neighbours_->save_contacts(out, state_.particles);
   save_fluid_tail(out);
   out.value<std::uint64_t>(0);  // no probe states: a new stage's probes start afresh
   out.value<std::uint8_t>(0), out.value<std::uint8_t>(0);  // nor its stop events

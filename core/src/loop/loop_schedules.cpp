@@ -6,6 +6,7 @@
 
 #include "loop_internal.hpp"
 #include "quicksand/loop/coupled_loop.hpp"
+#include "quicksand/parallel/gathered_state.hpp"
 
 namespace quicksand {
 
@@ -49,6 +50,8 @@ void CoupledLoop::resume_schedules(double t, double dt) {
   next_writer_.resize(models_.writers.size());
 }
 
+// Over ranks, the probes and writers run on rank 0, on the whole state gathered there when one
+// is due (the due times are the same on every rank).
 void CoupledLoop::sample_due() {
   const double t = state_.step.time;
   bool checked = false;  // the state is checked once before the first sample that is due
@@ -56,25 +59,44 @@ void CoupledLoop::sample_due() {
     if (!checked) check_blow_up();
     checked = true;
   };
+  bool due = false;
+  for (std::size_t i = 0; i < models_.probes.size(); ++i) due = due || t + time_epsilon * steps_.dem >= next_probe_[i];
+  for (std::size_t i = 0; i < models_.writers.size(); ++i)
+    due = due || (t + time_epsilon * steps_.dem >= next_writer_[i] && triggers_.regular(i));
+  std::unique_ptr<parallel::GatheredState> whole;
+  if (split_ && due) {
+    check_once();
+    whole = gathered();
+  }
+  if (split_ && !whole) {  // another rank samples: only the due times move on
+    for (std::size_t i = 0; i < models_.probes.size(); ++i)
+      if (t + time_epsilon * steps_.dem >= next_probe_[i]) next_probe_[i] = next_due(models_.probes[i], next_probe_[i], t, steps_.dem);
+    for (std::size_t i = 0; i < models_.writers.size(); ++i)
+      if (t + time_epsilon * steps_.dem >= next_writer_[i] && triggers_.regular(i))
+        next_writer_[i] = next_due(models_.writers[i], next_writer_[i], t, steps_.dem);
+    return;
+  }
+  const SimulationState& state = whole ? whole->state : state_;
   for (std::size_t i = 0; i < models_.probes.size(); ++i) {
     if (t + time_epsilon * steps_.dem < next_probe_[i]) continue;
     check_once();
     ScopedPhase timed(timer_, Phase::probes);
-    models_.probes[i].model->sample(state_);
+    models_.probes[i].model->sample(state);
     next_probe_[i] = next_due(models_.probes[i], next_probe_[i], t, steps_.dem);
     pass_failure_news(i, t);
-    if (triggers_.is_source(i)) triggers_.keep(state_);
+    if (triggers_.is_source(i)) triggers_.keep(state);
   }
   for (std::size_t i = 0; i < models_.writers.size(); ++i) {
     if (t + time_epsilon * steps_.dem < next_writer_[i] || !triggers_.regular(i)) continue;
     check_once();
     ScopedPhase timed(timer_, Phase::writers);
-    models_.writers[i].model->write(state_);
+    models_.writers[i].model->write(state);
     next_writer_[i] = next_due(models_.writers[i], next_writer_[i], t, steps_.dem);
   }
-  if (triggers_.active()) {
+  // Over ranks the failure snapshots are checked at the samples (where rank 0 has the whole state).
+  if (triggers_.active() && (!split_ || whole)) {
     ScopedPhase timed(timer_, Phase::writers);
-    if (triggers_.write_due(state_, models_, *files_)) checked = true;
+    if (triggers_.write_due(state, models_, *files_)) checked = true;
   }
   if (checked) files_->check();  // something was sampled: a write the disk refused ends the run now
 }

@@ -8,6 +8,10 @@ RunSettings RunSettings::from_json(const nlohmann::json& run) {
   RunSettings s;
   s.duration = run.at("duration").get<double>();
   s.threads = run.at("threads").get<std::size_t>();
+  const auto& split = run.at("decomposition");
+  s.bricks = split.at("bricks").get<std::array<int, 3>>();
+  s.split_z = split.at("split_z").get<bool>();
+  s.rebalance_above = split.at("rebalance_above").get<double>();
   const auto& dem = run.at("dem");
   if (dem.contains("time_step")) s.dem_time_step = dem["time_step"].get<double>();
   s.rayleigh_fraction = dem.at("rayleigh_fraction").get<double>();

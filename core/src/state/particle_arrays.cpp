@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <bit>
+#include <cstring>
+#include <type_traits>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -140,6 +143,73 @@ void ParticleArrays::fold_ghost_forces() {
       tz[i] += tz[g];
     }
   }
+}
+
+namespace {
+// Each array's element as a double and back, bit for bit (tags and indices included).
+template <class T>
+double as_double(T v) {
+  if constexpr (std::is_floating_point_v<T>) {
+    return v;
+  } else {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &v, sizeof v);
+    return std::bit_cast<double>(bits);
+  }
+}
+template <class T>
+T from_double(double d) {
+  if constexpr (std::is_floating_point_v<T>) {
+    return d;
+  } else {
+    const auto bits = std::bit_cast<std::uint64_t>(d);
+    T v{};
+    std::memcpy(&v, &bits, sizeof v);
+    return v;
+  }
+}
+}  // namespace
+
+std::size_t ParticleArrays::record_size() {
+  ParticleArrays p;
+  std::size_t n = 0;
+  for_each_array(p, [&](auto&) { ++n; });
+  return n;
+}
+
+void ParticleArrays::pack(std::size_t s, std::vector<double>& out) const {
+  for_each_array(*this, [&](const auto& v) { out.push_back(as_double(v[s])); });
+}
+
+void ParticleArrays::append_local(const double* record) {
+  clear_ghosts();
+  const std::size_t i = local_++;
+  resize_all(local_);
+  std::size_t k = 0;
+  for_each_array(*this, [&](auto& v) { v[i] = from_double<typename std::decay_t<decltype(v)>::value_type>(record[k++]); });
+}
+
+void ParticleArrays::keep_locals(const std::vector<std::uint8_t>& keep) {
+  clear_ghosts();
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < local_; ++i) {
+    if (!keep[i]) continue;
+    if (n != i) for_each_array(*this, [&](auto& v) { v[n] = v[i]; });
+    ++n;
+  }
+  local_ = n;
+  resize_all(n);
+}
+
+void ParticleArrays::add_remote_ghost(const double* record, const std::array<double, 3>& shift) {
+  const std::size_t g = x.size();
+  resize_all(g + 1);
+  std::size_t k = 0;
+  for_each_array(*this, [&](auto& v) { v[g] = from_double<typename std::decay_t<decltype(v)>::value_type>(record[k++]); });
+  x[g] += shift[0], y[g] += shift[1], z[g] += shift[2];
+  fx[g] = fy[g] = fz[g] = tx[g] = ty[g] = tz[g] = 0.0;
+  owner.push_back(0);
+  ghost_shift.push_back({0, 0, 0});
 }
 
 void ParticleArrays::save(io::BinaryWriter& out) const {

@@ -47,6 +47,10 @@ void VolumeCoupling::particles_to_grid(SimulationState& state, const DragLaw& dr
       g.diameter[c] += w * v * 2 * p.radius[i];
     });
   }
+  if (state.comm.distributed()) {  // each rank deposited its own particles: the grid holds the sums
+    for (auto* f : {&g.solid_volume, &g.solid_vx, &g.solid_vy, &g.solid_vz, &g.diameter}) state.comm.sum(*f);
+    diameter_sum = state.comm.sum(diameter_sum), volume_sum = state.comm.sum(volume_sum);
+  }
   const double mean_diameter = volume_sum > 0 ? diameter_sum / volume_sum : 0.0;
   for (std::size_t c = 0; c < g.count(); ++c) {
     const double v = g.solid_volume[c];
@@ -84,6 +88,8 @@ void VolumeCoupling::deposit_drag(SimulationState& state, const DragLaw& drag) c
       g.drag_vx[c] += w * f * p.vx[i], g.drag_vy[c] += w * f * p.vy[i], g.drag_vz[c] += w * f * p.vz[i];
     });
   }
+  if (state.comm.distributed())
+    for (auto* f : {&g.drag_sum, &g.drag_vx, &g.drag_vy, &g.drag_vz}) state.comm.sum(*f);
 }
 
 void VolumeCoupling::compute_fluid_forces(SimulationState& state) {
@@ -132,6 +138,7 @@ void VolumeCoupling::compute_fluid_forces(SimulationState& state) {
     for (const double d : drag_[k]) sum += d;
     g.drag_on_particles[k] = sum;
   }
+  state.comm.sum(g.drag_on_particles, 3);
   for (auto& plate : state.plates) plate.fluid_force = {0, 0, 0};
   if (g.top == TopCondition::undrained && g.top_plate >= 0)
     state.plates[static_cast<std::size_t>(g.top_plate)].fluid_force[2] = g.top_pressure * g.area();

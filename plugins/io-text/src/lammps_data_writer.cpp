@@ -27,6 +27,8 @@ void LammpsDataWriter::write(const SimulationState& state) {
   std::vector<std::size_t> kept;
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p.motion[i] == ParticleMotion::free && (!keep_below_ || p.z[i] < *keep_below_)) kept.push_back(i);
+  // In tag order: the same file whatever the particles' order in memory (reorderings, MPI ranks).
+  std::sort(kept.begin(), kept.end(), [&](std::size_t a, std::size_t b) { return p.tag[a] < p.tag[b]; });
   auto wrapped = [&](double v, int k) {
     if (!box.periodic[k]) return v;
     return v - std::floor((v - box.lower[k]) / box.length(k)) * box.length(k);

@@ -26,7 +26,9 @@ void ServoNormalStress::initialize(SimulationState& state, const RunContext&) {
     if (p.body[i] == static_cast<std::int32_t>(plate_)) plate_z += p.z[i], ++n_plate;
     else if (p.body[i] < 0) others += p.z[i], ++n_others;
   }
-  direction_ = (n_plate && n_others && plate_z / static_cast<double>(n_plate) < others / static_cast<double>(n_others)) ? 1.0 : -1.0;
+  double sums[4] = {plate_z, others, static_cast<double>(n_plate), static_cast<double>(n_others)};
+  state.comm.sum(sums, 4);  // over the ranks' shares of the particles
+  direction_ = (sums[2] > 0 && sums[3] > 0 && sums[0] / sums[2] < sums[1] / sums[3]) ? 1.0 : -1.0;
 }
 
 // The contacts' normal stiffness on the plate, N/m: Hertz's tangent 3/2 F / delta per contact,
@@ -53,7 +55,7 @@ double ServoNormalStress::contact_stiffness(const SimulationState& state) {
     const double overlap = p.radius[i] + p.radius[j] - d;
     if (overlap > 0) stiffness += 1.5 * f / overlap;
   }
-  return stiffness;
+  return state.comm.sum(stiffness);  // each contact is listed on one rank
 }
 
 void ServoNormalStress::apply(SimulationState& state) {

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "quicksand/io/binary_stream.hpp"
+#include "quicksand/parallel/decomposition.hpp"
 #include "quicksand/state/domain.hpp"
 #include "quicksand/state/particle_arrays.hpp"
 
@@ -46,10 +47,24 @@ struct NeighbourSettings {
   std::size_t reorder_every = 20;   ///< builds between reorderings in cell order (0: never)
 };
 
+/// What a checkpoint holds of the neighbour lists (NeighbourList's own, or lists gathered from
+/// the ranks of a decomposed run).
+struct ListsView {
+  const PairList& pairs;
+  const WallPairList& walls;
+  const std::vector<double>& x0;  ///< each local particle's position at the last build, m
+  const std::vector<double>& y0;
+  const std::vector<double>& z0;
+  const std::vector<std::array<double, 3>>& wall0;  ///< each wall's point at the last build, m
+  std::uint64_t builds;
+};
+
 /// Linked cells plus Verlet lists with a skin, over local particles and their periodic ghosts.
 /// Rebuilt when a particle has moved more than half the skin since the last build; a build wraps
 /// local particles into the periodic box, makes the ghosts, and carries every contact's history
-/// over (keyed by the two tags), through rebuilds, reorderings and periodic wraps.
+/// over (keyed by the two tags, turned to each new pair's orientation), through rebuilds,
+/// reorderings and periodic wraps. Over MPI ranks (distribute()) a build also migrates the
+/// particles to the ranks owning their bricks and exchanges ghosts with the neighbouring ranks.
 class NeighbourList {
  public:
   explicit NeighbourList(NeighbourSettings settings);
@@ -81,6 +96,25 @@ class NeighbourList {
   /// (a stage start), not for a bitwise restart.
   void save_contacts(io::BinaryWriter& out, const ParticleArrays& p) const;
   double skin() const { return settings_.skin; }
+  /// save()'s format for any lists.
+  static void save_lists(io::BinaryWriter& out, const ListsView& lists);
+  /// save_contacts()'s format for any lists over particles `p`.
+  static void save_contacts_of(io::BinaryWriter& out, const ParticleArrays& p, const ListsView& lists);
+  /// The local particles' positions at the last build (x, y, z), m.
+  std::array<const std::vector<double>*, 3> reference_positions() const { return {&x0_, &y0_, &z0_}; }
+  /// The walls' points at the last build, m.
+  const std::vector<std::array<double, 3>>& wall_reference() const { return wall0_; }
+
+  /// The current lists' contact history keyed by tags, oriented from the smaller tag (what a
+  /// later build carries over).
+  parallel::KeyedHistory keyed_history(const ParticleArrays& p) const;
+  /// Splits the run over `split`'s ranks: every rank holds every particle (and these lists);
+  /// each keeps the particles of its brick and their contact history and builds. From then on
+  /// every build migrates particles, exchanges ghosts with the neighbouring ranks and carries
+  /// the history over by tags across ranks. Collective.
+  void distribute(ParticleArrays& p, const Domain& domain, parallel::Decomposition& split);
+  /// Twice the largest radius (over all ranks) plus the skin: the ghosts' reach, m.
+  double interaction_distance(const ParticleArrays& p) const;
 
  private:
   /// Throws RunDiverged for a non-finite position or radius of a local particle.
@@ -93,16 +127,16 @@ class NeighbourList {
   void list_pairs(const ParticleArrays& p, std::size_t first, std::size_t last, std::vector<std::uint32_t>& out_i,
                   std::vector<std::uint32_t>& out_j) const;
   void pair_walls(const ParticleArrays& p, const Domain& domain);
-  void carry_history(const ParticleArrays& p);
+  void append_keyed(const ParticleArrays& p, parallel::KeyedHistory& keyed) const;
+  void carry_history(const ParticleArrays& p, const parallel::KeyedHistory& keyed);
   void clear_sliding_state();  // tangential vectors and sliding flags sized to the lists, zero
   void check_restored(std::size_t particles, std::size_t walls) const;  // after restore()
 
   NeighbourSettings settings_;
   PairList pairs_;
   WallPairList wall_pairs_;
-  // History of the previous build, keyed by the pair's tags (or tag and wall), for carrying over.
-  std::vector<std::uint64_t> old_keys_a_, old_keys_b_;
-  std::vector<double> old_history_;
+  parallel::KeyedHistory seeded_;            // history the next build carries besides its own lists'
+  parallel::Decomposition* split_ = nullptr;  // the ranks' bricks (null: one process)
   std::vector<double> x0_, y0_, z0_;  // local positions at the last build
   std::vector<std::array<double, 3>> wall0_;  // wall points at the last build
   // Linked cells (scratch): grid origin, cell size, counts, head of each cell, next in cell.

@@ -30,7 +30,9 @@ struct ContactView {
 class ContactModel : public Pluggable {
  public:
   static constexpr Family family = Family::contact_model;
-  /// Number of doubles of history the model keeps per contact (0 for history-free laws).
+  /// Number of doubles of history the model keeps per contact (0 for history-free laws). A
+  /// pair's history is a vector of i relative to j (a tangential spring): the neighbour list
+  /// negates it when a rebuild, a reordering or another MPI rank lists the pair the other way round.
   virtual std::size_t history_size() const = 0;
   /// Whether the model needs the neighbour lists at all (false for `none`).
   virtual bool needs_pairs() const { return true; }

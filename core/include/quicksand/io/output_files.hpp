@@ -39,7 +39,9 @@ inline constexpr const char* output_marker = ".quicksand-output";
 /// Models reach it through RunContext::files.
 class OutputFiles {
  public:
-  explicit OutputFiles(std::filesystem::path root);
+  /// The files under `root`; with `discard`, nothing is written (every rank of a decomposed run
+  /// but rank 0: their series go to /dev/null, whole files nowhere).
+  explicit OutputFiles(std::filesystem::path root, bool discard = false);
   ~OutputFiles();
   OutputFiles(const OutputFiles&) = delete;
   OutputFiles& operator=(const OutputFiles&) = delete;
@@ -78,6 +80,7 @@ class OutputFiles {
   bool copy_rows_before_resume(const std::string& name, const std::string& header);
 
   std::filesystem::path root_;
+  bool discard_ = false;
   std::vector<Open> open_;
   std::vector<std::string> recorded_;
   std::optional<SeriesResume> resume_;

@@ -20,6 +20,7 @@
 #include "quicksand/loop/phase_timer.hpp"
 #include "quicksand/loop/run_settings.hpp"
 #include "quicksand/parallel/threads.hpp"
+#include "quicksand/parallel/gathered_state.hpp"
 #include "quicksand/loop/snapshot_triggers.hpp"
 #include "quicksand/state/simulation_state.hpp"
 
@@ -104,6 +105,11 @@ class CoupledLoop {
   const PhaseTimer& timer() const { return timer_; }
   /// The threads of the run's parallel loops, chosen by prepare() (docs/parallel.md).
   const parallel::ThreadChoice& threads() const { return threads_; }
+  /// The ranks' bricks of a run over MPI ranks (null in one process).
+  const parallel::Decomposition* decomposition() const { return split_.get(); }
+  /// Whether the failure the loop last threw was met by every rank together (a divergence the
+  /// ranks agreed on), so that every rank ends the run itself rather than stopping the others.
+  bool failure_is_collective() const { return failure_collective_; }
 
  private:
   /// One fluid step of the current number of substeps, or `most_substeps` if fewer.
@@ -119,6 +125,15 @@ class CoupledLoop {
   void check_finite() const;
   /// check_finite(), and the deepest contact's overlap against /run/check/max_overlap (RunDiverged).
   void check_blow_up() const;
+  void check_blow_up_here() const;  // check_blow_up() on this rank's share
+  /// Over ranks: throws RunDiverged on every rank when `failure` (a message, "" for none) is
+  /// non-empty on any, with the first such rank's message. Collective.
+  void agree_on_failure(const std::string& failure) const;
+  /// Splits the particles over the MPI ranks (a run started by mpirun or srun), after prepare()
+  /// or a restore: every rank holds every particle until then.
+  void distribute();
+  /// The whole state on rank 0 (null on the others). Collective.
+  std::unique_ptr<parallel::GatheredState> gathered() const;
   /// Refuses a DEM step `dt` (s) above the contact law's stability bound (ParameterError).
   void check_stable(double dt) const;
   void check_initial_state() const;  // the blow-up checks on the prepared state, as ParameterError
@@ -160,6 +175,9 @@ class CoupledLoop {
   TimeSteps steps_;
   PhaseTimer timer_;
   std::unique_ptr<dem::NeighbourList> neighbours_;
+  std::unique_ptr<parallel::Decomposition> split_;  // the ranks' bricks (null: one process)
+  mutable bool failure_collective_ = false;
+  mutable std::uint64_t gathers_ = 0;                // gathered() calls: each gathered pair list's generation
   dem::EndOfStepVelocity end_of_step_;  ///< scratch: the dashpots' velocities of the current substep
   std::vector<double> next_probe_;
   std::vector<double> next_writer_;

@@ -11,6 +11,9 @@ namespace quicksand {
 /// The validated `run` block of a case (SI units).
 struct RunSettings {
   double duration = 0;                    ///< simulated time to run, s
+  std::array<int, 3> bricks = {0, 0, 0};  ///< /run/decomposition/bricks: per axis, 0 0 0 for the automatic choice
+  bool split_z = false;                   ///< /run/decomposition/split_z
+  double rebalance_above = 1.2;           ///< /run/decomposition/rebalance_above: largest / mean particle count
   std::size_t threads = 0;                ///< /run/threads: 0 for OMP_NUM_THREADS or the cores available
   std::optional<double> dem_time_step;    ///< fixed DEM step, s; else from the Rayleigh time
   double rayleigh_fraction = 0.2;         ///< DEM step = fraction x Rayleigh time of the smallest

@@ -73,6 +73,24 @@ struct ParticleArrays {
   /// Reorders the local particles as `order` (a permutation of 0..size()-1); drops ghosts.
   void permute(const std::vector<std::uint32_t>& order);
 
+  /// Doubles in one particle's record (every array, integers bit for bit): what migrates
+  /// between ranks with the particle.
+  static std::size_t record_size();
+  /// Where a record holds the tag (after the 26 arrays of doubles; x, y, z are its first three).
+  static constexpr std::size_t record_tag = 26;
+  /// Appends particle `s`'s record (a local or a ghost) to `out`.
+  void pack(std::size_t s, std::vector<double>& out) const;
+  /// Appends a local particle from a record of pack(); drops ghosts. Its tag is kept.
+  void append_local(const double* record);
+  /// Keeps the local particles whose `keep` is non-zero, in order; drops ghosts.
+  void keep_locals(const std::vector<std::uint8_t>& keep);
+  /// Appends a ghost of a particle that another rank (or a periodic image on this one, through
+  /// the decomposition's exchange) owns, from a record of pack() shifted by `shift` (m). Its
+  /// owner is given as 0 (no local owner: the decomposition refreshes it and returns its forces).
+  void add_remote_ghost(const double* record, const std::array<double, 3>& shift);
+  /// Largest tag given so far plus one (the next add()).
+  std::uint64_t next_tag() const { return next_tag_; }
+
   /// Writes every array, ghosts included, for a checkpoint.
   void save(io::BinaryWriter& out) const;
   /// Reads what save() wrote.

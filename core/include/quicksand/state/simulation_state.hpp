@@ -5,6 +5,7 @@
 
 #include "quicksand/dem/neighbour_list.hpp"
 #include "quicksand/fluid/fluid_grid.hpp"
+#include "quicksand/parallel/communicator.hpp"
 #include "quicksand/state/domain.hpp"
 #include "quicksand/state/material_table.hpp"
 #include "quicksand/state/particle_arrays.hpp"
@@ -34,6 +35,12 @@ struct SimulationState {
   /// evaluation (null when the contact model needs no pairs). Set by the loop; read by probes.
   const dem::PairList* pairs = nullptr;
   const dem::WallPairList* wall_pairs = nullptr;
+  /// The ranks the run is split over (one process unless started by mpirun or srun). `particles`
+  /// and `pairs` are then this rank's share (its brick's particles and their ghosts); plates,
+  /// walls and the fluid grid are the same on every rank. A model that sums over particles or
+  /// contacts for a value every rank uses (a plate's load, a cell's solid volume) sums its share
+  /// and then over the ranks with `comm.sum` (docs/architecture.md, "Decomposition").
+  parallel::Communicator comm;
 };
 
 }  // namespace quicksand
