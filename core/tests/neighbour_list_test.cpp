@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <cmath>
 #include <random>
 #include <set>
@@ -102,10 +104,14 @@ TEST(NeighbourList, HistorySurvivesRebuildsReorderingAndPeriodicWraps) {
   list.build(p, d);
   auto stamp = [](TagPair t) { return 1000.0 * static_cast<double>(t.first) + static_cast<double>(t.second); };
   auto& pairs = list.pairs();
+  // History is a vector of i relative to j: a pair listed the other way round after the rebuild
+  // carries it negated.
+  std::map<TagPair, double> orientation;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const auto a = p.tag[pairs.i[k]], b = p.tag[pairs.j[k]];
     pairs.history[2 * k] = stamp({std::min(a, b), std::max(a, b)});
     pairs.history[2 * k + 1] = -1;
+    orientation[{std::min(a, b), std::max(a, b)}] = a < b ? 1.0 : -1.0;
   }
   const auto before = listed(p, pairs);
   // Shift everything by a third of the box along x and y (every particle wraps or moves), plus a
@@ -117,16 +123,19 @@ TEST(NeighbourList, HistorySurvivesRebuildsReorderingAndPeriodicWraps) {
     p.y[i] -= size / 3 + jitter(rng);
   }
   list.build(p, d);
-  std::size_t carried = 0;
+  std::size_t carried = 0, flipped = 0;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const auto a = p.tag[pairs.i[k]], b = p.tag[pairs.j[k]];
     const TagPair t{std::min(a, b), std::max(a, b)};
     if (!before.count(t)) continue;
-    EXPECT_EQ(pairs.history[2 * k], stamp(t));
-    EXPECT_EQ(pairs.history[2 * k + 1], -1);
+    const double sign = orientation.at(t) * (a < b ? 1.0 : -1.0);
+    EXPECT_EQ(pairs.history[2 * k], sign * stamp(t));
+    EXPECT_EQ(pairs.history[2 * k + 1], -sign);
+    flipped += sign < 0;
     ++carried;
   }
   EXPECT_GT(carried, before.size() * 9 / 10);  // nearly all pairs are still within reach
+  EXPECT_GT(flipped, carried / 10);  // the reordering swapped many pairs: the sign was tested
   // Every local particle is back inside the box after the build.
   for (std::size_t i = 0; i < p.size(); ++i) {
     EXPECT_GE(p.x[i], 0);

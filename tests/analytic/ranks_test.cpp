@@ -21,7 +21,9 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 std::string mpirun(int ranks) {
-  return "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader timeout 300 mpirun "
+  // Oversubscribed ranks yield when they wait (else each spins on a core the others need).
+  return "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader OMPI_MCA_mpi_yield_when_idle=1 "
+         "timeout 300 mpirun "
          "--oversubscribe -np " + std::to_string(ranks) + " ";
 }
 
@@ -114,7 +116,7 @@ void run_ok(const std::string& command, const fs::path& dir) {
 void expect_same_particles(const fs::path& reference, const fs::path& other, double tolerance) {
   const auto a = read_particles(reference), b = read_particles(other);
   ASSERT_EQ(a.size(), b.size());
-  ASSERT_GT(a.size(), 400u);
+  ASSERT_EQ(a.size(), 400u) << "the free particles (the plates' are not written)";
   double worst = 0;
   for (const auto& [id, r] : a) {
     const auto& o = b.at(id);
@@ -186,8 +188,8 @@ TEST(Ranks, ACheckpointOfFourRanksResumesOnTwoThenOnOne) {
 }
 
 // Conservation across ranks: elastic, frictionless spheres in a box periodic along x and y
-// between two walls, no gravity: particle count and x-y momentum exactly, energy to the
-// integrator's accuracy, whatever the ranks.
+// between two walls, no gravity, crossing the 2 x 2 bricks: the particle count exactly, x-y
+// momentum to round-off, kinetic energy as the serial run keeps it.
 TEST(Ranks, CountMomentumAndEnergyAreKeptAcrossFourRanks) {
   if (const auto why = missing_mpi(); !why.empty()) GTEST_SKIP() << why;
   TempDir dir("ranks_gas");
@@ -196,13 +198,13 @@ TEST(Ranks, CountMomentumAndEnergyAreKeptAcrossFourRanks) {
   for (int k = 0; k < 4; ++k)
     for (int i = 0; i < 8; ++i)
       for (int j = 0; j < 8; ++j) {
-        const double vx = 0.05 * std::sin(1.0 + i + 3 * j + 7 * k), vy = 0.05 * std::cos(2.0 + 5 * i + j + k);
+        const double vx = 0.5 * std::sin(1.0 + i + 3 * j + 7 * k), vy = 0.5 * std::cos(2.0 + 5 * i + j + k);
         particles.push_back({{"position", {1.5 * d * (i + 0.5), 1.5 * d * (j + 0.5), 1.5 * d * (k + 0.5)}},
-                             {"velocity", {vx, vy, 0.02 * std::sin(3.0 * i + j + k)}},
+                             {"velocity", {vx, vy, 0.2 * std::sin(3.0 * i + j + k)}},
                              {"diameter", d},
                              {"material", "glass"}});
       }
-  json c = contact_case(particles, 1.0, 0.0, {{"type", "hertz_mindlin"}}, 0.02);
+  json c = contact_case(particles, 1.0, 0.0, {{"type", "hertz_mindlin"}}, 0.004);
   c.erase("probes");
   c["domain"] = {{"lower", {0, 0, 0}}, {"upper", {12 * d, 12 * d, 6 * d}}, {"periodic", {true, true, false}}};
   c["walls"] = {{{"point", {0, 0, 0}}, {"normal", {0, 0, 1}}, {"material", "glass"}},
@@ -210,9 +212,11 @@ TEST(Ranks, CountMomentumAndEnergyAreKeptAcrossFourRanks) {
   c["writers"] = {{{"type", "lammps_data"}}};
   dir.write("gas.json", c);
   run_ok(mpirun(4) + cli() + " run gas.json --output r4", dir.path());
+  run_ok(cli() + " run gas.json --output serial", dir.path());
   const auto end = read_particles(dir.path() / "r4/particles.data");
   ASSERT_EQ(end.size(), particles.size());
   double px = 0, py = 0, e0 = 0, e1 = 0;
+  std::size_t changed = 0;  // particles that collided (ids follow the list: tag order)
   for (const auto& p : particles) {
     px -= p["velocity"][0].get<double>(), py -= p["velocity"][1].get<double>();
     for (int k = 0; k < 3; ++k) e0 += 0.5 * std::pow(p["velocity"][k].get<double>(), 2);
@@ -220,12 +224,20 @@ TEST(Ranks, CountMomentumAndEnergyAreKeptAcrossFourRanks) {
   for (const auto& [id, v] : end) {
     px += v[3], py += v[4];
     for (int k = 3; k < 6; ++k) e1 += 0.5 * v[k] * v[k];
+    const auto& v0 = particles[static_cast<std::size_t>(id - 1)]["velocity"];
+    if (std::abs(v[3] - v0[0].get<double>()) + std::abs(v[4] - v0[1].get<double>()) > 1e-6) ++changed;
   }
-  EXPECT_NEAR(px, 0.0, 1e-14) << "x momentum (m/s summed over equal masses)";
-  EXPECT_NEAR(py, 0.0, 1e-14) << "y momentum";
-  // Collisions ran (the gas is dense enough), and the kinetic energy is kept within 1e-3 (elastic,
-  // frictionless: only the Hertz spring's integration error, spin stays 0).
-  EXPECT_NEAR(e1 / e0, 1.0, 1e-3);
+  EXPECT_GT(changed, particles.size() / 4) << "too few collisions to test anything";
+  // Equal masses: momentum / m is the sum of the velocities, 256 of ~0.5 m/s, kept to round-off.
+  EXPECT_NEAR(px, 0.0, 1e-12) << "x momentum / m, m/s";
+  EXPECT_NEAR(py, 0.0, 1e-12) << "y momentum / m, m/s";
+  // Elastic and frictionless: the kinetic energy is kept but for what the contacts touching at the
+  // end store and the integrator's error (< 1 %), and it is the serial run's to round-off.
+  EXPECT_NEAR(e1 / e0, 1.0, 1e-2);
+  double serial = 0;
+  for (const auto& [id, v] : read_particles(dir.path() / "serial/particles.data"))
+    for (int k = 3; k < 6; ++k) serial += 0.5 * v[k] * v[k];
+  EXPECT_NEAR(e1, serial, 1e-10 * serial);
 }
 
 }  // namespace
