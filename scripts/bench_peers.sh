@@ -5,14 +5,16 @@
 # counts on that many threads, then medians and ratios as a Markdown table. Needs a built tree
 # (scripts/setup.sh) and the optional peer benchmark data with their driver (not part of this
 # repository; PEERS, by default ../shared/peers beside the checkout). SCALAR=1 adds the scalar
-# contact path (QUICKSAND_NO_AVX2=1) on one thread.
-# Usage: scripts/bench_peers.sh [SIZES="10k 50k 100k"] [CORES="1 2"] [REPS=3] [SCALAR=0] [WORK=build/bench] [PEERS=../shared/peers]
+# contact path (QUICKSAND_NO_AVX2=1) on one thread; RANKS=1 adds quicksand over that many MPI ranks
+# of one thread each (an MPI build).
+# Usage: scripts/bench_peers.sh [SIZES="10k 50k 100k"] [CORES="1 2"] [REPS=3] [SCALAR=0] [RANKS=0] [WORK=build/bench] [PEERS=../shared/peers]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 sizes=${SIZES:-"10k 50k 100k"}
 reps=${REPS:-3}
 cores=${CORES:-"1 2"}
 scalar=${SCALAR:-0}
+ranks=${RANKS:-0}  # 1: also quicksand over np MPI ranks of one thread each (an MPI build)
 # The peers' driver starts mpirun for more than one rank; this machine's sessions run as root.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 work=$(mkdir -p "${WORK:-$root/build/bench}" && cd "${WORK:-$root/build/bench}" && pwd)
@@ -49,6 +51,10 @@ for rep in $(seq 1 "$reps"); do
       done
       "$cli" bench "$work/case_${size}.json" --warmup "$neq" --steps "$nrun" --set /run/threads="$np" |
         tee "$work/bench_quicksand_${size}_np${np}_rep${rep}.txt"
+      if [ "$ranks" = 1 ] && [ "$np" -gt 1 ]; then
+        mpirun --bind-to core -np "$np" "$cli" bench "$work/case_${size}.json" --warmup "$neq" --steps "$nrun" \
+          --set /run/threads=1 | tee "$work/bench_qsranks_${size}_np${np}_rep${rep}.txt"
+      fi
     done
     if [ "$scalar" = 1 ]; then  # the same binary with its run-time AVX2 contact path switched off
       QUICKSAND_NO_AVX2=1 "$cli" bench "$work/case_${size}.json" --warmup "$neq" --steps "$nrun" --set /run/threads=1 |
@@ -71,8 +77,8 @@ def ours(path):
 def median(paths, read):
     values = [read(p) for p in sorted(glob.glob(paths))]
     return values
-print("| bed | N | cores | LIGGGHTS (ranks) | LAMMPS (ranks) | quicksand (threads) | quicksand / best peer | quicksand vs its 1 thread | quicksand phase split (neighbour / contact / integration s) | Z at end (quicksand) | peak memory per particle |")
-print("|---|---|---|---|---|---|---|---|---|---|---|")
+print("| bed | N | cores | LIGGGHTS (ranks) | LAMMPS (ranks) | quicksand (threads) | quicksand / best peer | quicksand vs its 1 thread | quicksand phase split (neighbour / contact / integration s) | Z at end (quicksand) | peak memory per particle | quicksand (MPI ranks x 1 thread) | ranks / best peer |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 one = {}
 for size in sizes:
     for np in cores:
@@ -85,12 +91,17 @@ for size in sizes:
         best = max(m_lig, m_lmp)
         if np == "1":
             one[size] = m_qs
+        elif not qs:
+            continue
         scaling = f"{m_qs / one[size]:.2f}" if size in one else "-"
         last = qs[-1][1]
         get = lambda k: re.search(k + r"=(\S+)", last).group(1)
+        qr = median(f"{work}/bench_qsranks_{size}_np{np}_rep*.txt", ours)
+        m_qr = statistics.median([q[0] for q in qr]) if qr else None
+        ranks_cols = f"{m_qr:.3g} | {m_qr / best:.2f}" if m_qr else "- | -"
         print(f"| {size} | {get('particles')} | {np} | {m_lig:.3g} | {m_lmp:.3g} | {m_qs:.3g} | {m_qs / best:.2f} | {scaling} | "
               f"{get('neighbour_s')} / {get('contact_s')} / {get('integration_s')} | {get('Z')} | "
-              f"{float(get('bytes_per_particle')) / 1000:.1f} kB |")
+              f"{float(get('bytes_per_particle')) / 1000:.1f} kB | {ranks_cols} |")
     sc = median(f"{work}/bench_scalar_{size}_rep*.txt", ours)
     if sc:
         print(f"| {size} | scalar path, 1 thread | 1 | | | {statistics.median([q[0] for q in sc]):.3g} | | | | | |")

@@ -50,6 +50,7 @@ int bench(const fs::path& file, const std::vector<std::string>& sets, std::uint6
   fs::create_directories(scratch);
   CaseSession session = open_case(framework, file, sets, scratch);
   auto& loop = *session.loop;
+  loop.distribute();
   loop.initialize();
   loop.advance(warmup);
   const PhaseTimer before = loop.timer();

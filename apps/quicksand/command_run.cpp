@@ -85,11 +85,11 @@ Outcome run_loop(CoupledLoop& loop, Progress& progress, Console& console) {
   bool signalled = false;
   try {
     loop.initialize();
-    const bool root = comm.is_root();  // the only rank that reports
-    if (root && console.due(loop.state())) console.print(loop.state());
+    const bool root = comm.is_root();  // the only rank that reports (the console sums over all)
+    if (console.due(loop.state())) console.print(loop.state());
     loop.run([&](const StepInfo&, double d) {
-      if (root && console.due(loop.state())) {
-        progress.clear();
+      if (console.due(loop.state())) {
+        if (root) progress.clear();
         console.print(loop.state());
       }
       if (root) progress(loop.state(), d);
@@ -112,10 +112,8 @@ Outcome run_loop(CoupledLoop& loop, Progress& progress, Console& console) {
     spdlog::error("rank {} of {} stops every rank (MPI_Abort); what rank 0 wrote so far is kept", comm.rank(), comm.size());
     comm.abort(outcome.code);
   }
-  if (comm.is_root()) {
-    progress.done();
-    console.done(loop.state());
-  }
+  if (comm.is_root()) progress.done();
+  if (outcome.code == exit_ok || !comm.distributed()) console.done(loop.state());  // collective over ranks
   if (outcome.code == exit_ok && (comm.distributed() ? signalled : pending_signal() != 0)) {
     outcome.status = "interrupted", outcome.code = exit_interrupted, outcome.ending = RunEnding::interrupted;
   }
@@ -195,6 +193,7 @@ int execute(const RunOptions& o, const std::vector<std::string>& args) {
   CaseSession session = open_case(framework, o.case_file, o.sets, o.output, o.stage);
   if (!o.restart.empty()) restore_from(session, o.restart);
   auto& loop = *session.loop;
+  loop.distribute();  // over MPI ranks: a brick each (a bad split is refused here, exit 2)
   const parallel::Communicator& comm = loop.state().comm;
   if (!comm.is_root()) spdlog::set_level(spdlog::level::err);  // rank 0 tells the story
   // Checked here, before the output folder is touched: a column needing a missing plate is refused.

@@ -17,13 +17,15 @@ using Clock = std::chrono::steady_clock;
 using Value = std::function<double(const SimulationState&)>;
 
 // Particle-particle pairs of the last force evaluation that touch (F_n > 0).
+// Over MPI ranks each sums its share, then over the ranks (every rank prints; rank 0's log shows it).
 double touching_pairs(const SimulationState& s) {
-  if (!s.pairs) return 0;
-  return static_cast<double>(std::count_if(s.pairs->normal_force.begin(), s.pairs->normal_force.end(),
-                                           [](double f) { return f > 0; }));
+  const double here = s.pairs ? static_cast<double>(std::count_if(s.pairs->normal_force.begin(), s.pairs->normal_force.end(),
+                                                                   [](double f) { return f > 0; }))
+                              : 0.0;
+  return s.comm.sum(here);
 }
 
-double particle_count(const SimulationState& s) { return static_cast<double>(s.particles.size()); }
+double particle_count(const SimulationState& s) { return s.comm.sum(static_cast<double>(s.particles.size())); }
 
 std::map<std::string, std::pair<std::string, Value>> state_columns() {
   return {
@@ -31,7 +33,7 @@ std::map<std::string, std::pair<std::string, Value>> state_columns() {
       {"step", {"step", [](const SimulationState& s) { return static_cast<double>(s.step.dem_step); }}},
       {"ke", {"ke_J", [](const SimulationState& s) {
                 const auto k = kinetic_energy(s.particles);
-                return k.translational + k.rotational;
+                return s.comm.sum(k.translational + k.rotational);
               }}},
       {"contacts", {"contacts", touching_pairs}},
       {"Z", {"Z", [](const SimulationState& s) {

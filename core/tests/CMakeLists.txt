@@ -22,6 +22,7 @@ add_executable(core_tests
   json_pointer_test.cpp
   loader_test.cpp
   neighbour_list_test.cpp
+  decomposition_test.cpp
   parameters_test.cpp
   particle_measures_test.cpp
   rayleigh_time_test.cpp

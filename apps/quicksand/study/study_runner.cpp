@@ -209,12 +209,22 @@ std::string case_command(const Stage& stage, const StudyCase& c, const Scope& sc
   return command;
 }
 
+}  // namespace
+
+std::string over_ranks(const std::string& run_command, std::optional<std::size_t> ranks, const std::string& launcher) {
+  if (!ranks) return run_command;
+  return launcher + " " + std::to_string(*ranks) + " " + run_command;
+}
+
+namespace {
+
 // OMP_NUM_THREADS for the cases of a stage run `workers` at a time: --threads, else the cores
-// divided among them; 0 (the cases inherit the variable) where the driver's environment sets it.
+// divided among them (and their ranks); 0 (the cases inherit the variable) where the driver's
+// environment sets it.
 std::size_t threads_per_case(const RunLimits& limits, std::size_t workers) {
   if (limits.threads) return *limits.threads;
   if (std::getenv("OMP_NUM_THREADS") != nullptr) return 0;
-  return case_threads(parallel::cores_available(), workers);
+  return case_threads(parallel::cores_available(), workers * limits.ranks.value_or(1));
 }
 
 Scope base_scope() {
@@ -302,6 +312,8 @@ std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const Ru
           command += " --restart " + quote(checkpoint->string());
         fs::create_directories(c.output.parent_path());
         log.line(checkpoint ? "resume" : "start", c, ++running);
+        const char* launcher = std::getenv("QUICKSAND_MPIRUN");
+        command = over_ranks(command, limits.ranks, launcher && *launcher ? launcher : "mpirun -np");
         const int rc = run_case_process(command + " > " + quote(c.output.string() + ".log") + " 2>&1", threads);
         if (interrupted_by_user(rc) || pending_signal() != 0) stop = true;
         log.line(rc == 0 ? "done" : stop ? "interrupted" : fmt::format("exit-{}", rc), c, --running);
@@ -312,8 +324,9 @@ std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const Ru
     const std::size_t workers = std::clamp<std::size_t>(jobs, 1, std::max<std::size_t>(1, todo.size()));
     threads = threads_per_case(limits, workers);
     if (!todo.empty())
-      log.note(fmt::format("stage {}: {} case(s) at once, {}", stage.name, workers,
-                           threads ? fmt::format("{} thread(s) each", threads) : "OMP_NUM_THREADS as set"));
+      log.note(fmt::format("stage {}: {} case(s) at once, {}{}", stage.name, workers,
+                           threads ? fmt::format("{} thread(s) each", threads) : "OMP_NUM_THREADS as set",
+                           limits.ranks ? fmt::format(", {} MPI rank(s) each", *limits.ranks) : ""));
     for (std::size_t w = 0; w < workers; ++w) workers_running.emplace_back(worker);
     for (auto& t : workers_running) t.join();
     bool complete = true;

@@ -15,7 +15,14 @@ struct RunLimits {
   std::optional<std::size_t> jobs;        ///< overrides the study's jobs
   std::optional<std::size_t> most_cases;  ///< stop after starting this many case runs (a partial run)
   std::optional<std::size_t> threads;     ///< threads per case; absent: case_threads()
+  /// MPI ranks per case (each case as `mpirun -np ranks quicksand run ...`; QUICKSAND_MPIRUN
+  /// replaces "mpirun -np"); absent: one process per case.
+  std::optional<std::size_t> ranks;
 };
+
+/// The command that starts a case's `run_command` over `ranks` MPI ranks: `launcher` (default
+/// "mpirun -np") followed by the rank count, or the command itself for none. Stateless.
+std::string over_ranks(const std::string& run_command, std::optional<std::size_t> ranks, const std::string& launcher);
 
 /// The threads each case gets when `workers` cases run at once on `cores` cores:
 /// max(1, cores / workers), so that workers x threads <= cores (a case's own /run/threads wins).

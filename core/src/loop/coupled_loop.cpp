@@ -253,7 +253,7 @@ void log_fluid_grid(const FluidGrid& g) {
 
 void CoupledLoop::initialize() {
   ScopedPhase timed(timer_, Phase::setup);
-  if (state_.comm.distributed() && !split_) distribute();
+  distribute();
   run_.restarted = restored_;
   // A restart's series keep the rows written before the checkpoint (in this folder unless the
   // caller named the earlier run's folder).

@@ -14,6 +14,7 @@ namespace quicksand {
 
 void CoupledLoop::distribute() {
   const parallel::Communicator& comm = state_.comm;
+  if (!comm.distributed() || split_) return;
   if (!neighbours_)
     throw ParameterError({"/contact", "a run over several MPI ranks splits its particles by their contacts' neighbour "
                           "lists, and this contact model keeps none", {"run it as one process"}});

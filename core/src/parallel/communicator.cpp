@@ -1,6 +1,7 @@
 #include "quicksand/parallel/communicator.hpp"
 
 #include <cstdlib>
+#include <algorithm>
 #include <numeric>
 
 #ifdef QUICKSAND_HAVE_MPI
@@ -43,18 +44,15 @@ Communicator Communicator::world() {
   return {rank, size};
 }
 
-// Summed on rank 0 in rank order (MPI_Reduce may combine in any order), then broadcast.
+// Summed on rank 0 (MPI_Reduce: a tree, log P steps, whatever order its algorithm takes for this
+// rank count), then broadcast: every rank gets rank 0's bits (an MPI_Allreduce may give each rank
+// its own rounding).
 void Communicator::sum(double* values, std::size_t n) const {
   if (!distributed() || n == 0) return;
   ++traffic_->collectives;
-  std::vector<double> all(is_root() ? n * static_cast<std::size_t>(size_) : 0);
-  MPI_Gather(values, static_cast<int>(n), MPI_DOUBLE, all.data(), static_cast<int>(n), MPI_DOUBLE, 0, MPI_COMM_WORLD);
-  if (is_root())
-    for (std::size_t k = 0; k < n; ++k) {
-      double s = all[k];
-      for (int r = 1; r < size_; ++r) s += all[static_cast<std::size_t>(r) * n + k];
-      values[k] = s;
-    }
+  std::vector<double> total(is_root() ? n : 0);
+  MPI_Reduce(values, total.data(), static_cast<int>(n), MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
+  if (is_root()) std::copy(total.begin(), total.end(), values);
   MPI_Bcast(values, static_cast<int>(n), MPI_DOUBLE, 0, MPI_COMM_WORLD);
 }
 

@@ -43,7 +43,8 @@ std::array<int, 3> choose_bricks(int ranks, const Box& box, bool split_z, double
   const double lx = box.length(0), ly = box.length(1);
   const double lz = box.periodic[2] ? box.length(2) : height;
   std::array<int, 3> best{ranks, 1, 1};
-  double best_surface = infinity;
+  double best_surface = std::numeric_limits<double>::max();
+  int best_most = ranks;  // a tie goes to the split with the fewest bricks along one axis
   for (int bx = 1; bx <= ranks; ++bx) {
     if (ranks % bx) continue;
     for (int by = 1; by <= ranks / bx; ++by) {
@@ -53,7 +54,10 @@ std::array<int, 3> choose_bricks(int ranks, const Box& box, bool split_z, double
       // Ghost surface per brick: the faces that are cut (a single brick along an axis has none).
       const double wx = lx / bx, wy = ly / by, wz = lz / bz;
       const double surface = (bx > 1 ? wy * wz : 0) + (by > 1 ? wx * wz : 0) + (bz > 1 ? wx * wy : 0);
-      if (surface < best_surface - 1e-12 * std::abs(best_surface)) best_surface = surface, best = {bx, by, bz};
+      const int most = std::max({bx, by, bz});
+      const bool tie = std::abs(surface - best_surface) <= 1e-9 * best_surface;
+      if ((!tie && surface < best_surface) || (tie && (most < best_most || (most == best_most && bx > best[0]))))
+        best_surface = surface, best = {bx, by, bz}, best_most = most;
     }
   }
   return best;

@@ -75,6 +75,11 @@ class CoupledLoop {
   /// Writes a smaller checkpoint for starting a later stage (--from) only: no ghosts, no forces
   /// (a stage recomputes them), only the contacts that carry history.
   void save_stage_checkpoint(std::ostream& out) const;
+  /// Over MPI ranks (a run started as several processes by mpirun or srun): splits the particles
+  /// into the ranks' bricks, after prepare() or a restore (every rank holds every particle until
+  /// then); throws ParameterError for a split the box cannot take. Collective. Does nothing in one
+  /// process or when done already (initialize() calls it too).
+  void distribute();
   /// Initializes every model (probes and writers open their files) and takes the first samples.
   void initialize();
   /// Runs to the end of the duration, or until the stop criterion holds; throws RunDiverged when
@@ -129,9 +134,6 @@ class CoupledLoop {
   /// Over ranks: throws RunDiverged on every rank when `failure` (a message, "" for none) is
   /// non-empty on any, with the first such rank's message. Collective.
   void agree_on_failure(const std::string& failure) const;
-  /// Splits the particles over the MPI ranks (a run started by mpirun or srun), after prepare()
-  /// or a restore: every rank holds every particle until then.
-  void distribute();
   /// The whole state on rank 0 (null on the others). Collective.
   std::unique_ptr<parallel::GatheredState> gathered() const;
   /// Refuses a DEM step `dt` (s) above the contact law's stability bound (ParameterError).

@@ -16,8 +16,8 @@ struct TrafficCount {
 
 /// The processes of one run (MPI's world communicator in an MPI build started by mpirun or
 /// srun; otherwise one process). Every operation is collective unless it says otherwise, and
-/// every reduction gives every rank the same bits: it is summed on rank 0 in rank order and
-/// broadcast, so that replicated state (plates, the fluid grid) never drifts between ranks.
+/// every reduction gives every rank the same bits: it is summed on rank 0 and broadcast, so that
+/// replicated state (plates, the fluid grid) never drifts between ranks.
 class Communicator {
  public:
   /// A single process (size 1): every operation is the identity.
