@@ -50,6 +50,7 @@ int bench(const fs::path& file, const std::vector<std::string>& sets, std::uint6
   fs::create_directories(scratch);
   CaseSession session = open_case(framework, file, sets, scratch);
   auto& loop = *session.loop;
+  if (!loop.state().comm.is_root()) spdlog::set_level(spdlog::level::err);  // rank 0 reports
   loop.distribute();
   loop.initialize();
   loop.advance(warmup);
@@ -70,15 +71,17 @@ int bench(const fs::path& file, const std::vector<std::string>& sets, std::uint6
   const double substeps = static_cast<double>(state.step.dem_step - first_step);
   const double messages = comm.sum(static_cast<double>(traffic.messages)) / comm.size() / substeps;
   const double bytes = comm.sum(static_cast<double>(traffic.bytes)) / comm.size() / substeps;
+  const double collectives = static_cast<double>(traffic.collectives) / substeps;
   const double memory = comm.sum(static_cast<double>(peak_memory_bytes()));
   if (comm.is_root())
     std::cout << fmt::format(
         "BENCH particles={:.0f} steps={:.0f} seconds={:.3f} particle_steps_per_s={:.4g} bytes_per_particle={:.0f} "
         "neighbour_s={:.3f} contact_s={:.3f} integration_s={:.3f} fluid_s={:.3f} coupling_s={:.3f} other_s={:.3f} "
-        "neighbour_builds={} Z={:.3f} threads={} ranks={} messages_per_rank_step={:.1f} bytes_per_rank_step={:.0f}\n",
+        "neighbour_builds={} Z={:.3f} threads={} ranks={} messages_per_rank_step={:.1f} bytes_per_rank_step={:.0f} "
+        "collectives_per_step={:.2f}\n",
         n, substeps, seconds, n * substeps / seconds, memory / n, split.neighbour, split.contact, split.integration,
         split.fluid, split.coupling, split.other, loop.neighbour_builds(), z, loop.threads().threads, comm.size(),
-        messages, bytes);
+        messages, bytes, collectives);
   loop.finalize();
   fs::remove_all(scratch);
   return exit_ok;

@@ -131,11 +131,16 @@ TEST(Ranks, OneToFourRanksGiveTheSerialRunWithinRoundOff) {
   const double duration = 0.002;  // 800 DEM steps
   dir.write("bed.json", sheared_bed(duration, false));
   run_ok(cli() + " run bed.json --output serial", dir.path());
-  for (int ranks : {1, 2, 3, 4}) {
-    const std::string out = "r" + std::to_string(ranks);
-    run_ok(mpirun(ranks) + cli() + " run bed.json --output " + out, dir.path());
+  // The automatic bricks (x, then x-y), z split too (its cuts at the particles' quantiles from
+  // the start, the plates in the end bricks), and cut planes moved at every build.
+  const std::vector<std::pair<int, std::string>> layouts = {
+      {1, ""}, {2, ""}, {3, ""}, {4, ""}, {4, " --set /run/decomposition/bricks=[1,2,2]"},
+      {3, " --set /run/decomposition/rebalance_above=1"}};
+  for (const auto& [ranks, layout] : layouts) {
+    const std::string out = "r" + std::to_string(ranks) + (layout.empty() ? "" : layout.find("bricks") != std::string::npos ? "z" : "b");
+    run_ok(mpirun(ranks) + cli() + " run bed.json --output " + out + layout, dir.path());
     // One rank under MPI is the serial code: the same bits.
-    if (ranks == 1) EXPECT_EQ(read_file(dir.path() / out / "particles.data"), read_file(dir.path() / "serial/particles.data"));
+    if (out == "r1") EXPECT_EQ(read_file(dir.path() / out / "particles.data"), read_file(dir.path() / "serial/particles.data"));
     // Positions within 1e-12 of the box (10 mm): round-off of the force sums' order only.
     expect_same_particles(dir.path() / "serial/particles.data", dir.path() / out / "particles.data", 1e-14);
     // The contact count is the same, and the plates' forces agree to round-off.

@@ -152,6 +152,17 @@ void Communicator::exchange(int to, const std::vector<double>& out, int from, st
                source, 2, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
 }
 
+void Communicator::exchange_sized(int to, const std::vector<double>& out, int from, std::vector<double>& in) const {
+  if (to == rank_ && from == rank_) {
+    in = out;
+    return;
+  }
+  if (to >= 0 && to != rank_) ++traffic_->messages, traffic_->bytes += out.size() * sizeof(double);
+  const int dest = to < 0 ? MPI_PROC_NULL : to, source = from < 0 ? MPI_PROC_NULL : from;
+  MPI_Sendrecv(out.data(), static_cast<int>(out.size()), MPI_DOUBLE, dest, 3, in.data(), static_cast<int>(in.size()),
+               MPI_DOUBLE, source, 3, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+}
+
 void Communicator::abort(int code) const {
   if (started_mpi) MPI_Abort(MPI_COMM_WORLD, code);
   std::_Exit(code);
@@ -174,6 +185,10 @@ std::vector<std::string> Communicator::all_to_all(const std::vector<std::string>
 void Communicator::exchange(int to, const std::vector<double>& out, int from, std::vector<double>& in) const {
   if (to < 0 || from < 0) in.clear();
   else in = out;
+}
+void Communicator::exchange_sized(int to, const std::vector<double>& out, int from, std::vector<double>& in) const {
+  if (to < 0 || from < 0) return;
+  in = out;
 }
 void Communicator::abort(int code) const { std::_Exit(code); }
 

@@ -296,7 +296,8 @@ void Decomposition::update_ghosts(ParticleArrays& p) const {
     out.resize(9 * s.send.size());
     for (std::size_t q = 0; q < s.send.size(); ++q)
       for (std::size_t a = 0; a < 9; ++a) out[9 * q + a] = (*v[a])[s.send[q]] + (a < 3 ? s.shift[a] : 0.0);
-    comm_.exchange(s.to, out, s.from, in);
+    in.resize(9 * s.count);  // the sizes are the build's: one message each way
+    comm_.exchange_sized(s.to, out, s.from, in);
     for (std::size_t q = 0; q < s.count; ++q)
       for (std::size_t a = 0; a < 9; ++a) (*v[a])[s.first + q] = in[9 * q + a];
   }
@@ -309,7 +310,8 @@ void Decomposition::update_ghosts(const std::vector<std::vector<double>*>& array
     out.resize(m * s.send.size());
     for (std::size_t q = 0; q < s.send.size(); ++q)
       for (std::size_t a = 0; a < m; ++a) out[m * q + a] = (*arrays[a])[s.send[q]];
-    comm_.exchange(s.to, out, s.from, in);
+    in.resize(m * s.count);
+    comm_.exchange_sized(s.to, out, s.from, in);
     for (std::size_t q = 0; q < s.count; ++q)
       for (std::size_t a = 0; a < m; ++a) (*arrays[a])[s.first + q] = in[m * q + a];
   }
@@ -322,7 +324,8 @@ void Decomposition::fold_ghost_forces(ParticleArrays& p) const {
     out.resize(6 * s->count);
     for (std::size_t q = 0; q < s->count; ++q)
       for (std::size_t a = 0; a < 6; ++a) out[6 * q + a] = (*f[a])[s->first + q];
-    comm_.exchange(s->from, out, s->to, in);  // back the way the ghosts came
+    in.resize(6 * s->send.size());
+    comm_.exchange_sized(s->from, out, s->to, in);  // back the way the ghosts came
     for (std::size_t q = 0; q < s->send.size(); ++q)
       for (std::size_t a = 0; a < 6; ++a) (*f[a])[s->send[q]] += in[6 * q + a];
   }

@@ -49,6 +49,8 @@ class Communicator {
   /// Sends `out` to rank `to` and receives from rank `from` (either may be this rank; -1: none,
   /// an open end). Collective between the two.
   void exchange(int to, const std::vector<double>& out, int from, std::vector<double>& in) const;
+  /// exchange() where both sides know the sizes: `in` arrives sized (one message, not two).
+  void exchange_sized(int to, const std::vector<double>& out, int from, std::vector<double>& in) const;
   /// Stops every rank with `code` (MPI_Abort): for an error one rank met alone.
   [[noreturn]] void abort(int code) const;
 
