@@ -216,15 +216,20 @@ int execute(const RunOptions& o, const std::vector<std::string>& args) {
   });
   if (refused != exit_ok) return refused;
   const auto& steps = loop.time_steps();
+  const auto particles = loop.particles_in_run();  // over the ranks
   spdlog::info("case {}: {} particles, DEM step {:.4g} s x {} per fluid step of {:.4g} s, {} fluid steps",
-               o.case_file.string(), loop.state().particles.size(), steps.dem, steps.substeps, steps.fluid,
-               steps.fluid_steps);
+               o.case_file.string(), particles, steps.dem, steps.substeps, steps.fluid, steps.fluid_steps);
   const auto& threads = loop.threads();
   spdlog::info("threads: {} (from {}; {} core(s) available to this process){}", threads.threads, threads.source,
                threads.cores_available, comm.distributed() ? fmt::format(" on each of {} MPI ranks", comm.size()) : "");
+  if (const auto* split = loop.decomposition()) {
+    const auto& b = split->bricks();
+    spdlog::info("ranks: {} as {} x {} x {} bricks; rank 0 holds {} of the {} particles", comm.size(), b[0], b[1], b[2],
+                 loop.state().particles.size(), particles);
+  }
   const auto& run = session.validated.resolved["run"];
   Progress progress(run["output"]["progress"].get<std::string>(), run["output"]["log_every"].get<double>(),
-                    loop.state().particles.size(), run["stop"]);
+                    particles, run["stop"]);
   Outcome outcome = run_loop(loop, progress, console);
   finish(loop, outcome);
   if (!comm.is_root()) return outcome.code;

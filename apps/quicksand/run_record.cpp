@@ -48,11 +48,13 @@ json derived_record(const CoupledLoop& loop) {
   const auto& t = loop.time_steps();
   return {{"grid", grid_record(loop.state().fluid)}, {"dem_time_step_s", t.dem}, {"fluid_time_step_s", t.fluid}, {"dem_substeps", t.substeps},
           {"fluid_steps", t.fluid_steps}, {"neighbour_skin_m", t.skin},
-          {"neighbour_builds", loop.neighbour_builds()}, {"particles", loop.state().particles.size()},
+          {"neighbour_builds", loop.neighbour_builds()}, {"particles", loop.particles_in_run()},
           {"end_time_s", loop.state().step.time}, {"stopped_at_rest", loop.stopped_at_rest()},
           {"stop_reason", loop.stop_reason()},
           {"threads", {{"used", loop.threads().threads}, {"cores_available", loop.threads().cores_available},
-                       {"from", loop.threads().source}}}};
+                       {"from", loop.threads().source}}},
+          {"ranks", loop.decomposition() ? json{{"count", loop.state().comm.size()}, {"bricks", loop.decomposition()->bricks()}}
+                                         : json{{"count", 1}, {"bricks", {1, 1, 1}}}}};
 }
 
 }  // namespace

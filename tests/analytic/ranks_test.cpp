@@ -140,6 +140,9 @@ TEST(Ranks, OneToFourRanksGiveTheSerialRunWithinRoundOff) {
     const std::string out = "r" + std::to_string(ranks) + (layout.empty() ? "" : layout.find("bricks") != std::string::npos ? "z" : "b");
     run_ok(mpirun(ranks) + cli() + " run bed.json --output " + out + layout, dir.path());
     // One rank under MPI is the serial code: the same bits.
+    const json derived = json::parse(read_file(dir.path() / out / "resolved.json"))["provenance"]["derived"];
+    EXPECT_EQ(derived["particles"], 600) << "the run's particles over all ranks";
+    EXPECT_EQ(derived["ranks"]["count"], ranks == 1 ? 1 : ranks);
     if (out == "r1") EXPECT_EQ(read_file(dir.path() / out / "particles.data"), read_file(dir.path() / "serial/particles.data"));
     // Positions within 1e-12 of the box (10 mm): round-off of the force sums' order only.
     expect_same_particles(dir.path() / "serial/particles.data", dir.path() / out / "particles.data", 1e-14);

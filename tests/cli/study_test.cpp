@@ -8,6 +8,8 @@
 #include <sched.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -213,6 +215,49 @@ TEST(Study, RunsResumesAndFitsMohrCoulomb) {
 
 // apps/plot/plot_study.py draws the calibration, the onsets against the fit and the friction
 // histories from a study's output (skipped where Debian's python3-matplotlib is missing).
+// --ranks 2: every case over two MPI ranks (oversubscribed here), the same summary as one process
+// per case to round-off. Skipped where the build has no MPI or mpirun is missing.
+TEST(Study, RunsEachCaseOverRanksWithTheSameSummary) {
+  if (run_shell(cli() + " --version", fs::current_path()).out.find("MPI domain decomposition: on") == std::string::npos ||
+      run_shell("command -v mpirun", fs::current_path()).exit_code != 0)
+    GTEST_SKIP() << "needs an MPI build and mpirun (libopenmpi-dev, openmpi-bin)";
+  TempDir dir("study");
+  write_cases(dir);
+  ASSERT_EQ(run_shell(cli() + " study study.json", dir.path()).exit_code, 0);
+  fs::rename(dir.path() / "study_output", dir.path() / "one_process");
+  const auto o = run_shell("QUICKSAND_MPIRUN='env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+                           "OMPI_MCA_mpi_yield_when_idle=1 mpirun --oversubscribe -np' " + cli() +
+                               " study study.json --ranks 2 --threads 1",
+                           dir.path());
+  ASSERT_EQ(o.exit_code, 0) << o.out << o.err;
+  const fs::path out = dir.path() / "study_output";
+  EXPECT_EQ(count(log_lines(out / "study.log"), ", 2 MPI rank(s) each"), 3);  // one note per stage
+  EXPECT_NE(read_file(out / "consolidate/case/run.log").find("ranks: 2 as 2 x 1 x 1 bricks"), std::string::npos);
+  // The summaries: the same cases, columns and values to round-off.
+  auto rows = [](const fs::path& file) {
+    std::vector<std::vector<std::string>> cells;
+    std::istringstream in(read_file(file));
+    for (std::string line; std::getline(in, line);) {
+      cells.emplace_back();
+      std::istringstream row(line);
+      for (std::string cell; std::getline(row, cell, ',');) cells.back().push_back(cell);
+    }
+    return cells;
+  };
+  const auto a = rows(dir.path() / "one_process/summary.csv"), b = rows(out / "summary.csv");
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_GT(a.size(), 5u);
+  for (std::size_t r = 0; r < a.size(); ++r) {
+    ASSERT_EQ(a[r].size(), b[r].size()) << r;
+    for (std::size_t c = 0; c < a[r].size(); ++c) {
+      char* end = nullptr;
+      const double x = std::strtod(a[r][c].c_str(), &end);
+      if (end == a[r][c].c_str() || a[r][c].find("output") != std::string::npos) continue;  // names, folders
+      EXPECT_NEAR(std::strtod(b[r][c].c_str(), nullptr), x, 1e-6 * std::abs(x) + 1e-12) << a[0][c] << " row " << r;
+    }
+  }
+}
+
 TEST(Study, PlotsItsOutput) {
   if (run_shell("/usr/bin/python3 -c 'import matplotlib'", fs::current_path()).exit_code != 0)
     GTEST_SKIP() << "python3-matplotlib is not installed (scripts/test.sh installs it)";

@@ -36,6 +36,7 @@ void CoupledLoop::distribute() {
     if (bricks[k] > 1 && !state_.domain.box.periodic[k] && k < 2)
       throw ParameterError({"/run/decomposition/bricks", fmt::format("the box is not periodic along {}: split it along "
                             "periodic x and y, or along z", "xyz"[k]), {"set bricks to 1 along that axis"}});
+  particles_in_run_ = p.size();  // every rank holds every particle until the split
   split_ = std::make_unique<parallel::Decomposition>(comm, state_.domain.box, bricks, std::array<double, 2>{low, high},
                                                      settings_.rebalance_above);
   try {
@@ -44,9 +45,6 @@ void CoupledLoop::distribute() {
     throw ParameterError({"/run/decomposition", e.what(), {"run on fewer ranks, or choose other bricks"}});
   }
   split_->update_ghosts(p);
-  const auto total = comm.sum(static_cast<std::uint64_t>(p.size()));
-  spdlog::info("ranks: {} as {} x {} x {} bricks; rank 0 holds {} of {} particles", comm.size(), bricks[0], bricks[1],
-               bricks[2], p.size(), total);
 }
 
 std::unique_ptr<parallel::GatheredState> CoupledLoop::gathered() const {

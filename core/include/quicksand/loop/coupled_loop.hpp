@@ -112,6 +112,8 @@ class CoupledLoop {
   const parallel::ThreadChoice& threads() const { return threads_; }
   /// The ranks' bricks of a run over MPI ranks (null in one process).
   const parallel::Decomposition* decomposition() const { return split_.get(); }
+  /// The run's particles, over all its ranks (this process's in one process).
+  std::size_t particles_in_run() const { return split_ ? particles_in_run_ : state_.particles.size(); }
   /// Whether the failure the loop last threw was met by every rank together (a divergence the
   /// ranks agreed on), so that every rank ends the run itself rather than stopping the others.
   bool failure_is_collective() const { return failure_collective_; }
@@ -179,6 +181,7 @@ class CoupledLoop {
   std::unique_ptr<dem::NeighbourList> neighbours_;
   std::unique_ptr<parallel::Decomposition> split_;  // the ranks' bricks (null: one process)
   mutable bool failure_collective_ = false;
+  std::size_t particles_in_run_ = 0;  // over the ranks, counted before the split
   mutable std::uint64_t gathers_ = 0;                // gathered() calls: each gathered pair list's generation
   dem::EndOfStepVelocity end_of_step_;  ///< scratch: the dashpots' velocities of the current substep
   std::vector<double> next_probe_;
