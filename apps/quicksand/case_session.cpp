@@ -182,4 +182,12 @@ CaseSession open_case(Framework& framework, const fs::path& file, const std::vec
   return session;
 }
 
+void split_over_ranks(CaseSession& session) {
+  try {
+    session.loop->distribute();
+  } catch (const ParameterError& e) {
+    throw ConfigError(session.file.string(), {e.diagnostic()});
+  }
+}
+
 }  // namespace quicksand::cli

@@ -42,6 +42,11 @@ CaseSession open_case(Framework& framework, const std::filesystem::path& file,
                       const std::vector<std::string>& set_texts, const std::filesystem::path& output_dir,
                       const StageOptions& stage);
 
+/// Over MPI ranks, splits the prepared (or restored) particles into the ranks' bricks; throws
+/// ConfigError naming /run/decomposition for a split the case cannot take (nothing written). A
+/// single process: nothing.
+void split_over_ranks(CaseSession& session);
+
 /// Replaces the session's prepared state by the checkpoint `file`'s; throws ConfigError (naming
 /// the file) when it cannot be read or belongs to another case.
 void restore_from(CaseSession& session, const std::filesystem::path& file);

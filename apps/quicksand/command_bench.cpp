@@ -51,7 +51,7 @@ int bench(const fs::path& file, const std::vector<std::string>& sets, std::uint6
   CaseSession session = open_case(framework, file, sets, scratch);
   auto& loop = *session.loop;
   if (!loop.state().comm.is_root()) spdlog::set_level(spdlog::level::err);  // rank 0 reports
-  loop.distribute();
+  split_over_ranks(session);
   loop.initialize();
   loop.advance(warmup);
   const PhaseTimer before = loop.timer();

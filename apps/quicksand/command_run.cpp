@@ -193,7 +193,7 @@ int execute(const RunOptions& o, const std::vector<std::string>& args) {
   CaseSession session = open_case(framework, o.case_file, o.sets, o.output, o.stage);
   if (!o.restart.empty()) restore_from(session, o.restart);
   auto& loop = *session.loop;
-  loop.distribute();  // over MPI ranks: a brick each (a bad split is refused here, exit 2)
+  split_over_ranks(session);  // over MPI ranks: a brick each (a bad split is refused here, exit 2)
   const parallel::Communicator& comm = loop.state().comm;
   if (!comm.is_root()) spdlog::set_level(spdlog::level::err);  // rank 0 tells the story
   // Checked here, before the output folder is touched: a column needing a missing plate is refused.

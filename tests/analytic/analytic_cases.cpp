@@ -28,6 +28,18 @@ json contact_case(const json& particles, double restitution, double friction, co
   };
 }
 
+json layered_spheres() {
+  const double d = Glass::diameter, a = 0.9999 * d;
+  json particles = json::array();
+  for (int k = 0; k < 6; ++k)
+    for (int i = 0; i < 10; ++i)
+      for (int j = 0; j < 10; ++j)
+        particles.push_back({{"position", {a * (i + 0.5) + 0.05 * d * (k % 2), a * (j + 0.5), d * (0.5 + k)}},
+                             {"diameter", d},
+                             {"material", "glass"}});
+  return particles;
+}
+
 json floor_wall() {
   return json::array({{{"point", {0, 0, 0}}, {"normal", {0, 0, 1}}, {"material", "glass"}}});
 }

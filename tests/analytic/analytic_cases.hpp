@@ -21,6 +21,11 @@ struct Glass {
 nlohmann::json contact_case(const nlohmann::json& particles, double restitution, double friction,
                             const nlohmann::json& contact, double duration);
 
+/// Six layers of 10 x 10 glass spheres (list-source entries), neighbours in a layer just touching
+/// (spacing 0.9999 d), odd layers shifted by 0.05 d along x: the sheared beds of the threads and
+/// ranks tests, in a periodic box 10 x 0.9999 d wide.
+nlohmann::json layered_spheres();
+
 /// A horizontal wall at z = 0 facing up, of glass.
 nlohmann::json floor_wall();
 

@@ -33,6 +33,8 @@ std::string missing_mpi() {
   if (version.out.find("MPI domain decomposition: on") == std::string::npos)
     return "this build has no MPI (configure with libopenmpi-dev installed)";
   if (run_shell("command -v mpirun", fs::current_path()).exit_code != 0) return "mpirun is not installed (openmpi-bin)";
+  const auto trial = run_shell(mpirun(2) + "true", fs::current_path());
+  if (trial.exit_code != 0) return "mpirun cannot start two processes here: " + trial.err;
   return "";
 }
 
@@ -40,14 +42,7 @@ std::string missing_mpi() {
 // driven along x and free along z (the threads test's bed): contacts press, stick and slide.
 json sheared_bed(double duration, bool fluid) {
   const double d = Glass::diameter, a = 0.9999 * d;
-  json particles = json::array();
-  for (int k = 0; k < 6; ++k)
-    for (int i = 0; i < 10; ++i)
-      for (int j = 0; j < 10; ++j)
-        particles.push_back({{"position", {a * (i + 0.5) + 0.05 * d * (k % 2), a * (j + 0.5), d * (0.5 + k)}},
-                             {"diameter", d},
-                             {"material", "glass"}});
-  json c = contact_case(particles, 0.5, 0.5, {{"type", "hertz_mindlin"}}, duration);
+  json c = contact_case(layered_spheres(), 0.5, 0.5, {{"type", "hertz_mindlin"}}, duration);
   c.erase("probes");
   c["domain"] = {{"lower", {0, 0, 0}}, {"upper", {10 * a, 10 * a, 10 * d}}, {"periodic", {true, true, false}}};
   c["run"]["gravity"] = {0, 0, -9.81};
@@ -143,7 +138,9 @@ TEST(Ranks, OneToFourRanksGiveTheSerialRunWithinRoundOff) {
     const json derived = json::parse(read_file(dir.path() / out / "resolved.json"))["provenance"]["derived"];
     EXPECT_EQ(derived["particles"], 600) << "the run's particles over all ranks";
     EXPECT_EQ(derived["ranks"]["count"], ranks == 1 ? 1 : ranks);
-    if (out == "r1") EXPECT_EQ(read_file(dir.path() / out / "particles.data"), read_file(dir.path() / "serial/particles.data"));
+    if (out == "r1") {
+      EXPECT_EQ(read_file(dir.path() / out / "particles.data"), read_file(dir.path() / "serial/particles.data"));
+    }
     // Positions within 1e-12 of the box (10 mm): round-off of the force sums' order only.
     expect_same_particles(dir.path() / "serial/particles.data", dir.path() / out / "particles.data", 1e-14);
     // The contact count is the same, and the plates' forces agree to round-off.
@@ -153,8 +150,29 @@ TEST(Ranks, OneToFourRanksGiveTheSerialRunWithinRoundOff) {
     const auto serial_f = last_row(dir.path() / "serial/plates.csv"), f = last_row(dir.path() / out / "plates.csv");
     ASSERT_EQ(f.size(), serial_f.size());
     for (std::size_t c = 1; c < f.size(); ++c)
-      if (!std::isnan(serial_f[c])) EXPECT_NEAR(f[c], serial_f[c], 1e-9 * (1e-9 + std::abs(serial_f[c]))) << c;
+      if (!std::isnan(serial_f[c])) {
+        EXPECT_NEAR(f[c], serial_f[c], 1e-9 * (1e-9 + std::abs(serial_f[c]))) << c;
+      }
   }
+}
+
+// A split the case cannot take is refused on every rank before anything is written (exit 2),
+// naming the setting.
+TEST(Ranks, ABadSplitIsRefusedBeforeTheRun) {
+  if (const auto why = missing_mpi(); !why.empty()) GTEST_SKIP() << why;
+  TempDir dir("ranks_refused");
+  dir.write("bed.json", sheared_bed(0.0002, false));
+  const auto product = run_shell(mpirun(2) + cli() + " run bed.json --output out --set /run/decomposition/bricks=[3,1,1]",
+                                 dir.path());
+  EXPECT_EQ(product.exit_code, 2) << product.err;
+  EXPECT_NE(product.err.find("/run/decomposition/bricks"), std::string::npos) << product.err;
+  EXPECT_NE(product.err.find("3 x 1 x 1 bricks for 2 ranks"), std::string::npos) << product.err;
+  // Ten bricks along x of a 10 mm box: 1 mm each, thinner than the interaction distance.
+  const auto thin = run_shell(mpirun(10) + cli() + " run bed.json --output out --set /run/decomposition/bricks=[10,1,1]",
+                              dir.path());
+  EXPECT_EQ(thin.exit_code, 2) << thin.err;
+  EXPECT_NE(thin.err.find("less than the interaction distance"), std::string::npos) << thin.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));
 }
 
 TEST(Ranks, AFluidCoupledShearRunOnTwoRanksGivesTheSerialPlateForces) {
@@ -167,7 +185,9 @@ TEST(Ranks, AFluidCoupledShearRunOnTwoRanksGivesTheSerialPlateForces) {
   // Every sample of the plates' forces (the shear stress series) and the fluid audit's last row.
   const auto serial_f = last_row(dir.path() / "serial/plates.csv"), f = last_row(dir.path() / "r2/plates.csv");
   for (std::size_t c = 1; c < f.size(); ++c)
-    if (!std::isnan(serial_f[c])) EXPECT_NEAR(f[c], serial_f[c], 1e-9 * (1e-9 + std::abs(serial_f[c]))) << c;
+    if (!std::isnan(serial_f[c])) {
+      EXPECT_NEAR(f[c], serial_f[c], 1e-9 * (1e-9 + std::abs(serial_f[c]))) << c;
+    }
   const auto serial_a = last_row(dir.path() / "serial/fluid_audit.csv"), a = last_row(dir.path() / "r2/fluid_audit.csv");
   ASSERT_EQ(a.size(), serial_a.size());
   for (std::size_t c = 1; c < a.size(); ++c) EXPECT_NEAR(a[c], serial_a[c], 1e-9 * (1e-6 + std::abs(serial_a[c]))) << c;

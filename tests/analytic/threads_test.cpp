@@ -23,14 +23,7 @@ using nlohmann::json;
 // make rebuilds, reorderings and ghost changes frequent.
 json threaded_bed(const json& fluid) {
   const double d = Glass::diameter, a = 0.9999 * d, duration = 0.0016;
-  json particles = json::array();
-  for (int k = 0; k < 6; ++k)
-    for (int i = 0; i < 10; ++i)
-      for (int j = 0; j < 10; ++j)
-        particles.push_back({{"position", {a * (i + 0.5) + 0.05 * d * (k % 2), a * (j + 0.5), d * (0.5 + k)}},
-                             {"diameter", d},
-                             {"material", "glass"}});
-  json c = contact_case(particles, 0.5, 0.5, {{"type", "hertz_mindlin"}}, duration);
+  json c = contact_case(layered_spheres(), 0.5, 0.5, {{"type", "hertz_mindlin"}}, duration);
   c.erase("probes");
   c["domain"] = {{"lower", {0, 0, 0}}, {"upper", {10 * a, 10 * a, 10 * d}}, {"periodic", {true, true, false}}};
   c["run"]["gravity"] = {0, 0, -9.81};

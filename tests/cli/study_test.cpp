@@ -219,8 +219,10 @@ TEST(Study, RunsResumesAndFitsMohrCoulomb) {
 // per case to round-off. Skipped where the build has no MPI or mpirun is missing.
 TEST(Study, RunsEachCaseOverRanksWithTheSameSummary) {
   if (run_shell(cli() + " --version", fs::current_path()).out.find("MPI domain decomposition: on") == std::string::npos ||
-      run_shell("command -v mpirun", fs::current_path()).exit_code != 0)
-    GTEST_SKIP() << "needs an MPI build and mpirun (libopenmpi-dev, openmpi-bin)";
+      run_shell("command -v mpirun", fs::current_path()).exit_code != 0 ||
+      run_shell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 true", fs::current_path())
+              .exit_code != 0)
+    GTEST_SKIP() << "needs an MPI build and an mpirun that can start two processes (libopenmpi-dev, openmpi-bin)";
   TempDir dir("study");
   write_cases(dir);
   ASSERT_EQ(run_shell(cli() + " study study.json", dir.path()).exit_code, 0);

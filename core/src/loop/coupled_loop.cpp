@@ -201,13 +201,7 @@ void CoupledLoop::contact_forces(const dem::EndOfStepVelocity* dashpot_velocity,
   else
     p.fold_ghost_forces();
   dem::gather_plate_forces(p, state_.plates);
-  if (split_ && !state_.plates.empty()) {  // members on many ranks: one load, one motion for all
-    std::vector<double> f;
-    for (const auto& plate : state_.plates) f.insert(f.end(), plate.contact_force.begin(), plate.contact_force.end());
-    state_.comm.sum(f);
-    for (std::size_t k = 0; k < state_.plates.size(); ++k)
-      std::copy_n(f.begin() + static_cast<std::ptrdiff_t>(3 * k), 3, state_.plates[k].contact_force.begin());
-  }
+  if (split_) sum_plate_forces();
 }
 
 void CoupledLoop::freeze(std::size_t first, const FreezeBox& box) {
@@ -470,8 +464,8 @@ void CoupledLoop::event_stop_due() {
 bool CoupledLoop::at_rest() const {
   if (!settings_.stop_kinetic_energy || state_.step.time < settings_.stop_after) return false;
   const KineticEnergy e = kinetic_energy(state_.particles);
-  double sums[3] = {e.translational + e.rotational, static_cast<double>(e.particles), 0.0};
-  state_.comm.sum(sums, 3);  // over the ranks' shares
+  double sums[2] = {e.translational + e.rotational, static_cast<double>(e.particles)};
+  state_.comm.sum(sums, 2);  // over the ranks' shares
   return sums[1] > 0 && sums[0] / sums[1] < *settings_.stop_kinetic_energy;
 }
 

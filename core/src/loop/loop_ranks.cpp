@@ -47,6 +47,17 @@ void CoupledLoop::distribute() {
   split_->update_ghosts(p);
 }
 
+// Members on many ranks: each rank's share of a plate's contact force, summed, one load (and one
+// motion) for all.
+void CoupledLoop::sum_plate_forces() {
+  if (state_.plates.empty()) return;
+  std::vector<double> f;
+  for (const auto& plate : state_.plates) f.insert(f.end(), plate.contact_force.begin(), plate.contact_force.end());
+  state_.comm.sum(f);
+  for (std::size_t k = 0; k < state_.plates.size(); ++k)
+    std::copy_n(f.begin() + static_cast<std::ptrdiff_t>(3 * k), 3, state_.plates[k].contact_force.begin());
+}
+
 std::unique_ptr<parallel::GatheredState> CoupledLoop::gathered() const {
   return parallel::gather_state(state_, neighbours_.get(), ++gathers_);
 }

@@ -59,6 +59,58 @@ std::vector<double> pack_share(const SimulationState& s, const dem::NeighbourLis
   return out;
 }
 
+// Every rank's pairs and wall pairs, each contact once; the second particle of a contact across a
+// periodic boundary becomes a ghost with its shift (one per particle and shift).
+void add_contacts(GatheredState& g, const std::vector<std::vector<double>>& shares,
+                  const std::vector<std::size_t>& after_particles, const std::vector<std::uint64_t>& tags, std::size_t h,
+                  const Box& box) {
+  ParticleArrays& p = g.state.particles;
+  auto index = [&](std::uint64_t tag) {
+    return static_cast<std::uint32_t>(std::lower_bound(tags.begin(), tags.end(), tag) - tags.begin());
+  };
+  g.pairs.stride = g.walls.stride = h;
+  std::map<std::tuple<std::uint32_t, double, double, double>, std::uint32_t> ghosts;
+  for (std::size_t r = 0; r < shares.size(); ++r) {
+    const auto& m = shares[r];
+    std::size_t at = after_particles[r];
+    const auto n = static_cast<std::size_t>(m[at++]);
+    for (std::size_t q = 0; q < n; ++q, at += pair_record(h)) {
+      const double* rec = m.data() + at;
+      const std::uint32_t i = index(tag_of(rec[0])), owner = index(tag_of(rec[1]));
+      std::array<double, 3> shift{};
+      const double seen[3] = {rec[2], rec[3], rec[4]};
+      const double true_position[3] = {p.x[owner], p.y[owner], p.z[owner]};
+      for (int k = 0; k < 3; ++k)
+        if (box.periodic[k])
+          shift[k] = std::round((seen[k] - true_position[k]) / box.length(k)) * box.length(k);
+      std::uint32_t j = owner;
+      if (shift != std::array<double, 3>{0, 0, 0}) {
+        const auto key = std::make_tuple(owner, shift[0], shift[1], shift[2]);
+        auto it = ghosts.find(key);
+        if (it == ghosts.end()) {
+          it = ghosts.emplace(key, static_cast<std::uint32_t>(p.total())).first;
+          p.add_ghost(owner, shift);
+        }
+        j = it->second;
+      }
+      g.pairs.i.push_back(i), g.pairs.j.push_back(j);
+      g.pairs.history.insert(g.pairs.history.end(), rec + 5, rec + 5 + h);
+      g.pairs.normal_force.push_back(rec[5 + h]), g.pairs.tangential_force.push_back(rec[6 + h]);
+      g.pairs.tangential_vector.insert(g.pairs.tangential_vector.end(), rec + 7 + h, rec + 10 + h);
+      g.pairs.sliding.push_back(static_cast<std::uint32_t>(rec[10 + h]));
+    }
+    const auto nw = static_cast<std::size_t>(m[at++]);
+    for (std::size_t q = 0; q < nw; ++q, at += wall_record(h)) {
+      const double* rec = m.data() + at;
+      g.walls.particle.push_back(index(tag_of(rec[0]))), g.walls.wall.push_back(static_cast<std::uint32_t>(rec[1]));
+      g.walls.history.insert(g.walls.history.end(), rec + 2, rec + 2 + h);
+      g.walls.normal_force.push_back(rec[2 + h]), g.walls.tangential_force.push_back(rec[3 + h]);
+      g.walls.tangential_vector.insert(g.walls.tangential_vector.end(), rec + 4 + h, rec + 7 + h);
+      g.walls.sliding.push_back(static_cast<std::uint32_t>(rec[7 + h]));
+    }
+  }
+}
+
 std::vector<double> as_doubles(const std::string& bytes) {
   std::vector<double> v(bytes.size() / sizeof(double));
   std::memcpy(v.data(), bytes.data(), v.size() * sizeof(double));
@@ -107,54 +159,9 @@ std::unique_ptr<GatheredState> gather_state(const SimulationState& s, const dem:
     g->x0.push_back(q.ref[0]), g->y0.push_back(q.ref[1]), g->z0.push_back(q.ref[2]);
     tags.push_back(q.tag);
   }
-  auto index = [&](std::uint64_t tag) {
-    return static_cast<std::uint32_t>(std::lower_bound(tags.begin(), tags.end(), tag) - tags.begin());
-  };
   if (!lists) return g;
 
-  // Every contact once; the second particle of a contact across a periodic boundary as a ghost.
-  g->pairs.stride = g->walls.stride = h;
-  std::map<std::tuple<std::uint32_t, double, double, double>, std::uint32_t> ghosts;
-  const Box& box = s.domain.box;
-  for (std::size_t r = 0; r < shares.size(); ++r) {
-    const auto& m = shares[r];
-    std::size_t at = after_particles[r];
-    const auto n = static_cast<std::size_t>(m[at++]);
-    for (std::size_t q = 0; q < n; ++q, at += pair_record(h)) {
-      const double* rec = m.data() + at;
-      const std::uint32_t i = index(tag_of(rec[0])), owner = index(tag_of(rec[1]));
-      std::array<double, 3> shift{};
-      const double seen[3] = {rec[2], rec[3], rec[4]};
-      const double true_position[3] = {p.x[owner], p.y[owner], p.z[owner]};
-      for (int k = 0; k < 3; ++k)
-        if (box.periodic[k])
-          shift[k] = std::round((seen[k] - true_position[k]) / box.length(k)) * box.length(k);
-      std::uint32_t j = owner;
-      if (shift != std::array<double, 3>{0, 0, 0}) {
-        const auto key = std::make_tuple(owner, shift[0], shift[1], shift[2]);
-        auto it = ghosts.find(key);
-        if (it == ghosts.end()) {
-          it = ghosts.emplace(key, static_cast<std::uint32_t>(p.total())).first;
-          p.add_ghost(owner, shift);
-        }
-        j = it->second;
-      }
-      g->pairs.i.push_back(i), g->pairs.j.push_back(j);
-      g->pairs.history.insert(g->pairs.history.end(), rec + 5, rec + 5 + h);
-      g->pairs.normal_force.push_back(rec[5 + h]), g->pairs.tangential_force.push_back(rec[6 + h]);
-      g->pairs.tangential_vector.insert(g->pairs.tangential_vector.end(), rec + 7 + h, rec + 10 + h);
-      g->pairs.sliding.push_back(static_cast<std::uint32_t>(rec[10 + h]));
-    }
-    const auto nw = static_cast<std::size_t>(m[at++]);
-    for (std::size_t q = 0; q < nw; ++q, at += wall_record(h)) {
-      const double* rec = m.data() + at;
-      g->walls.particle.push_back(index(tag_of(rec[0]))), g->walls.wall.push_back(static_cast<std::uint32_t>(rec[1]));
-      g->walls.history.insert(g->walls.history.end(), rec + 2, rec + 2 + h);
-      g->walls.normal_force.push_back(rec[2 + h]), g->walls.tangential_force.push_back(rec[3 + h]);
-      g->walls.tangential_vector.insert(g->walls.tangential_vector.end(), rec + 4 + h, rec + 7 + h);
-      g->walls.sliding.push_back(static_cast<std::uint32_t>(rec[7 + h]));
-    }
-  }
+  add_contacts(*g, shares, after_particles, tags, h, s.domain.box);
   p.update_ghosts();
   g->pairs.generation = generation;
   g->state.pairs = &g->pairs;

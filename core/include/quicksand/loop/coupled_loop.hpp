@@ -136,6 +136,7 @@ class CoupledLoop {
   /// Over ranks: throws RunDiverged on every rank when `failure` (a message, "" for none) is
   /// non-empty on any, with the first such rank's message. Collective.
   void agree_on_failure(const std::string& failure) const;
+  void sum_plate_forces();  // over ranks: the plates' contact forces summed (collective)
   /// The whole state on rank 0 (null on the others). Collective.
   std::unique_ptr<parallel::GatheredState> gathered() const;
   /// Refuses a DEM step `dt` (s) above the contact law's stability bound (ParameterError).
