@@ -40,6 +40,22 @@ json layered_spheres() {
   return particles;
 }
 
+json sheared_layers(double duration, double top_speed) {
+  const double d = Glass::diameter, a = 0.9999 * d;
+  json c = contact_case(layered_spheres(), 0.5, 0.5, {{"type", "hertz_mindlin"}}, duration);
+  c.erase("probes");
+  c["domain"] = {{"lower", {0, 0, 0}}, {"upper", {10 * a, 10 * a, 10 * d}}, {"periodic", {true, true, false}}};
+  c["run"]["gravity"] = {0, 0, -9.81};
+  c["run"]["dem"] = {{"rayleigh_fraction", 0.2}, {"skin_fraction", 0.004}, {"reorder_every", 2}};
+  c["run"]["fluid"] = {{"time_step", 2e-5}, {"adaptive", false}};
+  c["plates"] = {{{"name", "bottom"}, {"region", {{"lower", {-1, -1, 0}}, {"upper", {1, 1, 0.6 * d}}}}},
+                 {{"name", "top"},
+                  {"region", {{"lower", {-1, -1, 5.3 * d}}, {"upper", {1, 1, 1}}}},
+                  {"free_axes", {false, false, true}},
+                  {"velocity", {top_speed, 0, 0}}}};
+  return c;
+}
+
 json floor_wall() {
   return json::array({{{"point", {0, 0, 0}}, {"normal", {0, 0, 1}}, {"material", "glass"}}});
 }

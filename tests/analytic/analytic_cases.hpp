@@ -26,6 +26,12 @@ nlohmann::json contact_case(const nlohmann::json& particles, double restitution,
 /// ranks tests, in a periodic box 10 x 0.9999 d wide.
 nlohmann::json layered_spheres();
 
+/// layered_spheres() in its periodic box under gravity, between a fixed bottom plate (the first
+/// layer) and a top plate (the last) driven along x at `top_speed` (m/s) and free along z; a small
+/// skin and reordering every other build (frequent rebuilds, reorderings, ghost changes), fluid
+/// steps of 2e-5 s. Runs `duration` s; no probes.
+nlohmann::json sheared_layers(double duration, double top_speed);
+
 /// A horizontal wall at z = 0 facing up, of glass.
 nlohmann::json floor_wall();
 

@@ -29,11 +29,12 @@ std::string mpirun(int ranks) {
 
 // Why the MPI tests cannot run here ("" when they can).
 std::string missing_mpi() {
-  const auto version = run_shell(cli() + " --version", fs::current_path());
+  const TempDir here("ranks_probe");  // run_shell keeps its output in the folder: one of its own
+  const auto version = run_shell(cli() + " --version", here.path());
   if (version.out.find("MPI domain decomposition: on") == std::string::npos)
     return "this build has no MPI (configure with libopenmpi-dev installed)";
-  if (run_shell("command -v mpirun", fs::current_path()).exit_code != 0) return "mpirun is not installed (openmpi-bin)";
-  const auto trial = run_shell(mpirun(2) + "true", fs::current_path());
+  if (run_shell("command -v mpirun", here.path()).exit_code != 0) return "mpirun is not installed (openmpi-bin)";
+  const auto trial = run_shell(mpirun(2) + "true", here.path());
   if (trial.exit_code != 0) return "mpirun cannot start two processes here: " + trial.err;
   return "";
 }
@@ -41,18 +42,7 @@ std::string missing_mpi() {
 // Six layers of 10 x 10 spheres in a periodic box between a fixed bottom plate and a top plate
 // driven along x and free along z (the threads test's bed): contacts press, stick and slide.
 json sheared_bed(double duration, bool fluid) {
-  const double d = Glass::diameter, a = 0.9999 * d;
-  json c = contact_case(layered_spheres(), 0.5, 0.5, {{"type", "hertz_mindlin"}}, duration);
-  c.erase("probes");
-  c["domain"] = {{"lower", {0, 0, 0}}, {"upper", {10 * a, 10 * a, 10 * d}}, {"periodic", {true, true, false}}};
-  c["run"]["gravity"] = {0, 0, -9.81};
-  c["run"]["dem"] = {{"rayleigh_fraction", 0.2}, {"skin_fraction", 0.004}, {"reorder_every", 2}};
-  c["run"]["fluid"] = {{"time_step", 2e-5}, {"adaptive", false}};
-  c["plates"] = {{{"name", "bottom"}, {"region", {{"lower", {-1, -1, 0}}, {"upper", {1, 1, 0.6 * d}}}}},
-                 {{"name", "top"},
-                  {"region", {{"lower", {-1, -1, 5.3 * d}}, {"upper", {1, 1, 1}}}},
-                  {"free_axes", {false, false, true}},
-                  {"velocity", {0.5, 0, 0}}}};  // 1 mm in 2 ms: members and the top layers cross the x cuts
+  json c = sheared_layers(duration, 0.5);  // 1 mm in 2 ms: members and the top layers cross the x cuts
   if (fluid) {
     c["grid"] = {{"cell_size", 2.5e-3}, {"bottom", {{"plate", "bottom"}}}, {"top", {{"plate", "top"}}}};
     c["fluid"] = {{"type", "darcy_compressible"}, {"top", "undrained"},

@@ -22,19 +22,9 @@ using nlohmann::json;
 // top, or VANS, through the smoothed coupling. A small skin and reordering every other build
 // make rebuilds, reorderings and ghost changes frequent.
 json threaded_bed(const json& fluid) {
-  const double d = Glass::diameter, a = 0.9999 * d, duration = 0.0016;
-  json c = contact_case(layered_spheres(), 0.5, 0.5, {{"type", "hertz_mindlin"}}, duration);
-  c.erase("probes");
-  c["domain"] = {{"lower", {0, 0, 0}}, {"upper", {10 * a, 10 * a, 10 * d}}, {"periodic", {true, true, false}}};
-  c["run"]["gravity"] = {0, 0, -9.81};
-  c["run"]["dem"] = {{"rayleigh_fraction", 0.2}, {"skin_fraction", 0.004}, {"reorder_every", 2}};
-  c["run"]["fluid"] = {{"time_step", 2e-5}, {"adaptive", false}};
+  const double duration = 0.0016;
+  json c = sheared_layers(duration, 0.002);
   c["run"]["checkpoint"] = {{"every", duration / 2}, {"at_end", true}};
-  c["plates"] = {{{"name", "bottom"}, {"region", {{"lower", {-1, -1, 0}}, {"upper", {1, 1, 0.6 * d}}}}},
-                 {{"name", "top"},
-                  {"region", {{"lower", {-1, -1, 5.3 * d}}, {"upper", {1, 1, 1}}}},
-                  {"free_axes", {false, false, true}},
-                  {"velocity", {0.002, 0, 0}}}};
   c["grid"] = {{"cell_size", 2.5e-3}, {"bottom", {{"plate", "bottom"}}}, {"top", {{"plate", "top"}}}};
   c["fluid"] = fluid;
   c["coupling"] = {{"type", "smoothed"}};

@@ -15,7 +15,8 @@ namespace {
 namespace fs = std::filesystem;
 
 bool mpi_build() {
-  return run_shell(cli() + " --version", fs::current_path()).out.find("MPI domain decomposition: on") != std::string::npos;
+  const TempDir here("launch");  // run_shell keeps its output in the folder: one of its own
+  return run_shell(cli() + " --version", here.path()).out.find("MPI domain decomposition: on") != std::string::npos;
 }
 
 TEST(Launch, AStudyAsSeveralLauncherProcessesIsRefused) {

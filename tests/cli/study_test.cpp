@@ -218,21 +218,27 @@ TEST(Study, RunsResumesAndFitsMohrCoulomb) {
 // --ranks 2: every case over two MPI ranks (oversubscribed here), the same summary as one process
 // per case to round-off. Skipped where the build has no MPI or mpirun is missing.
 TEST(Study, RunsEachCaseOverRanksWithTheSameSummary) {
-  if (run_shell(cli() + " --version", fs::current_path()).out.find("MPI domain decomposition: on") == std::string::npos ||
-      run_shell("command -v mpirun", fs::current_path()).exit_code != 0 ||
-      run_shell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 true", fs::current_path())
+  TempDir dir("study");
+  if (run_shell(cli() + " --version", dir.path()).out.find("MPI domain decomposition: on") == std::string::npos ||
+      run_shell("command -v mpirun", dir.path()).exit_code != 0 ||
+      run_shell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 true", dir.path())
               .exit_code != 0)
     GTEST_SKIP() << "needs an MPI build and an mpirun that can start two processes (libopenmpi-dev, openmpi-bin)";
-  TempDir dir("study");
   write_cases(dir);
   ASSERT_EQ(run_shell(cli() + " study study.json", dir.path()).exit_code, 0);
   fs::rename(dir.path() / "study_output", dir.path() / "one_process");
   const auto o = run_shell("QUICKSAND_MPIRUN='env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
                            "OMPI_MCA_mpi_yield_when_idle=1 mpirun --oversubscribe -np' " + cli() +
-                               " study study.json --ranks 2 --threads 1",
+                               " study study.json --ranks 2 --threads 1 --jobs 1",  // one mpirun at a time
                            dir.path());
-  ASSERT_EQ(o.exit_code, 0) << o.out << o.err;
   const fs::path out = dir.path() / "study_output";
+  if (o.exit_code != 0) {  // what the cases said
+    std::string logs = read_file(out / "study.log");
+    for (const auto& e : fs::recursive_directory_iterator(out))
+      if (e.path().extension() == ".log" && e.path().filename() != "study.log")
+        logs += "\n== " + e.path().string() + "\n" + read_file(e.path());
+    FAIL() << o.out << o.err << logs;
+  }
   EXPECT_EQ(count(log_lines(out / "study.log"), ", 2 MPI rank(s) each"), 3);  // one note per stage
   EXPECT_NE(read_file(out / "consolidate/case/run.log").find("ranks: 2 as 2 x 1 x 1 bricks"), std::string::npos);
   // The summaries: the same cases, columns and values to round-off.
@@ -261,9 +267,9 @@ TEST(Study, RunsEachCaseOverRanksWithTheSameSummary) {
 }
 
 TEST(Study, PlotsItsOutput) {
-  if (run_shell("/usr/bin/python3 -c 'import matplotlib'", fs::current_path()).exit_code != 0)
+  TempDir dir("study");  // (run_shell keeps its output in the folder: never the shared build folder)
+  if (run_shell("/usr/bin/python3 -c 'import matplotlib'", dir.path()).exit_code != 0)
     GTEST_SKIP() << "python3-matplotlib is not installed (scripts/test.sh installs it)";
-  TempDir dir("study");
   write_cases(dir);
   ASSERT_EQ(run_shell(cli() + " study study.json", dir.path()).exit_code, 0);
   const auto o = run_shell("/usr/bin/python3 " QUICKSAND_SOURCE_DIR "/apps/plot/plot_study.py study_output", dir.path());
