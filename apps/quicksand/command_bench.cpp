@@ -101,7 +101,7 @@ int bench_command(const std::vector<std::string>& args) {
                                                  "untimed fluid steps first")(
       "steps", po::value<std::string>()->default_value("10000"), "timed fluid steps (at most 1e9)")(
       "set", po::value<std::vector<std::string>>()->composing(), "override a value: /json/pointer=VALUE; repeatable");
-  return guarded([&] {
+  const int code = guarded([&] {
     const auto parsed = parse_arguments(args, opts, "case", 1);
     if (!parsed) return static_cast<int>(exit_ok);
     const auto& vm = *parsed;
@@ -110,6 +110,8 @@ int bench_command(const std::vector<std::string>& args) {
     const auto warmup = *count_option(vm, "warmup", 0, most_steps), steps = *count_option(vm, "steps", 1, most_steps);
     return bench(vm["case"].as<std::string>(), set_values(vm), warmup, steps);
   });
+  if (code != exit_ok) stop_every_rank(code);  // over MPI ranks the others may be waiting for this one
+  return code;
 }
 
 }  // namespace quicksand::cli

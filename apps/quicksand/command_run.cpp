@@ -186,7 +186,9 @@ int agree_to_start(const parallel::Communicator& comm, const std::function<int()
   return std::stoi(word);
 }
 
-int execute(const RunOptions& o, const std::vector<std::string>& args) {
+// `together` turns true once every rank of a run over MPI ranks is known to go the same way (past
+// rank 0's go-ahead): an error before it may be this rank's alone.
+int execute(const RunOptions& o, const std::vector<std::string>& args, bool& together) {
   log_to_console(o.verbose);
   install_signal_handlers();
   Framework framework;
@@ -214,6 +216,7 @@ int execute(const RunOptions& o, const std::vector<std::string>& args) {
     write_resolved(loop.outputs(), resolved_record(session, framework, line, "running"));
     return static_cast<int>(exit_ok);
   });
+  together = true;  // from here every rank ends the run as the others do (or stops them all)
   if (refused != exit_ok) return refused;
   const auto& steps = loop.time_steps();
   const auto particles = loop.particles_in_run();  // over the ranks
@@ -260,7 +263,8 @@ int run_command(const std::vector<std::string>& args) {
       "reset", po::value<std::vector<std::string>>()->composing(),
       "with --from: zero the particles' accumulated 'rotation' or the plates' 'shear' displacement; repeatable")(
       "verbose,v", "show debug messages");
-  return guarded([&] {
+  bool together = false;
+  const int code = guarded([&] {
     const auto parsed = parse_arguments(args, opts, "case", 1);
     if (!parsed) return static_cast<int>(exit_ok);
     const auto& vm = *parsed;
@@ -277,8 +281,12 @@ int run_command(const std::vector<std::string>& args) {
     if (vm.count("reset")) o.stage.resets = vm["reset"].as<std::vector<std::string>>();
     if (o.stage.checkpoint.empty() && !o.stage.resets.empty()) throw po::error("--reset needs --from");
     // --from with --restart: a stage case resumed from its own checkpoint (--from prepares it).
-    return execute(o, args);
+    return execute(o, args, together);
   });
+  // Over MPI ranks, an error met before the ranks agreed to start may be this rank's alone (a file
+  // only it cannot read): the others would wait for it for ever. It stops them all with its code.
+  if (code != exit_ok && !together) stop_every_rank(code);
+  return code;
 }
 
 }  // namespace quicksand::cli

@@ -1,5 +1,7 @@
 #include "exit_codes.hpp"
 
+#include "quicksand/parallel/communicator.hpp"
+
 #include <boost/program_options/errors.hpp>
 #include <iostream>
 
@@ -23,6 +25,11 @@ int guarded(const std::function<int()>& body) {
     std::cerr << "error: " << e.what() << "\n";
     return exit_failure;
   }
+}
+
+void stop_every_rank(int code) {
+  const auto world = parallel::Communicator::world();
+  if (world.distributed()) world.abort(code);
 }
 
 }  // namespace quicksand::cli

@@ -16,5 +16,8 @@ enum ExitCode : int {
 
 /// Runs `body`, turning each kind of error into its message on stderr and its exit code.
 int guarded(const std::function<int()>& body);
+/// In a run over several MPI ranks, stops every rank with `code` (MPI_Abort); in one process,
+/// returns.
+void stop_every_rank(int code);
 
 }  // namespace quicksand::cli

@@ -163,6 +163,13 @@ TEST(Ranks, ABadSplitIsRefusedBeforeTheRun) {
   EXPECT_EQ(thin.exit_code, 2) << thin.err;
   EXPECT_NE(thin.err.find("less than the interaction distance"), std::string::npos) << thin.err;
   EXPECT_FALSE(fs::exists(dir.path() / "out"));
+  // A case only one rank cannot read (a file system another node does not see): that rank stops
+  // every rank with its exit code instead of leaving them waiting (timeout 300 would say 124).
+  const auto alone = run_shell(mpirun(2) + "sh -c 'if [ $OMPI_COMM_WORLD_RANK = 1 ]; then exec " + cli() +
+                                   " run missing.json --output lone; else exec " + cli() + " run bed.json --output lone; fi'",
+                               dir.path());
+  EXPECT_EQ(alone.exit_code, 2) << alone.err;
+  EXPECT_NE(alone.err.find("cannot open the case file"), std::string::npos) << alone.err;
 }
 
 TEST(Ranks, AFluidCoupledShearRunOnTwoRanksGivesTheSerialPlateForces) {
