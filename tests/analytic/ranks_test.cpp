@@ -21,8 +21,10 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 std::string mpirun(int ranks) {
-  // Oversubscribed ranks yield when they wait (else each spins on a core the others need).
+  // Oversubscribed ranks yield when they wait (else each spins on a core the others need); shared
+  // memory without the single-copy (ptrace) path, which containers often forbid.
   return "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader OMPI_MCA_mpi_yield_when_idle=1 "
+         "OMPI_MCA_btl_vader_single_copy_mechanism=none "
          "timeout 300 mpirun "
          "--oversubscribe -np " + std::to_string(ranks) + " ";
 }

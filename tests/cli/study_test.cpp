@@ -228,7 +228,7 @@ TEST(Study, RunsEachCaseOverRanksWithTheSameSummary) {
   ASSERT_EQ(run_shell(cli() + " study study.json", dir.path()).exit_code, 0);
   fs::rename(dir.path() / "study_output", dir.path() / "one_process");
   const auto o = run_shell("QUICKSAND_MPIRUN='env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
-                           "OMPI_MCA_mpi_yield_when_idle=1 mpirun --oversubscribe -np' " + cli() +
+                           "OMPI_MCA_mpi_yield_when_idle=1 OMPI_MCA_btl_vader_single_copy_mechanism=none mpirun --oversubscribe -np' " + cli() +
                                " study study.json --ranks 2 --threads 1 --jobs 1",  // one mpirun at a time
                            dir.path());
   const fs::path out = dir.path() / "study_output";
