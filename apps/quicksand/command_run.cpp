@@ -110,7 +110,7 @@ Outcome run_loop(CoupledLoop& loop, Progress& progress, Console& console) {
   // A failure one rank met alone leaves the others waiting for it: all stop, with its code.
   if (comm.distributed() && outcome.code != exit_ok && !loop.failure_is_collective()) {
     spdlog::error("rank {} of {} stops every rank (MPI_Abort); what rank 0 wrote so far is kept", comm.rank(), comm.size());
-    comm.abort(outcome.code);
+    stop_every_rank(outcome.code);
   }
   if (comm.is_root()) progress.done();
   if (outcome.code == exit_ok || !comm.distributed()) console.done(loop.state());  // collective over ranks
@@ -180,10 +180,8 @@ void report(const Outcome& outcome, const RunOptions& o, const CaseSession& sess
 // Over MPI ranks only rank 0 touches the output folder: it checks and prepares it, then tells
 // the others whether the run goes ahead (its exit code, 0 for yes).
 int agree_to_start(const parallel::Communicator& comm, const std::function<int()>& prepare) {
-  int code = comm.is_root() ? guarded(prepare) : exit_ok;
-  std::string word = std::to_string(code);
-  comm.broadcast(word);
-  return std::stoi(word);
+  const int code = comm.is_root() ? guarded(prepare) : exit_ok;
+  return static_cast<int>(comm.max(static_cast<double>(code)));  // the others' 0 leaves rank 0's code
 }
 
 // `together` turns true once every rank of a run over MPI ranks is known to go the same way (past

@@ -51,7 +51,8 @@ void CoupledLoop::distribute() {
 // motion) for all.
 void CoupledLoop::sum_plate_forces() {
   if (state_.plates.empty()) return;
-  std::vector<double> f;
+  auto& f = plate_forces_;  // kept: a substep allocates nothing
+  f.clear();
   for (const auto& plate : state_.plates) f.insert(f.end(), plate.contact_force.begin(), plate.contact_force.end());
   state_.comm.sum(f);
   for (std::size_t k = 0; k < state_.plates.size(); ++k)

@@ -50,9 +50,7 @@ Communicator Communicator::world() {
 void Communicator::sum(double* values, std::size_t n) const {
   if (!distributed() || n == 0) return;
   ++traffic_->collectives;
-  std::vector<double> total(is_root() ? n : 0);
-  MPI_Reduce(values, total.data(), static_cast<int>(n), MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
-  if (is_root()) std::copy(total.begin(), total.end(), values);
+  MPI_Reduce(is_root() ? MPI_IN_PLACE : values, values, static_cast<int>(n), MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
   MPI_Bcast(values, static_cast<int>(n), MPI_DOUBLE, 0, MPI_COMM_WORLD);
 }
 

@@ -290,44 +290,37 @@ void Decomposition::make_ghosts(ParticleArrays& p, double reach) {
 }
 
 void Decomposition::update_ghosts(ParticleArrays& p) const {
-  std::vector<double>* v[9] = {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz};
-  std::vector<double> out, in;
-  for (const Swap& s : swaps_) {
-    out.resize(9 * s.send.size());
-    for (std::size_t q = 0; q < s.send.size(); ++q)
-      for (std::size_t a = 0; a < 9; ++a) out[9 * q + a] = (*v[a])[s.send[q]] + (a < 3 ? s.shift[a] : 0.0);
-    in.resize(9 * s.count);  // the sizes are the build's: one message each way
-    comm_.exchange_sized(s.to, out, s.from, in);
-    for (std::size_t q = 0; q < s.count; ++q)
-      for (std::size_t a = 0; a < 9; ++a) (*v[a])[s.first + q] = in[9 * q + a];
-  }
+  refresh({&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz}, true);
 }
 
-void Decomposition::update_ghosts(const std::vector<std::vector<double>*>& arrays) const {
+void Decomposition::update_ghosts(const std::vector<std::vector<double>*>& arrays) const { refresh(arrays, false); }
+
+// Each swap's sent values, in the build's order (positions shifted across a periodic edge when
+// `positions_first`: the first three arrays); the sizes are the build's, one message each way.
+void Decomposition::refresh(const std::vector<std::vector<double>*>& arrays, bool positions_first) const {
   const std::size_t m = arrays.size();
-  std::vector<double> out, in;
   for (const Swap& s : swaps_) {
-    out.resize(m * s.send.size());
+    out_.resize(m * s.send.size());
     for (std::size_t q = 0; q < s.send.size(); ++q)
-      for (std::size_t a = 0; a < m; ++a) out[m * q + a] = (*arrays[a])[s.send[q]];
-    in.resize(m * s.count);
-    comm_.exchange_sized(s.to, out, s.from, in);
+      for (std::size_t a = 0; a < m; ++a)
+        out_[m * q + a] = (*arrays[a])[s.send[q]] + (positions_first && a < 3 ? s.shift[a] : 0.0);
+    in_.resize(m * s.count);
+    comm_.exchange_sized(s.to, out_, s.from, in_);
     for (std::size_t q = 0; q < s.count; ++q)
-      for (std::size_t a = 0; a < m; ++a) (*arrays[a])[s.first + q] = in[m * q + a];
+      for (std::size_t a = 0; a < m; ++a) (*arrays[a])[s.first + q] = in_[m * q + a];
   }
 }
 
 void Decomposition::fold_ghost_forces(ParticleArrays& p) const {
   std::vector<double>* f[6] = {&p.fx, &p.fy, &p.fz, &p.tx, &p.ty, &p.tz};
-  std::vector<double> out, in;
   for (auto s = swaps_.rbegin(); s != swaps_.rend(); ++s) {
-    out.resize(6 * s->count);
+    out_.resize(6 * s->count);
     for (std::size_t q = 0; q < s->count; ++q)
-      for (std::size_t a = 0; a < 6; ++a) out[6 * q + a] = (*f[a])[s->first + q];
-    in.resize(6 * s->send.size());
-    comm_.exchange_sized(s->from, out, s->to, in);  // back the way the ghosts came
+      for (std::size_t a = 0; a < 6; ++a) out_[6 * q + a] = (*f[a])[s->first + q];
+    in_.resize(6 * s->send.size());
+    comm_.exchange_sized(s->from, out_, s->to, in_);  // back the way the ghosts came
     for (std::size_t q = 0; q < s->send.size(); ++q)
-      for (std::size_t a = 0; a < 6; ++a) (*f[a])[s->send[q]] += in[6 * q + a];
+      for (std::size_t a = 0; a < 6; ++a) (*f[a])[s->send[q]] += in_[6 * q + a];
   }
 }
 

@@ -183,6 +183,7 @@ class CoupledLoop {
   std::unique_ptr<parallel::Decomposition> split_;  // the ranks' bricks (null: one process)
   mutable bool failure_collective_ = false;
   std::size_t particles_in_run_ = 0;  // over the ranks, counted before the split
+  std::vector<double> plate_forces_;  // scratch of sum_plate_forces()
   mutable std::uint64_t gathers_ = 0;                // gathered() calls: each gathered pair list's generation
   dem::EndOfStepVelocity end_of_step_;  ///< scratch: the dashpots' velocities of the current substep
   std::vector<double> next_probe_;

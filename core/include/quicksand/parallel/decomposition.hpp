@@ -84,6 +84,7 @@ class Decomposition {
     std::array<double, 3> shift{};      // added to the positions sent, m (a periodic wrap)
     std::size_t first = 0, count = 0;   // the ghosts received
   };
+  void refresh(const std::vector<std::vector<double>*>& arrays, bool positions_first) const;
   std::array<int, 3> coordinates(int rank) const;
   int rank_at(std::array<int, 3> c) const;
   int brick_along(int k, double v) const;
@@ -96,6 +97,8 @@ class Decomposition {
   std::array<std::vector<double>, 3> cuts_;
   double threshold_;
   std::vector<Swap> swaps_;
+  // Scratch of the per-substep exchanges, kept so that a substep allocates nothing.
+  mutable std::vector<double> out_, in_;
 };
 
 }  // namespace quicksand::parallel
