@@ -23,8 +23,10 @@ add_executable(quicksand
   signals.cpp
   stage_start.cpp
   type_lookup.cpp
+  study/case_state.cpp
   study/expression.cpp
   study/mohr_coulomb.cpp
+  study/slurm_launcher.cpp
   study/study_plan.cpp
   study/study_runner.cpp
   study/study_summary.cpp

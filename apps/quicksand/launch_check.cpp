@@ -1,28 +1,14 @@
 #include "launch_check.hpp"
 
-#include <cstdlib>
-
 #include <fmt/format.h>
 
 #include "quicksand/parallel/communicator.hpp"
 
 namespace quicksand::cli {
 
-namespace {
-// The value of `name` when it is a whole number above 1, else 0.
-long processes_in(const char* name) {
-  const char* text = std::getenv(name);
-  if (!text || !*text) return 0;
-  char* end = nullptr;
-  const long n = std::strtol(text, &end, 10);
-  return (*end == '\0' && n > 1) ? n : 0;
-}
-}  // namespace
-
 std::optional<std::string> refused_parallel_launch(const std::string& command) {
-  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}) {
-    const long n = processes_in(name);
-    if (n == 0) continue;
+  const auto [n, name] = parallel::launched_processes();
+  if (n > 1) {
     if (command == "study")
       return fmt::format(
           "this process is one of {} started together ({}={}): quicksand study runs as one process and starts "

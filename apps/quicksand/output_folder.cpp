@@ -30,6 +30,15 @@ ConfigError refusal(const fs::path& output, const std::string& what, const std::
   return ConfigError("--output " + output.string(), {{"", what, {hint}}});
 }
 
+// Whether a folder is empty but for the subfolder "slurm" where a study's SLURM launcher keeps
+// the case's job (its script, id and the scheduler's output), written before the run starts.
+bool holds_only_its_job(const fs::path& folder) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(folder, ec))
+    if (e.path().filename() != "slurm" || !e.is_directory()) return false;
+  return !ec;
+}
+
 bool alive(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
 }  // namespace
 
@@ -49,7 +58,7 @@ OutputMode check_output_folder(const fs::path& output, bool overwrite, const std
     if (inside(input, output))
       throw refusal(output, fmt::format("refusing to write a run into a folder that holds its input {}", input.string()),
                     "choose another --output: a run's folder holds only what the run writes");
-  if (!fs::exists(output, ec) || (fs::is_directory(output, ec) && fs::is_empty(output, ec))) return OutputMode::fresh;
+  if (!fs::exists(output, ec) || (fs::is_directory(output, ec) && holds_only_its_job(output))) return OutputMode::fresh;
   if (!fs::is_directory(output, ec)) throw refusal(output, "the output path exists and is not a folder", "choose another --output");
   if (const long owner = live_lock_owner(output))
     throw refusal(output, fmt::format("a live run (pid {}) is writing this folder", owner),

@@ -6,7 +6,7 @@ namespace quicksand::cli {
 
 /// What a run does with its output folder, decided before anything is written.
 enum class OutputMode {
-  fresh,            ///< the folder does not exist (or is empty): created
+  fresh,            ///< the folder does not exist (or is empty, but for a study's slurm/ job folder): created
   replace,          ///< --overwrite of an earlier run's folder: the files its marker lists are deleted
   resume_in_place,  ///< --restart from a checkpoint inside the folder: its outputs are kept and continued
 };

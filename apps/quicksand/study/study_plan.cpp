@@ -173,6 +173,7 @@ StudyPlan make_plan(const fs::path& file) {
   StudyPlan plan;
   plan.file = fs::absolute(file);
   plan.jobs = doc["jobs"].get<std::size_t>();
+  plan.launcher = doc["launcher"];
   plan.output = dir / doc.value("output", file.stem().string() + "_output");
   for (std::size_t s = 0; s < doc["stages"].size(); ++s)
     plan.stages.push_back(read_stage(doc["stages"][s], dir, file, fmt::format("/stages/{}", s), plan));

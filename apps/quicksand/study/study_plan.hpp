@@ -44,6 +44,7 @@ struct Stage {
 struct StudyPlan {
   std::filesystem::path file, output;
   std::size_t jobs = 1;
+  nlohmann::json launcher = nlohmann::json::object();  ///< the "launcher" block, defaults filled
   std::vector<Stage> stages;
 };
 

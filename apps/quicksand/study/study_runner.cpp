@@ -20,8 +20,10 @@
 
 #include <cerrno>
 
+#include "case_state.hpp"
 #include "expression.hpp"
 #include "mohr_coulomb.hpp"
+#include "slurm_launcher.hpp"
 #include "study_summary.hpp"
 #include "../exit_codes.hpp"
 #include "../output_folder.hpp"
@@ -35,30 +37,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string status_of(const fs::path& output) {
-  std::ifstream in(output / "resolved.json");
-  if (!in) return "";
-  try {
-    return json::parse(in)["provenance"].value("status", "");
-  } catch (const std::exception&) {
-    return "";
-  }
-}
-
-std::optional<fs::path> last_checkpoint(const fs::path& output) {
-  std::optional<fs::path> last;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(output / "checkpoints", ec))
-    if (e.path().filename().string().rfind("step_", 0) == 0 && (!last || e.path() > *last)) last = e.path();
-  return last;
-}
-
 // Whether a case's wait status says it was ended by SIGINT, SIGTERM or SIGHUP: the clean end of
 // `quicksand run` (exit 6), the signal itself, or a shell's 128 + signal.
 bool interrupted_by_user(int status) {
@@ -198,12 +176,12 @@ std::string start_from(const Stage& stage, const StudyCase& c, const StudyPlan& 
 // `quicksand run` of a case, its values set, from its stage's start (without --restart).
 std::string case_command(const Stage& stage, const StudyCase& c, const Scope& scope, const StudyPlan& plan,
                          const fs::path& quicksand, Unevaluated unevaluated) {
-  std::string command = quote(quicksand.string()) + " run " + quote(stage.case_file.string()) + " --output " +
-                        quote(c.output.string()) + " --overwrite --set /run/output/progress=none" +
+  std::string command = shell_quote(quicksand.string()) + " run " + shell_quote(stage.case_file.string()) + " --output " +
+                        shell_quote(c.output.string()) + " --overwrite --set /run/output/progress=none" +
                         " --set /run/checkpoint/stage_at_end=true";
-  for (const auto& s : set_values(stage, c, scope, plan, unevaluated)) command += " --set " + quote(s);
+  for (const auto& s : set_values(stage, c, scope, plan, unevaluated)) command += " --set " + shell_quote(s);
   if (!stage.from.empty()) {
-    command += " --from " + quote(start_from(stage, c, plan));
+    command += " --from " + shell_quote(start_from(stage, c, plan));
     for (const auto& r : stage.resets) command += " --reset " + r;
   }
   return command;
@@ -236,10 +214,12 @@ Scope base_scope() {
 class Log {
  public:
   explicit Log(const fs::path& file) : out_(file, std::ios::app), start_(std::chrono::steady_clock::now()) {}
-  void line(const std::string& event, const StudyCase& c, int running) {
+  /// "SECONDS EVENT STAGE/CASE running=N", and " job=ID ..." for a SLURM job.
+  void line(const std::string& event, const StudyCase& c, int running, const std::string& job = "") {
     std::lock_guard<std::mutex> lock(mutex_);
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    out_ << fmt::format("{:.3f} {} {}/{} running={}\n", t, event, c.stage, c.name, running) << std::flush;
+    out_ << fmt::format("{:.3f} {} {}/{} running={}{}\n", t, event, c.stage, c.name, running, job.empty() ? "" : " job=" + job)
+         << std::flush;
   }
   /// A line about the study itself, as "# TEXT".
   void note(const std::string& text) {
@@ -252,6 +232,106 @@ class Log {
   std::mutex mutex_;
   std::chrono::steady_clock::time_point start_;
 };
+
+// The first refusal of the scheduler, with the case it refused.
+struct Refusal {
+  std::mutex mutex;
+  std::string message;
+  void keep(const StudyCase& c, const std::string& what) {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (message.empty()) message = fmt::format("SLURM refused the job of stage {}, case {}: {}", c.stage, c.name, what);
+  }
+};
+
+void write_file(const fs::path& file, const std::string& text) {
+  const fs::path tmp = file.string() + ".tmp";
+  std::ofstream(tmp) << text;
+  fs::rename(tmp, file);
+}
+
+std::string case_script(const StudyCase& c, const std::string& command, const SlurmSettings& s) {
+  return batch_script(s, job_name(c), job_folder(c), c.output.string() + ".log", command);
+}
+
+// Writes the case's job.sbatch and submits it; its id is in job_id as soon as sbatch returns it
+// (a driver killed in between leaves a job that job_in_queue() finds by name). SchedulerError
+// when sbatch refuses: nothing was queued.
+std::string submit_case(const StudyCase& c, const std::string& command, const SlurmSettings& s) {
+  fs::create_directories(job_folder(c));
+  write_file(job_folder(c) / "job.sbatch", case_script(c, command, s));
+  const std::string id = slurm::submit(job_folder(c) / "job.sbatch");
+  write_file(job_folder(c) / "job_id", id + "\n");
+  return id;
+}
+
+// Sleeps `seconds` in short slices; false as soon as a signal reached the driver or `stop` is set.
+bool pause(double seconds, const std::atomic<bool>& stop) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < until) {
+    if (stop || pending_signal() != 0) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return !stop && pending_signal() == 0;
+}
+
+// Submits case `c` as a batch job, unless a job of it is in the queue already, and waits while
+// it is there. A refusal is kept and stops the study; a signal to the driver leaves the job in
+// the queue (recorded: the rerun waits for it instead of submitting another).
+void run_slurm_case(const StudyCase& c, std::string command, const SlurmSettings& s, Log& log, std::atomic<int>& running,
+                    std::atomic<bool>& stop, Refusal& refused) {
+  std::string id;
+  if (const auto queued = job_in_queue(c)) {
+    id = *queued;
+    log.line("wait", c, ++running, id);
+  } else {
+    const auto checkpoint = resume_point(c.output);
+    if (checkpoint) command += " --restart " + shell_quote(checkpoint->string());
+    try {
+      id = submit_case(c, command, s);
+    } catch (const SchedulerError& e) {
+      refused.keep(c, e.what());
+      stop = true;
+      log.line("refused", c, running);
+      return;
+    }
+    log.line(checkpoint ? "resubmit" : "submit", c, ++running, id);
+  }
+  bool told = false;  // of a controller that does not answer (the driver keeps asking)
+  for (QueueState q; (q = slurm::queue_state(id)).kind != QueueState::Kind::gone;) {
+    if (q.kind == QueueState::Kind::unknown && !told) log.note("squeue: " + q.word + " (still waiting for job " + id + ")"), told = true;
+    if (!pause(s.poll_seconds, stop)) {
+      log.line("left-in-queue", c, --running, id);
+      return;
+    }
+  }
+  const std::string status = recorded_status(c.output), end = slurm::final_state(id);
+  const std::string event = status == "completed" ? "done"
+                            : status == "diverged" ? "diverged"
+                            : status == "interrupted" || status == "running" ? "interrupted"
+                                                                            : "failed";
+  log.line(event, c, --running, end.empty() ? id : id + " " + end);
+}
+
+// Before anything is submitted: case folders sbatch's #SBATCH lines can name, sbatch on PATH,
+// and sbatch --test-only taking the first case's job (partition, account, time and size limits).
+void check_slurm_launch(const StudyPlan& plan, const StudyCase& first, const std::string& command, const SlurmSettings& s) {
+  for (const auto& stage : plan.stages)
+    for (const auto& c : stage.cases)
+      if (c.output.string().find_first_of(" \t\n%\"'\\") != std::string::npos)
+        throw ConfigError(plan.file.string(), {{"/output", fmt::format("the case folder {} holds a space, a quote, a backslash or a %", c.output.string()),
+                                               {"the SLURM launcher writes folders into #SBATCH lines: choose an output folder without them"}}});
+  if (!slurm::available())
+    throw SchedulerError(fmt::format("cannot submit stage {}, case {}: sbatch is not on PATH (the SLURM launcher needs "
+                                     "SLURM's client commands sbatch, squeue and scontrol where the study runs)", first.stage, first.name));
+  fs::create_directories(job_folder(first));
+  const fs::path probe = job_folder(first) / "test_only.sbatch";
+  write_file(probe, case_script(first, command, s));
+  const auto refusal = slurm::refusal(probe);
+  fs::remove(probe);
+  if (refusal)
+    throw SchedulerError(fmt::format("SLURM refused the job of stage {}, case {} (sbatch --test-only, nothing submitted): {}",
+                                     first.stage, first.name, *refusal));
+}
 
 void write_mohr_coulomb(const Stage& stage, const StudyPlan& plan, Scope& scope) {
   std::vector<double> sigma, tau;
@@ -278,16 +358,28 @@ std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const Ru
   std::size_t started = 0, incomplete = 0;
   std::atomic<bool> stop{false};  // Ctrl-C (or a TERM, a HUP) ended a case or reached the driver: start no other
   std::size_t threads = 0;        // OMP_NUM_THREADS of the stage's cases (0: inherited)
+  Refusal refused;                // the scheduler's first refusal: it stops the study
+  bool checked = false;           // the SLURM launcher's checks, before the first submission
   Scope scope = base_scope();
   for (const auto& stage : plan.stages) {
     std::vector<const StudyCase*> todo;
     for (const auto& c : stage.cases) {
-      const std::string status = status_of(c.output);
+      const std::string status = recorded_status(c.output);
       if (status == "completed" || status == "diverged") {
         log.line("skip", c, 0);
         continue;
       }
       todo.push_back(&c);
+    }
+    if (limits.slurm && !checked && !todo.empty()) {
+      try {
+        check_slurm_launch(plan, *todo.front(), case_command(stage, *todo.front(), scope, plan, quicksand, Unevaluated::refuse),
+                           *limits.slurm);
+      } catch (const SchedulerError& e) {
+        log.note(e.what());
+        throw;
+      }
+      checked = true;
     }
     std::atomic<std::size_t> next{0};
     std::atomic<int> running{0};
@@ -303,18 +395,22 @@ std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const Ru
           ++started;
         }
         std::string command = case_command(stage, c, scope, plan, quicksand, Unevaluated::refuse);
+        if (limits.slurm) {
+          run_slurm_case(c, command, *limits.slurm, log, running, stop, refused);
+          continue;
+        }
         if (!wait_for_folder(c.output, 120)) {
           log.line("busy", c, running);
           continue;
         }
         const auto checkpoint = resume_point(c.output);
         if (checkpoint)  // (a resumed stage case is prepared from its start too: --from with --restart)
-          command += " --restart " + quote(checkpoint->string());
+          command += " --restart " + shell_quote(checkpoint->string());
         fs::create_directories(c.output.parent_path());
         log.line(checkpoint ? "resume" : "start", c, ++running);
         const char* launcher = std::getenv("QUICKSAND_MPIRUN");
         command = over_ranks(command, limits.ranks, launcher && *launcher ? launcher : "mpirun -np");
-        const int rc = run_case_process(command + " > " + quote(c.output.string() + ".log") + " 2>&1", threads);
+        const int rc = run_case_process(command + " > " + shell_quote(c.output.string() + ".log") + " 2>&1", threads);
         if (interrupted_by_user(rc) || pending_signal() != 0) stop = true;
         log.line(rc == 0 ? "done" : stop ? "interrupted" : fmt::format("exit-{}", rc), c, --running);
       }
@@ -323,7 +419,10 @@ std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const Ru
     // No more threads than cases: a study's "jobs": 1e9 must not start a billion threads.
     const std::size_t workers = std::clamp<std::size_t>(jobs, 1, std::max<std::size_t>(1, todo.size()));
     threads = threads_per_case(limits, workers);
-    if (!todo.empty())
+    if (!todo.empty() && limits.slurm)
+      log.note(fmt::format("stage {}: up to {} SLURM job(s) in the queue at once, {} MPI rank(s) x {} thread(s) each",
+                           stage.name, workers, limits.slurm->ranks_per_case, limits.slurm->threads_per_rank));
+    else if (!todo.empty())
       log.note(fmt::format("stage {}: {} case(s) at once, {}{}", stage.name, workers,
                            threads ? fmt::format("{} thread(s) each", threads) : "OMP_NUM_THREADS as set",
                            limits.ranks ? fmt::format(", {} MPI rank(s) each", *limits.ranks) : ""));
@@ -331,13 +430,17 @@ std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const Ru
     for (auto& t : workers_running) t.join();
     bool complete = true;
     for (const auto& c : stage.cases) {
-      const std::string status = status_of(c.output);
+      const std::string status = recorded_status(c.output);
       if (status != "completed" && status != "diverged") ++incomplete, complete = false;
     }
     if (!complete) break;  // later stages need this one's results
     if (stage.mohr_coulomb) write_mohr_coulomb(stage, plan, scope);
   }
   write_summary(plan, scope);
+  if (!refused.message.empty()) {
+    log.note(refused.message);
+    throw SchedulerError(refused.message);
+  }
   return incomplete;
 }
 
@@ -349,16 +452,23 @@ std::vector<std::string> checkable_sets(const Stage& stage, const StudyCase& c, 
   return set_values(stage, c, base_scope(), plan, Unevaluated::drop);
 }
 
-void print_plan(const StudyPlan& plan, const fs::path& quicksand, std::ostream& out) {
+void print_plan(const StudyPlan& plan, const fs::path& quicksand, std::ostream& out, const std::optional<SlurmSettings>& slurm) {
   const Scope scope = base_scope();
   out << "study " << plan.file.string() << " -> " << plan.output.string() << " (" << plan.jobs << " at once)\n";
   for (const auto& stage : plan.stages) {
     out << "\nstage " << stage.name << ": " << stage.cases.size() << " case(s)" << (stage.mohr_coulomb ? ", Mohr-Coulomb fit" : "")
         << "\n";
     for (const auto& c : stage.cases) {
-      const std::string status = status_of(c.output);
-      out << "  " << c.name << (status.empty() ? "" : " [" + status + "]") << "\n    "
-          << case_command(stage, c, scope, plan, quicksand, Unevaluated::keep) << "\n";
+      const std::string status = recorded_status(c.output);
+      const std::string command = case_command(stage, c, scope, plan, quicksand, Unevaluated::keep);
+      out << "  " << c.name << (status.empty() ? "" : " [" + status + "]") << "\n";
+      if (!slurm) {
+        out << "    " << command << "\n";
+        continue;
+      }
+      out << "    " << (job_folder(c) / "job.sbatch").string() << ":\n";
+      std::istringstream script(case_script(c, command, *slurm));
+      for (std::string line; std::getline(script, line);) out << "      " << line << "\n";
     }
   }
 }

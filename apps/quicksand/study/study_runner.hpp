@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "slurm_launcher.hpp"
 #include "study_plan.hpp"
 
 namespace quicksand::cli::study {
@@ -18,6 +19,9 @@ struct RunLimits {
   /// MPI ranks per case (each case as `mpirun -np ranks quicksand run ...`; QUICKSAND_MPIRUN
   /// replaces "mpirun -np"); absent: one process per case.
   std::optional<std::size_t> ranks;
+  /// Each case as a SLURM batch job instead of a local process (ranks and threads from these
+  /// settings; `jobs` caps the jobs in the queue at once).
+  std::optional<SlurmSettings> slurm;
 };
 
 /// The command that starts a case's `run_command` over `ranks` MPI ranks: `launcher` (default
@@ -37,6 +41,13 @@ std::size_t case_threads(std::size_t cores, std::size_t workers);
 /// number of cases that did not complete. Each case runs with OMP_NUM_THREADS set to
 /// `limits.threads`, else case_threads() of the cores available and the cases at once, unless
 /// the driver's environment sets OMP_NUM_THREADS itself (then the cases inherit it).
+/// With `limits.slurm` each case is a batch job instead (its script in job_folder()): the driver
+/// submits a stage's cases once the stages above it are complete, up to `jobs` in the queue at
+/// once, waits for each (squeue), and logs submit/resubmit/wait and how each ended (job=ID); a
+/// case already in the queue is waited for, not submitted again. Before the first submission it
+/// checks sbatch is there and takes the first case's job (--test-only); a refusal then or later
+/// stops the study (SchedulerError naming the case, after the summary of what is done), and a
+/// signal to the driver leaves the queued jobs where they are.
 std::size_t run_study(const StudyPlan& plan, const std::filesystem::path& quicksand, const RunLimits& limits);
 
 /// The `--set` texts of case `c` that can be computed before any stage has run (an expression
@@ -45,7 +56,8 @@ std::vector<std::string> checkable_sets(const Stage& stage, const StudyCase& c, 
 
 /// Prints what run_study would do, without running anything: each stage's cases, their status
 /// and their `quicksand run` command lines (an expression that needs an earlier stage's fit is
-/// shown as written).
-void print_plan(const StudyPlan& plan, const std::filesystem::path& quicksand, std::ostream& out);
+/// shown as written); with `slurm`, each case's batch script instead of its command line.
+void print_plan(const StudyPlan& plan, const std::filesystem::path& quicksand, std::ostream& out,
+                const std::optional<SlurmSettings>& slurm = std::nullopt);
 
 }  // namespace quicksand::cli::study

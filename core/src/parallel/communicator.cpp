@@ -13,12 +13,28 @@ namespace quicksand::parallel {
 namespace {
 bool started_mpi = false;  // by start_mpi(): set once in main(), before any thread exists
 
-// Started as one of several processes (a single one runs as one process, without MPI).
-bool launched_by_mpi() {
-  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
-    if (const char* v = std::getenv(name); v && std::atol(v) > 1) return true;
-  return false;
+// The value of `name` when it is a whole number, else 0.
+long whole_number(const char* name) {
+  const char* text = std::getenv(name);
+  if (!text || !*text) return 0;
+  char* end = nullptr;
+  const long n = std::strtol(text, &end, 10);
+  return *end == '\0' && n > 0 ? n : 0;
 }
+}  // namespace
+
+LaunchedProcesses launched_processes() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
+    if (const long n = whole_number(name); n > 1) return {n, name};
+  // srun --mpi=pmix sets no size of its own before MPI_Init: the step's task count says it.
+  if (std::getenv("PMIX_RANK") != nullptr)
+    if (const long n = whole_number("SLURM_STEP_NUM_TASKS"); n > 1) return {n, "SLURM_STEP_NUM_TASKS"};
+  return {1, ""};
+}
+
+namespace {
+// Started as one of several processes (a single one runs as one process, without MPI).
+bool launched_by_mpi() { return launched_processes().count > 1; }
 }  // namespace
 
 #ifdef QUICKSAND_HAVE_MPI

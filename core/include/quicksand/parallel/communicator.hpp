@@ -67,8 +67,16 @@ class Communicator {
 
 /// Whether this build can run over MPI (QUICKSAND_MPI at configure time).
 bool mpi_built();
-/// Starts MPI when this process is one of several a launcher started (mpirun, srun:
-/// OMPI_COMM_WORLD_SIZE or PMI_SIZE above 1) and this is an MPI build; a process started on its
+/// How many processes a launcher started together with this one, and the variable that says so:
+/// OMPI_COMM_WORLD_SIZE (OpenMPI's mpirun), PMI_SIZE (MPICH, srun --mpi=pmi2), or
+/// SLURM_STEP_NUM_TASKS where PMIX_RANK is set (srun --mpi=pmix); {1, ""} for a process on its own.
+struct LaunchedProcesses {
+  long count = 1;
+  const char* variable = "";
+};
+LaunchedProcesses launched_processes();
+/// Starts MPI when this process is one of several a launcher started (launched_processes()
+/// above 1) and this is an MPI build; a process started on its
 /// own, or as the only one, runs without MPI (the serial code, bit for bit). Call once, from
 /// main(), before anything else of the run.
 void start_mpi(int* argc, char*** argv);
