@@ -2,9 +2,10 @@
 # Builds Quicksand (installing what is missing) and runs the whole test suite with CTest.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# The tests read the VTK output with VTK's own reader, draw a study's plots and check the editor
-# case schema with an independent validator (python3-jsonschema).
-QUICKSAND_EXTRA_PACKAGES="python3-vtk9 python3-matplotlib python3-jsonschema" scripts/setup.sh
+# The tests read the VTK output with VTK's own reader, draw a study's plots, check the editor
+# case schema with an independent validator (python3-jsonschema) and run a study through a
+# one-node SLURM cluster they start themselves (slurm-wlm, munge: scripts/slurm_cluster.sh).
+QUICKSAND_EXTRA_PACKAGES="python3-vtk9 python3-matplotlib python3-jsonschema slurm-wlm munge" scripts/setup.sh
 # setup.sh keeps configure quiet, so its one line about the optional peer data is repeated here.
 shared=$(sed -n 's/^QUICKSAND_SHARED_DIR:PATH=//p' build/CMakeCache.txt)
 [ -f "$shared/peers/data/settled_10k_mu0.5.data.gz" ] ||

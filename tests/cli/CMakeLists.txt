@@ -1,6 +1,6 @@
 add_executable(cli_tests case_errors_test.cpp checkpoint_errors_test.cpp console_test.cpp hostile_input_test.cpp interruption_test.cpp
                          output_folder_test.cpp particle_file_errors_test.cpp physics_limits_test.cpp plugin_search_test.cpp
-                         run_test.cpp study_summary_test.cpp study_test.cpp launch_test.cpp)
+                         run_test.cpp study_cases.cpp study_summary_test.cpp study_test.cpp slurm_test.cpp launch_test.cpp)
 target_link_libraries(cli_tests PRIVATE quicksand_test_support GTest::gtest_main GTest::gmock)
 target_compile_definitions(cli_tests PRIVATE
   QUICKSAND_BUILD_ROOT="${PROJECT_BINARY_DIR}"
@@ -13,6 +13,7 @@ gtest_discover_tests(cli_tests DISCOVERY_MODE PRE_TEST)
 # The study command's stateless parts, compiled from the CLI's sources.
 add_executable(study_kernels_test study_kernels_test.cpp ${PROJECT_SOURCE_DIR}/apps/quicksand/study/expression.cpp
                ${PROJECT_SOURCE_DIR}/apps/quicksand/study/mohr_coulomb.cpp
+               ${PROJECT_SOURCE_DIR}/apps/quicksand/study/slurm_launcher.cpp
                ${PROJECT_SOURCE_DIR}/apps/quicksand/study/summary_column.cpp
                ${PROJECT_SOURCE_DIR}/apps/quicksand/study/summary_table.cpp)
 target_include_directories(study_kernels_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/quicksand)

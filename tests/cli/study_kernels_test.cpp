@@ -1,5 +1,5 @@
 // The study's stateless parts: the expression evaluator, the Mohr-Coulomb fit, the summary
-// columns' reductions and JSON pointers, and the summary table.
+// columns' reductions and JSON pointers, the summary table, and the SLURM launcher's batch script.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,11 +10,40 @@
 
 #include "study/expression.hpp"
 #include "study/mohr_coulomb.hpp"
+#include "study/slurm_launcher.hpp"
 #include "study/summary_column.hpp"
 #include "study/summary_table.hpp"
 
 namespace quicksand::cli::study {
 namespace {
+
+// The full-size study's job: 4 nodes x 64 ranks, as docs/studies.md shows it. Every setting is
+// an #SBATCH line; the ranks are spread evenly; srun gets the rank and thread counts itself (since
+// SLURM 22.05 srun does not take --cpus-per-task from the job); the log path is quoted.
+TEST(SlurmBatchScript, HoldsEverySettingAndStartsTheRanksWithSrun) {
+  SlurmSettings s;
+  s.partition = "compute", s.account = "geo42", s.time_limit = "12:00:00";
+  s.nodes_per_case = 4, s.ranks_per_case = 256, s.threads_per_rank = 2;
+  s.sbatch_args = {"--qos=long"};
+  s.srun = "srun --mpi=pmix";
+  const std::string text = batch_script(s, "quicksand:shear/sigma_n-20000", "/scratch/study/shear/sigma_n-20000/slurm",
+                                        "/scratch/study/shear/it's.log", "quicksand run case.json");
+  for (const char* line : {"#!/bin/sh\n", "#SBATCH --job-name=quicksand:shear/sigma_n-20000\n",
+                           "#SBATCH --chdir=/scratch/study/shear/sigma_n-20000/slurm\n",
+                           "#SBATCH --output=/scratch/study/shear/sigma_n-20000/slurm/slurm-%j.out\n", "#SBATCH --ntasks=256\n",
+                           "#SBATCH --nodes=4\n", "#SBATCH --ntasks-per-node=64\n", "#SBATCH --cpus-per-task=2\n",
+                           "#SBATCH --time=12:00:00\n", "#SBATCH --signal=TERM@120\n", "#SBATCH --partition=compute\n",
+                           "#SBATCH --account=geo42\n", "#SBATCH --qos=long\n", "export OMP_NUM_THREADS=2\n",
+                           "srun --mpi=pmix --ntasks=256 --cpus-per-task=2 quicksand run case.json > '/scratch/study/shear/it'\\''s.log' 2>&1\n",
+                           "exit $code\n"})
+    EXPECT_NE(text.find(line), std::string::npos) << line << " in\n" << text;
+  // Unset settings leave no line: the partition's and the user's defaults apply.
+  const std::string plain = batch_script(SlurmSettings{}, "j", "/d", "/d/l", "x");
+  for (const char* absent : {"--partition", "--account", "--time", "--nodes", "--ntasks-per-node"})
+    EXPECT_EQ(plain.find(absent), std::string::npos) << absent << " in\n" << plain;
+  s.signal_before_limit = 0;
+  EXPECT_EQ(batch_script(s, "j", "/d", "/d/l", "x").find("--signal"), std::string::npos);
+}
 
 TEST(StudyExpression, ArithmeticVariablesAndFunctions) {
   Scope s;

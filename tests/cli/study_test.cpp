@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "cli_support.hpp"
+#include "study_cases.hpp"
 #include "quicksand/loop/checkpoint.hpp"
 
 namespace quicksand::test {
@@ -28,63 +29,6 @@ std::string hex_hash(const std::string& bytes) {
   std::ostringstream text;
   text << std::hex << std::setw(16) << std::setfill('0') << fingerprint(bytes);
   return text.str();
-}
-
-json stack(double duration, const json& controllers, bool with_sources) {
-  json c = {{"run", {{"duration", duration}, {"gravity", {0, 0, 0}}, {"output", {{"progress", "none"}}}}},
-            {"domain", {{"lower", {0, 0, 0}}, {"upper", {0.004, 0.004, 0.02}}, {"periodic", {true, true, false}}}},
-            {"materials", {{"glass", {{"density", 2500}, {"youngs_modulus", 1e8}, {"poisson_ratio", 0.23}, {"restitution", 0.5}}}}},
-            {"plates", {{{"name", "bottom"}, {"region", {{"lower", {-1, -1, -1}}, {"upper", {1, 1, 1e-3}}}}},
-                        {{"name", "top"}, {"region", {{"lower", {-1, -1, 7e-3}}, {"upper", {1, 1, 1}}}}}}},
-            {"contact", {{"type", "hertz_mindlin"}}},
-            {"controllers", controllers},
-            {"probes", {{{"type", "shear"}, {"plate", "top"}, {"bottom", "bottom"}, {"every", 1e-4}}}}};
-  if (with_sources)
-    c["sources"] = {{{"type", "lattice"}, {"material", "glass"}, {"diameter", 1e-3}, {"counts", {4, 4, 8}}, {"frozen", true}}};
-  return c;
-}
-
-json servo(double stress) {
-  return {{"type", "servo_normal_stress"}, {"plate", "top"}, {"stress", {{"type", "constant"}, {"value", stress}}}};
-}
-
-json study_file() {
-  return {{"jobs", 2},
-          {"stages",
-           {{{"name", "consolidate"}, {"case", "consolidate.json"}},
-            {{"name", "calibrate"}, {"case", "calibrate.json"}, {"from", "stage:consolidate"}, {"reset", {"shear"}},
-             {"matrix", {{"sigma_n", {5000, 10000}}}},
-             {"set", {{"/controllers/0/stress/value", "= sigma_n"}}},
-             {"mohr_coulomb", true}},
-            {{"name", "hold"}, {"case", "hold.json"}, {"from", "stage:calibrate"}, {"reset", {"shear"}},
-             {"matrix", {{"ratio", {0.5, 0.8}}, {"sigma_n", {5000, 10000}}}},
-             {"set", {{"/controllers/0/stress/value", "= sigma_n"},
-                      {"/controllers/1/stress/value", "= ratio * tau_ss(sigma_n)"}}}}}}};
-}
-
-void write_cases(const TempDir& dir) {
-  dir.write("consolidate.json", stack(0.002, json::array({servo(10000)}), true));
-  dir.write("calibrate.json",
-            stack(0.004, json::array({servo(10000), {{"type", "shear_velocity"}, {"plate", "top"},
-                                                     {"velocity", {{"type", "constant"}, {"value", 0.01}}}}}), false));
-  json hold = stack(0.002, json::array({servo(10000), {{"type", "shear_stress"}, {"plate", "top"},
-                                                      {"stress", {{"type", "constant"}, {"value", 0}}}}}), false);
-  hold["run"]["checkpoint"] = {{"every", 0.0005}};
-  dir.write("hold.json", hold);
-  dir.write("study.json", study_file());
-}
-
-std::vector<std::string> log_lines(const fs::path& file) {
-  std::ifstream in(file);
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
-int count(const std::vector<std::string>& lines, const std::string& what) {
-  int n = 0;
-  for (const auto& l : lines) n += l.find(what) != std::string::npos;
-  return n;
 }
 
 // The cases of a stage share the cores: each gets OMP_NUM_THREADS = max(1, cores / cases at
@@ -109,9 +53,10 @@ TEST(Study, CasesShareTheCoresOrTakeTheThreadsTheyAreGiven) {
   const int each = std::max(1, CPU_COUNT(&mask) / 2);
   o = run_shell("env -u OMP_NUM_THREADS " + cli() + " study study.json --most-cases 2", dir.path());
   EXPECT_EQ(count(log_lines(out / "study.log"), fmt::format("# stage calibrate: 2 case(s) at once, {} thread(s) each", each)), 1);
-  for (const auto& e : fs::directory_iterator(out / "calibrate"))
-    if (fs::exists(e.path() / "resolved.json"))
-      EXPECT_EQ(used("calibrate/" + e.path().filename().string()), std::make_pair(each, std::string("OMP_NUM_THREADS")));
+  for (const auto& e : fs::directory_iterator(out / "calibrate")) {
+    if (!fs::exists(e.path() / "resolved.json")) continue;
+    EXPECT_EQ(used("calibrate/" + e.path().filename().string()), std::make_pair(each, std::string("OMP_NUM_THREADS")));
+  }
   // The driver's own OMP_NUM_THREADS is passed on untouched.
   o = run_shell("OMP_NUM_THREADS=1 " + cli() + " study study.json --most-cases 1", dir.path());
   EXPECT_EQ(count(log_lines(out / "study.log"), "OMP_NUM_THREADS as set"), 1);
@@ -232,38 +177,11 @@ TEST(Study, RunsEachCaseOverRanksWithTheSameSummary) {
                                " study study.json --ranks 2 --threads 1 --jobs 1",  // one mpirun at a time
                            dir.path());
   const fs::path out = dir.path() / "study_output";
-  if (o.exit_code != 0) {  // what the cases said
-    std::string logs = read_file(out / "study.log");
-    for (const auto& e : fs::recursive_directory_iterator(out))
-      if (e.path().extension() == ".log" && e.path().filename() != "study.log")
-        logs += "\n== " + e.path().string() + "\n" + read_file(e.path());
-    FAIL() << o.out << o.err << logs;
-  }
+  if (o.exit_code != 0) FAIL() << o.out << o.err << study_logs(out);  // what the cases said
   EXPECT_EQ(count(log_lines(out / "study.log"), ", 2 MPI rank(s) each"), 3);  // one note per stage
   EXPECT_NE(read_file(out / "consolidate/case/run.log").find("ranks: 2 as 2 x 1 x 1 bricks"), std::string::npos);
   // The summaries: the same cases, columns and values to round-off.
-  auto rows = [](const fs::path& file) {
-    std::vector<std::vector<std::string>> cells;
-    std::istringstream in(read_file(file));
-    for (std::string line; std::getline(in, line);) {
-      cells.emplace_back();
-      std::istringstream row(line);
-      for (std::string cell; std::getline(row, cell, ',');) cells.back().push_back(cell);
-    }
-    return cells;
-  };
-  const auto a = rows(dir.path() / "one_process/summary.csv"), b = rows(out / "summary.csv");
-  ASSERT_EQ(a.size(), b.size());
-  ASSERT_GT(a.size(), 5u);
-  for (std::size_t r = 0; r < a.size(); ++r) {
-    ASSERT_EQ(a[r].size(), b[r].size()) << r;
-    for (std::size_t c = 0; c < a[r].size(); ++c) {
-      char* end = nullptr;
-      const double x = std::strtod(a[r][c].c_str(), &end);
-      if (end == a[r][c].c_str() || a[r][c].find("output") != std::string::npos) continue;  // names, folders
-      EXPECT_NEAR(std::strtod(b[r][c].c_str(), nullptr), x, 1e-6 * std::abs(x) + 1e-12) << a[0][c] << " row " << r;
-    }
-  }
+  expect_same_summaries(dir.path() / "one_process/summary.csv", out / "summary.csv", 1e-6);
 }
 
 TEST(Study, PlotsItsOutput) {

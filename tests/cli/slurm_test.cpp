@@ -1,0 +1,208 @@
+// `quicksand study --launcher slurm`: every case a SLURM batch job. The cluster tests start a
+// real one-node cluster of Debian's slurm-wlm and munge in a folder of their own
+// (scripts/slurm_cluster.sh: the node is this host with its CPUs; root, free ports) and stop it at
+// their end; they are skipped, saying why, only where it cannot start. The others need no cluster:
+// a missing sbatch, and a fake sbatch that refuses the second job.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+
+#include "cli_support.hpp"
+#include "study_cases.hpp"
+
+namespace quicksand::test {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// A one-node SLURM cluster in `dir`/cluster for as long as the object lives. Its ports come from
+// the test's pid, so that tests run side by side (ctest -j) each have their own.
+class Cluster {
+ public:
+  explicit Cluster(const TempDir& dir) : dir_(dir.path() / "cluster") {
+    const int port = 20000 + 2 * static_cast<int>(::getpid() % 10000);
+    started_ = run_shell("QUICKSAND_SLURM_PORT=" + std::to_string(port) + " " QUICKSAND_SOURCE_DIR "/scripts/slurm_cluster.sh start " +
+                             dir_.string(),
+                         dir.path());
+  }
+  ~Cluster() { run_shell(QUICKSAND_SOURCE_DIR "/scripts/slurm_cluster.sh stop " + dir_.string(), dir_.parent_path()); }
+  Cluster(const Cluster&) = delete;
+  Cluster& operator=(const Cluster&) = delete;
+  bool up() const { return started_.exit_code == 0; }
+  /// Why it did not start: the script's message and the daemons' last log lines.
+  std::string why() const { return started_.err + started_.out; }
+  /// The environment every command of the test gets: this cluster's configuration.
+  std::string env() const { return "SLURM_CONF=" + (dir_ / "slurm.conf").string() + " "; }
+
+ private:
+  fs::path dir_;
+  Outcome started_;
+};
+
+#define START_CLUSTER_OR_SKIP(cluster)                                                                            \
+  if (!(cluster).up())                                                                                            \
+  GTEST_SKIP() << "a one-node SLURM cluster could not start (it needs Debian's slurm-wlm and munge, root, and "   \
+                  "free TCP ports; scripts/test.sh installs the packages): "                                      \
+               << (cluster).why()
+
+// The same study through the cluster and as local processes: the same summary; each case's job
+// script kept in its folder; --status says every case is done.
+TEST(SlurmCluster, RunsTheStudyToTheLocalLaunchersSummary) {
+  TempDir dir("slurm");
+  const Cluster cluster(dir);
+  START_CLUSTER_OR_SKIP(cluster);
+  write_cases(dir);
+  json study = study_file();
+  study["launcher"] = {{"poll_seconds", 0.2}};  // the local launcher ignores it
+  dir.write("study.json", study);
+  ASSERT_EQ(run_shell(cli() + " study study.json", dir.path()).exit_code, 0);
+  fs::rename(dir.path() / "study_output", dir.path() / "local");
+  const auto o = run_shell(cluster.env() + cli() + " study study.json --launcher slurm", dir.path());
+  const fs::path out = dir.path() / "study_output";
+  ASSERT_EQ(o.exit_code, 0) << o.out << o.err << study_logs(out);
+  const auto lines = log_lines(out / "study.log");
+  EXPECT_EQ(count(lines, " submit "), 7) << "one job per case";
+  EXPECT_EQ(count(lines, " done "), 7);
+  EXPECT_EQ(count(lines, " COMPLETED"), 7) << "SLURM's own record of each job";
+  expect_same_summaries(dir.path() / "local/summary.csv", out / "summary.csv", 1e-12);
+  const std::string script = read_file(out / "hold/ratio-0.8_sigma_n-10000/slurm/job.sbatch");
+  EXPECT_NE(script.find("#SBATCH --job-name=quicksand:hold/ratio-0.8_sigma_n-10000"), std::string::npos) << script;
+  EXPECT_NE(script.find("srun --ntasks=1 --cpus-per-task=1 "), std::string::npos) << script;
+  const auto status = run_shell(cluster.env() + cli() + " study study.json --launcher slurm --status", dir.path());
+  EXPECT_EQ(status.exit_code, 0) << status.err;
+  EXPECT_NE(status.out.find("\n7 done\n"), std::string::npos) << status.out;
+}
+
+// A case whose driver was stopped stays in the queue and is waited for, not submitted again; one
+// cancelled by scancel mid-run is shown as interrupted and resumes from its last checkpoint when
+// the study is rerun, its series continuing the ones it wrote before.
+TEST(SlurmCluster, WaitsForAQueuedCaseAndResumesACancelledOneFromItsCheckpoint) {
+  TempDir dir("slurm");
+  const Cluster cluster(dir);
+  START_CLUSTER_OR_SKIP(cluster);
+  json long_case = stack(1.0, json::array({servo(10000)}), true);  // seconds of wall time
+  long_case["run"]["checkpoint"] = {{"every", 0.02}};
+  dir.write("long.json", long_case);
+  dir.write("study.json", json{{"launcher", {{"type", "slurm"}, {"poll_seconds", 0.2}}}, {"stages", {{{"name", "long"}, {"case", "long.json"}}}}});
+  const fs::path c = dir.path() / "study_output" / "long" / "case";
+  const std::string driver = cluster.env() + cli() + " study study.json";
+  const std::string until_checkpoint = "for i in $(seq 600); do ls " + (c / "checkpoints").string() + "/step_* >/dev/null 2>&1 && break; sleep 0.1; done; ";
+  // The driver stopped (SIGTERM) while its case runs: the job goes on.
+  auto o = run_shell("(" + driver + " > driver1.out 2>&1 & pid=$!; " + until_checkpoint + "kill -TERM $pid; wait $pid; echo driver=$?; " +
+                         cluster.env() + "squeue -h -o %T -j $(cat " + (c / "slurm/job_id").string() + "))",
+                     dir.path());
+  EXPECT_NE(o.out.find("driver=6\nRUNNING"), std::string::npos) << o.out << o.err << read_file(dir.path() / "driver1.out");
+  // The rerun waits for that job; scancel ends it mid-run.
+  o = run_shell("(" + driver + " > driver2.out 2>&1 & pid=$!; for i in $(seq 300); do grep -q ' wait long/case' study_output/study.log && break; "
+                "sleep 0.1; done; " + cluster.env() + "scancel $(cat " + (c / "slurm/job_id").string() + "); wait $pid; echo driver=$?)",
+                dir.path());
+  EXPECT_NE(o.out.find("driver=5"), std::string::npos) << o.out << read_file(dir.path() / "driver2.out");
+  auto lines = log_lines(dir.path() / "study_output/study.log");
+  EXPECT_EQ(count(lines, " submit long/case"), 1) << "the queued job was waited for, not submitted again";
+  EXPECT_EQ(count(lines, " left-in-queue long/case"), 1);
+  EXPECT_EQ(count(lines, " wait long/case"), 1);
+  EXPECT_EQ(count(lines, " interrupted long/case"), 1);
+  EXPECT_EQ(count(lines, "CANCELLED"), 1);
+  const auto status = run_shell(cluster.env() + cli() + " study study.json --status", dir.path());
+  EXPECT_NE(status.out.find("interrupted (resumes from step_"), std::string::npos) << status.out;
+  EXPECT_FALSE(fs::exists(c / "checkpoints/stage.qsc")) << "it did not reach its end";
+  // The rerun resubmits it with --restart from its last checkpoint, and it completes.
+  o = run_shell(driver, dir.path());
+  ASSERT_EQ(o.exit_code, 0) << o.out << o.err << study_logs(dir.path() / "study_output");
+  lines = log_lines(dir.path() / "study_output/study.log");
+  EXPECT_EQ(count(lines, " resubmit long/case"), 1);
+  const auto record = json::parse(read_file(c / "resolved.json"));
+  EXPECT_EQ(record["provenance"]["status"], "completed");
+  EXPECT_NE(record["provenance"]["command_line"].get<std::string>().find("--restart " + (c / "checkpoints/step_").string()),
+            std::string::npos)
+      << record["provenance"]["command_line"];
+  const Csv shear(c / "shear.csv");  // rows from the first job and from the resumed one
+  const auto t = shear.column("time_s");
+  ASSERT_GT(t.size(), 100u);
+  EXPECT_LT(t.front(), 1e-3);
+  EXPECT_NEAR(t.back(), 1.0, 1e-3);
+}
+
+// A partition the cluster does not have: refused (sbatch --test-only) before anything is
+// submitted, with SLURM's message and the case named.
+TEST(SlurmCluster, RefusesABadPartitionBeforeSubmittingAnything) {
+  TempDir dir("slurm");
+  const Cluster cluster(dir);
+  START_CLUSTER_OR_SKIP(cluster);
+  write_cases(dir);
+  const auto o = run_shell(cluster.env() + cli() + " study study.json --launcher slurm --partition nosuchpartition", dir.path());
+  EXPECT_EQ(o.exit_code, 5);
+  EXPECT_NE(o.err.find("SLURM refused the job of stage consolidate, case case (sbatch --test-only, nothing submitted)"), std::string::npos)
+      << o.err;
+  EXPECT_NE(o.err.find("invalid partition"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "study_output/consolidate/case/slurm/job_id"));
+  EXPECT_EQ(run_shell(cluster.env() + "squeue -h", dir.path()).out, "") << "nothing in the queue";
+}
+
+// No sbatch on PATH: the study stops before the first case, saying so.
+TEST(SlurmLauncher, StopsWhereSbatchIsMissing) {
+  TempDir dir("slurm");
+  write_cases(dir);
+  fs::create_directories(dir.path() / "bin");
+  for (const char* tool : {"sh", "cat", "id"}) fs::create_symlink("/bin/" + std::string(tool), dir.path() / "bin" / tool);
+  const auto o = run_shell("PATH=" + (dir.path() / "bin").string() + " " + cli() + " study study.json --launcher slurm", dir.path());
+  EXPECT_EQ(o.exit_code, 5);
+  EXPECT_NE(o.err.find("cannot submit stage consolidate, case case: sbatch is not on PATH"), std::string::npos) << o.err;
+}
+
+// sbatch refusing a job mid-study (here a fake one, as a QOS limit would): the study stops with
+// SLURM's message and the case named; what was submitted is recorded, nothing after is submitted.
+TEST(SlurmLauncher, StopsWhenSbatchRefusesAJobNamingTheCase) {
+  TempDir dir("slurm");
+  write_cases(dir);
+  const fs::path bin = dir.path() / "bin";
+  fs::create_directories(bin);
+  // The fake: --test-only takes anything; the first job runs at once (its srun runs the command
+  // as it is); the second is refused. squeue knows no job, so each is over once submitted.
+  std::ofstream(bin / "sbatch") << "#!/bin/sh\n[ \"$1\" = --test-only ] && exit 0\n"
+                                   "[ -e submitted ] && { echo 'sbatch: error: QOSMaxSubmitJobPerUserLimit' >&2; exit 1; }\n"
+                                   "touch submitted; sh \"$2\" > /dev/null 2>&1; echo 41\n";
+  std::ofstream(bin / "srun") << "#!/bin/sh\nshift 2\nexec \"$@\"\n";
+  std::ofstream(bin / "squeue") << "#!/bin/sh\nexit 0\n";
+  for (const char* tool : {"sbatch", "srun", "squeue"}) fs::permissions(bin / tool, fs::perms::owner_all);
+  const auto o = run_shell("PATH=" + bin.string() + ":$PATH " + cli() + " study study.json --launcher slurm --jobs 1", dir.path());
+  EXPECT_EQ(o.exit_code, 5);
+  EXPECT_NE(o.err.find("SLURM refused the job of stage calibrate, case sigma_n-5000: sbatch: error: QOSMaxSubmitJobPerUserLimit"),
+            std::string::npos)
+      << o.err;
+  const fs::path out = dir.path() / "study_output";
+  EXPECT_EQ(read_file(out / "consolidate/case/slurm/job_id"), "41\n") << "the submitted job is recorded";
+  const auto lines = log_lines(out / "study.log");
+  EXPECT_EQ(count(lines, " submit "), 1);
+  EXPECT_EQ(count(lines, " refused calibrate/sigma_n-5000"), 1);
+  EXPECT_EQ(count(lines, "# SLURM refused the job of stage calibrate, case sigma_n-5000"), 1);
+  EXPECT_FALSE(fs::exists(out / "calibrate/sigma_n-10000/slurm/job_id")) << "nothing is submitted after a refusal";
+}
+
+// The launcher's settings are checked before anything runs, on the command line (the flag named)
+// and in the study file (its JSON pointer).
+TEST(SlurmLauncher, RefusesBadSettingsBeforeTheStart) {
+  TempDir dir("slurm");
+  write_cases(dir);
+  auto o = run_shell(cli() + " study study.json --launcher slurm --time-limit 2h", dir.path());
+  EXPECT_EQ(o.exit_code, 1);
+  EXPECT_NE(o.err.find("--time-limit \"2h\""), std::string::npos) << o.err;
+  o = run_shell(cli() + " study study.json --partition debug", dir.path());
+  EXPECT_EQ(o.exit_code, 1);
+  EXPECT_NE(o.err.find("--partition is the SLURM launcher's: add --launcher slurm"), std::string::npos) << o.err;
+  o = run_shell(cli() + " study study.json --launcher slurm --ranks-per-case 6 --nodes-per-case 4", dir.path());
+  EXPECT_EQ(o.exit_code, 1);
+  EXPECT_NE(o.err.find("6 rank(s) per case do not spread evenly over 4 node(s)"), std::string::npos) << o.err;
+  json study = study_file();
+  study["launcher"] = {{"type", "slurm"}, {"threads_per_rank", 0}};
+  dir.write("study.json", study);
+  o = run_shell(cli() + " study study.json", dir.path());
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("/launcher/threads_per_rank"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "study_output"));
+}
+
+}  // namespace
+}  // namespace quicksand::test
