@@ -1,6 +1,7 @@
 #include <boost/program_options.hpp>
 #include <fmt/format.h>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <limits>
 
@@ -46,7 +47,8 @@ void check_stage_cases(const study::StudyPlan& plan) {
 nlohmann::json launcher_block(const study::StudyPlan& plan, const po::variables_map& vm) {
   nlohmann::json flags = nlohmann::json::object();
   const std::vector<std::pair<const char*, const char*>> texts = {
-      {"launcher", "type"}, {"partition", "partition"}, {"account", "account"}, {"time-limit", "time_limit"}, {"srun", "srun"}};
+      {"launcher", "type"}, {"partition", "partition"}, {"account", "account"}, {"time-limit", "time_limit"}, {"srun", "srun"},
+      {"driver-time-limit", "driver_time_limit"}};
   for (const auto& [flag, key] : texts)
     if (vm.count(flag)) flags[key] = vm[flag].as<std::string>();
   const std::vector<std::pair<const char*, const char*>> counts = {
@@ -71,7 +73,8 @@ nlohmann::json launcher_block(const study::StudyPlan& plan, const po::variables_
 // The SLURM launcher's settings, where the block asks for it; refuses what cannot work.
 std::optional<study::SlurmSettings> slurm_launcher(const nlohmann::json& block, const po::variables_map& vm) {
   if (block.value("type", "local") != "slurm") {
-    for (const char* flag : {"partition", "account", "time-limit", "nodes-per-case", "ranks-per-case", "threads-per-rank", "sbatch-arg", "srun"})
+    for (const char* flag : {"partition", "account", "time-limit", "nodes-per-case", "ranks-per-case", "threads-per-rank", "sbatch-arg",
+                             "srun", "detach", "driver-time-limit"})
       if (vm.count(flag)) throw po::error(fmt::format("--{} is the SLURM launcher's: add --launcher slurm", flag));
     return std::nullopt;
   }
@@ -86,13 +89,40 @@ std::optional<study::SlurmSettings> slurm_launcher(const nlohmann::json& block, 
                                 "nodes_per_case", s.ranks_per_case, *s.nodes_per_case));
   return s;
 }
+// --detach: this same command, less --detach, as a batch job of its own (its id in the study's
+// output folder, driver_job_id); refused while an earlier driver of the study is in the queue.
+int submit_driver(const study::StudyPlan& plan, const study::SlurmSettings& s, const std::vector<std::string>& args,
+                  const fs::path& self) {
+  if (!study::slurm::available())
+    throw study::SchedulerError("cannot submit the study's driver: sbatch is not on PATH (the SLURM launcher needs "
+                                "SLURM's client commands sbatch, squeue and scontrol where the study is submitted)");
+  fs::create_directories(plan.output);
+  const fs::path record = plan.output / "driver_job_id";
+  if (std::string id; (std::ifstream(record) >> id) && study::slurm::queue_state(id).kind != study::QueueState::Kind::gone &&
+                      study::slurm::queue_state(id).kind != study::QueueState::Kind::unknown)
+    throw study::SchedulerError(fmt::format("the study's driver is job {} already, in the queue: wait for it (or scancel {})", id, id));
+  std::string command = study::shell_quote(self.string()) + " study";
+  for (const auto& a : args)
+    if (a != "--detach") command += " " + study::shell_quote(a);
+  const fs::path script = plan.output / "driver.sbatch";
+  std::ofstream(script) << study::driver_script(s, "quicksand:study:" + plan.output.filename().string(), plan.output,
+                                                fs::current_path(), command);
+  if (const auto refusal = study::slurm::refusal(script))
+    throw study::SchedulerError("SLURM refused the study's driver (sbatch --test-only, nothing submitted): " + *refusal);
+  const std::string id = study::slurm::submit(script);
+  std::ofstream(record) << id << "\n";
+  std::cout << "study: its driver is job " << id << " (" << (plan.output / ("driver-" + id + ".out")).string()
+            << "); `quicksand study " << plan.file.string() << " --status` shows the cases\n";
+  return static_cast<int>(exit_ok);
+}
 }  // namespace
 
 int study_command(const std::vector<std::string>& args) {
   po::options_description opts(
       "usage: quicksand study STUDY.json [--jobs N] [--threads T] [--ranks R] [--most-cases N] [--dry-run | --status]\n"
       "       quicksand study STUDY.json --launcher slurm [--partition P] [--account A] [--time-limit T]\n"
-      "                       [--nodes-per-case K] [--ranks-per-case N] [--threads-per-rank M] [--sbatch-arg=OPT ...]\n\n"
+      "                       [--nodes-per-case K] [--ranks-per-case N] [--threads-per-rank M] [--sbatch-arg=OPT ...]\n"
+      "                       [--srun CMD] [--detach [--driver-time-limit T]]\n\n"
       "Runs a study: its stages in order, each stage's case for every combination of its matrix, up to\n"
       "N cases at once, into the study's output folder. Rerun it to resume: completed cases are skipped\n"
       "and interrupted ones continue from their last checkpoint. Writes study.log, each Mohr-Coulomb\n"
@@ -107,7 +137,8 @@ int study_command(const std::vector<std::string>& args) {
       "(its script in CASE/slurm/job.sbatch), N of them in the queue at once; this driver submits a\n"
       "stage when the stages above it are complete and waits for its jobs. Rerun the command to\n"
       "resubmit what is neither done nor queued: a job stopped by its time limit resumes from its\n"
-      "checkpoint. --status shows each case as pending, queued, running, done, failed or interrupted.\n\noptions");
+      "checkpoint. --status shows each case as pending, queued, running, done, failed or interrupted.\n"
+      "--detach submits this driver as a one-CPU job of its own and returns (docs/studies.md).\n\noptions");
   opts.add_options()("help,h", "show this help")("jobs", po::value<std::string>(), "cases at once, 1 to 1024 (default: the study's jobs)")(
       "threads", po::value<std::string>(), "threads of each case, 1 to 4096 (default: the cores available / the cases at once)")(
       "ranks", po::value<std::string>(), "MPI ranks of each case, 1 to 65536 (default: one process per case)")(
@@ -121,7 +152,9 @@ int study_command(const std::vector<std::string>& args) {
       "ranks-per-case", po::value<std::string>(), "MPI ranks of each job (default 1)")(
       "threads-per-rank", po::value<std::string>(), "threads of each rank (default 1)")(
       "srun", po::value<std::string>(), "what starts the ranks in a job (default srun; e.g. \"srun --mpi=pmix\")")(
-      "sbatch-arg", po::value<std::vector<std::string>>(), "a further sbatch option, as --sbatch-arg=--qos=long (repeatable)");
+      "sbatch-arg", po::value<std::vector<std::string>>(), "a further sbatch option, as --sbatch-arg=--qos=long (repeatable)")(
+      "detach", "submit this driver itself as a one-CPU batch job and return (with --launcher slurm)")(
+      "driver-time-limit", po::value<std::string>(), "the --detach driver job's time limit");
   return guarded([&] {
     const auto parsed = parse_arguments(args, opts, "study", 1);
     if (!parsed) return static_cast<int>(exit_ok);
@@ -132,7 +165,7 @@ int study_command(const std::vector<std::string>& args) {
     limits.threads = count_option(vm, "threads", 1, 4096);
     limits.ranks = count_option(vm, "ranks", 1, 65536);
     limits.most_cases = count_option(vm, "most-cases", 0, std::numeric_limits<std::uint32_t>::max());
-    if (vm.count("dry-run") && vm.count("status")) throw po::error("--dry-run and --status: choose one");
+    if (vm.count("dry-run") + vm.count("status") + vm.count("detach") > 1) throw po::error("--dry-run, --status and --detach: choose one");
     const auto plan = study::make_plan(vm["study"].as<std::string>());
     limits.slurm = slurm_launcher(launcher_block(plan, vm), vm);
     if (limits.ranks && !parallel::mpi_built())
@@ -145,9 +178,10 @@ int study_command(const std::vector<std::string>& args) {
     check_stage_cases(plan);
     const auto self = fs::read_symlink("/proc/self/exe");
     if (vm.count("dry-run")) {
-      study::print_plan(plan, self, std::cout, limits.slurm);
+      study::print_plan(plan, self, std::cout, limits);
       return static_cast<int>(exit_ok);
     }
+    if (vm.count("detach")) return submit_driver(plan, *limits.slurm, args, self);
     install_signal_handlers();
     const std::size_t incomplete = study::run_study(plan, self, limits);
     std::cout << "study: " << plan.output.string() << "/summary.md; " << incomplete << " case(s) not complete"

@@ -125,6 +125,36 @@ TEST(SlurmCluster, WaitsForAQueuedCaseAndResumesACancelledOneFromItsCheckpoint) 
   EXPECT_NEAR(t.back(), 1.0, 1e-3);
 }
 
+// --detach: the driver itself becomes a one-CPU job and the command returns; a second driver of
+// the same study is refused while the first is in the queue; the study completes on its own.
+TEST(SlurmCluster, DetachedDriverRunsTheStudyAsAJobOfItsOwn) {
+  TempDir dir("slurm");
+  const Cluster cluster(dir);
+  START_CLUSTER_OR_SKIP(cluster);
+  write_cases(dir);
+  json study = study_file();
+  study["launcher"] = {{"type", "slurm"}, {"poll_seconds", 0.2}};
+  study["jobs"] = 1;  // the driver holds one of the node's two CPUs
+  dir.write("study.json", study);
+  auto o = run_shell(cluster.env() + cli() + " study study.json --detach", dir.path());
+  ASSERT_EQ(o.exit_code, 0) << o.out << o.err;
+  EXPECT_NE(o.out.find("study: its driver is job "), std::string::npos) << o.out;
+  const std::string id = read_file(dir.path() / "study_output/driver_job_id");
+  o = run_shell(cluster.env() + cli() + " study study.json --detach", dir.path());
+  EXPECT_EQ(o.exit_code, 5);
+  EXPECT_NE(o.err.find("the study's driver is job " + id.substr(0, id.size() - 1) + " already"), std::string::npos) << o.err;
+  o = run_shell("for i in $(seq 1200); do [ -z \"$(" + cluster.env() + "squeue -h)\" ] && break; sleep 0.1; done; " + cluster.env() +
+                    "squeue -h",
+                dir.path());
+  EXPECT_EQ(o.out, "") << "the driver and its jobs ended within 120 s";
+  const fs::path out = dir.path() / "study_output";
+  EXPECT_NE(read_file(out / ("driver-" + id.substr(0, id.size() - 1) + ".out")).find("0 case(s) not complete"), std::string::npos)
+      << study_logs(out);
+  const auto status = run_shell(cluster.env() + cli() + " study study.json --status", dir.path());
+  EXPECT_NE(status.out.find("\n7 done\n"), std::string::npos) << status.out;
+  EXPECT_TRUE(fs::exists(out / "summary.csv"));
+}
+
 // A partition the cluster does not have: refused (sbatch --test-only) before anything is
 // submitted, with SLURM's message and the case named.
 TEST(SlurmCluster, RefusesABadPartitionBeforeSubmittingAnything) {

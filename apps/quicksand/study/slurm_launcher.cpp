@@ -22,6 +22,7 @@ SlurmSettings slurm_settings(const json& launcher) {
   s.partition = launcher.value("partition", "");
   s.account = launcher.value("account", "");
   s.time_limit = launcher.value("time_limit", "");
+  s.driver_time_limit = launcher.value("driver_time_limit", "");
   if (launcher.contains("nodes_per_case")) s.nodes_per_case = launcher["nodes_per_case"].get<std::size_t>();
   s.ranks_per_case = launcher.value("ranks_per_case", std::size_t{1});
   s.threads_per_rank = launcher.value("threads_per_rank", std::size_t{1});
@@ -57,6 +58,21 @@ std::string batch_script(const SlurmSettings& s, const std::string& job_name, co
   return text;
 }
 
+std::string driver_script(const SlurmSettings& s, const std::string& job_name, const fs::path& output, const fs::path& workdir,
+                          const std::string& driver_command) {
+  std::string text = "#!/bin/sh\n";
+  const auto option = [&text](const std::string& line) { text += "#SBATCH " + line + "\n"; };
+  option("--job-name=" + job_name);
+  option("--chdir=" + workdir.string());
+  option("--output=" + (output / "driver-%j.out").string());
+  option("--ntasks=1");
+  option("--cpus-per-task=1");
+  if (!s.driver_time_limit.empty()) option("--time=" + s.driver_time_limit);
+  if (!s.partition.empty()) option("--partition=" + s.partition);
+  if (!s.account.empty()) option("--account=" + s.account);
+  return text + "\nexec " + driver_command + "\n";
+}
+
 namespace slurm {
 namespace {
 struct Output {
@@ -77,6 +93,13 @@ Output run(const std::string& command) {
   return o;
 }
 
+// sbatch with `arguments`. A driver that is itself a job (--detach) passes on its environment
+// (sbatch --export=ALL), but not its own job's SLURM_* variables, which srun would read as
+// settings of the case's job.
+Output sbatch(const std::string& arguments) {
+  return run("unset $(env | sed -n 's/^\\(SLURM_[A-Za-z0-9_]*\\)=.*/\\1/p' | grep -vx SLURM_CONF); sbatch " + arguments);
+}
+
 std::string first_word(const std::string& text) {
   const auto begin = text.find_first_not_of(" \t\n");
   if (begin == std::string::npos) return "";
@@ -87,13 +110,13 @@ std::string first_word(const std::string& text) {
 bool available() { return run("command -v sbatch").code == 0; }
 
 std::optional<std::string> refusal(const fs::path& script) {
-  const Output o = run("sbatch --test-only " + shell_quote(script.string()));
+  const Output o = sbatch("--test-only " + shell_quote(script.string()));
   if (o.code == 0) return std::nullopt;
   return o.text.empty() ? fmt::format("sbatch --test-only exited with {}", o.code) : o.text;
 }
 
 std::string submit(const fs::path& script) {
-  const Output o = run("sbatch --parsable " + shell_quote(script.string()));
+  const Output o = sbatch("--parsable " + shell_quote(script.string()));
   const std::string id = o.text.substr(0, o.text.find(';'));  // "ID" or "ID;CLUSTER"
   if (o.code != 0 || id.empty() || id.find_first_not_of("0123456789_") != std::string::npos)
     throw SchedulerError(o.text.empty() ? fmt::format("sbatch exited with {}", o.code) : o.text);

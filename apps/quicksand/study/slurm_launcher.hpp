@@ -19,6 +19,7 @@ struct SlurmSettings {
   std::string partition;                     ///< sbatch --partition; empty: the cluster's default
   std::string account;                       ///< sbatch --account; empty: the user's default
   std::string time_limit;                    ///< sbatch --time, SLURM's forms; empty: the partition's
+  std::string driver_time_limit;             ///< the --detach driver job's --time; empty: the partition's
   std::optional<std::size_t> nodes_per_case; ///< sbatch --nodes (ranks spread evenly over them)
   std::size_t ranks_per_case = 1;            ///< sbatch --ntasks: MPI ranks of a case [ranks]
   std::size_t threads_per_rank = 1;          ///< sbatch --cpus-per-task and OMP_NUM_THREADS [threads]
@@ -37,6 +38,12 @@ SlurmSettings slurm_settings(const nlohmann::json& launcher);
 /// output into `case_log`; the script exits with the run's exit code. Stateless.
 std::string batch_script(const SlurmSettings& settings, const std::string& job_name, const std::filesystem::path& job_folder,
                          const std::filesystem::path& case_log, const std::string& run_command);
+
+/// The batch script of a study's driver (`quicksand study --detach`): one task of one CPU in the
+/// cases' partition and account, its output into `output`/driver-%j.out, started in `workdir`,
+/// exec'ing `driver_command`. Stateless.
+std::string driver_script(const SlurmSettings& settings, const std::string& job_name, const std::filesystem::path& output,
+                          const std::filesystem::path& workdir, const std::string& driver_command);
 
 /// The scheduler refused or could not be reached: its own message.
 class SchedulerError : public std::runtime_error {

@@ -452,9 +452,11 @@ std::vector<std::string> checkable_sets(const Stage& stage, const StudyCase& c, 
   return set_values(stage, c, base_scope(), plan, Unevaluated::drop);
 }
 
-void print_plan(const StudyPlan& plan, const fs::path& quicksand, std::ostream& out, const std::optional<SlurmSettings>& slurm) {
+void print_plan(const StudyPlan& plan, const fs::path& quicksand, std::ostream& out, const RunLimits& limits) {
   const Scope scope = base_scope();
-  out << "study " << plan.file.string() << " -> " << plan.output.string() << " (" << plan.jobs << " at once)\n";
+  const auto& slurm = limits.slurm;
+  out << "study " << plan.file.string() << " -> " << plan.output.string() << " (" << limits.jobs.value_or(plan.jobs)
+      << (slurm ? " SLURM job(s) in the queue" : " case(s)") << " at once)\n";
   for (const auto& stage : plan.stages) {
     out << "\nstage " << stage.name << ": " << stage.cases.size() << " case(s)" << (stage.mohr_coulomb ? ", Mohr-Coulomb fit" : "")
         << "\n";

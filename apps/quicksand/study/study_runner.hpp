@@ -56,8 +56,7 @@ std::vector<std::string> checkable_sets(const Stage& stage, const StudyCase& c, 
 
 /// Prints what run_study would do, without running anything: each stage's cases, their status
 /// and their `quicksand run` command lines (an expression that needs an earlier stage's fit is
-/// shown as written); with `slurm`, each case's batch script instead of its command line.
-void print_plan(const StudyPlan& plan, const std::filesystem::path& quicksand, std::ostream& out,
-                const std::optional<SlurmSettings>& slurm = std::nullopt);
+/// shown as written); with `limits.slurm`, each case's batch script instead of its command line.
+void print_plan(const StudyPlan& plan, const std::filesystem::path& quicksand, std::ostream& out, const RunLimits& limits);
 
 }  // namespace quicksand::cli::study
