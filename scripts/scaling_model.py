@@ -18,8 +18,8 @@ per fluid step, F the deposit's bytes (9 fields x 3757 cells), R the bytes per p
 gather, k the substeps between samples. Network: alpha and beta per rank (assumed: a 64-core node
 on 100-200 Gb/s InfiniBand shares it among its cores).
 Usage: scripts/scaling_model.py RATE_1RANK BENCH_DIR   (BENCH_DIR/comm_np{2,4,8}.txt)
-The last table is the study submitted to SLURM (`quicksand study --launcher slurm`) with every
-case a job of 4 nodes x 64 ranks: its stages one after the other (a stage is submitted when the
+The last two tables are the study submitted to SLURM (`quicksand study --launcher slurm`) with
+every case a job of 4 nodes x 64 ranks, and of one node x 64 ranks: its stages one after the other (a stage is submitted when the
 ones above it are complete), each stage's cases over the jobs in the queue at once, longest
 first; the time the jobs wait for nodes is the cluster's and is not in it.
 """
@@ -154,25 +154,24 @@ def main():
             cells.append(f"{best[1]} ({cores // best[1]} at once), {best[0]:.1f} h")
         print(f"| {nodes} | {cells[0]} | {cells[1]} | {total:.1f} h |")
 
-    ranks, nodes_per_job = 256, 4
-    speed = t1 / step(ranks, N)
     stages = [[PACKING_S * H_PER_S["packing"]], [s * H_PER_S["calibration"] for s in CALIBRATION_S],
               [s * H_PER_S["pressurization"] for s in PRESSURIZATION_S]]
-    print(f"\none case over {ranks} ranks ({nodes_per_job} nodes x 64): {speed:.1f} times one rank; "
-          f"the longest job {max(max(s) for s in stages) / speed:.2f} h")
-    print("\n| jobs in the queue at once (--jobs) | nodes in use | packing | calibration | pressurization | study, running | node-hours |")
-    print("|---|---|---|---|---|---|---|")
-    for jobs in (1, 2, 4, 18):
-        walls = []
-        for hours in stages:
-            slots = [0.0] * jobs
-            for h in sorted(hours, reverse=True):
-                slots[slots.index(min(slots))] += h / speed
-            walls.append(max(slots))
-        node_hours = sum(sum(h) for h in stages) / speed * nodes_per_job
-        shown = [f"{w * 60:.0f} min" if w < 1 else f"{w:.1f} h" for w in walls]
-        print(f"| {jobs} | {jobs * nodes_per_job} | {shown[0]} | {shown[1]} | {shown[2]} | {sum(walls):.1f} h | {node_hours:.0f} |")
-
+    for ranks, nodes_per_job in ((256, 4), (64, 1)):
+        speed = t1 / step(ranks, N)
+        print(f"\none case over {ranks} ranks ({nodes_per_job} node(s) x 64): {speed:.1f} times one rank; "
+              f"the longest job {max(max(s) for s in stages) / speed:.2f} h")
+        print("\n| jobs in the queue at once (--jobs) | nodes in use | packing | calibration | pressurization | study, running | node-hours |")
+        print("|---|---|---|---|---|---|---|")
+        for jobs in (1, 2, 4, 18):
+            walls = []
+            for hours in stages:
+                slots = [0.0] * jobs
+                for h in sorted(hours, reverse=True):
+                    slots[slots.index(min(slots))] += h / speed
+                walls.append(max(slots))
+            node_hours = sum(sum(h) for h in stages) / speed * nodes_per_job
+            shown = [f"{w * 60:.0f} min" if w < 1 else f"{w:.1f} h" for w in walls]
+            print(f"| {jobs} | {jobs * nodes_per_job} | {shown[0]} | {shown[1]} | {shown[2]} | {sum(walls):.1f} h | {node_hours:.0f} |")
 
 if __name__ == "__main__":
     main()

@@ -42,10 +42,20 @@ bool holds_only_its_job(const fs::path& folder) {
 bool alive(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
 }  // namespace
 
+namespace {
+std::string this_host() {
+  char name[256] = {};
+  return ::gethostname(name, sizeof name - 1) == 0 ? name : "";
+}
+}  // namespace
+
 long live_lock_owner(const fs::path& folder) {
   std::ifstream in(folder / output_lock);
   long pid = 0;
   if (!(in >> pid)) return 0;
+  // A lock taken on another machine (a batch job on another node of a shared file system): its
+  // pid means nothing here, and a job's run is resubmitted only once its job has left the queue.
+  if (std::string host; (in >> host) && host != this_host()) return 0;
   return alive(pid) && pid != ::getpid() ? pid : 0;
 }
 
@@ -102,7 +112,7 @@ OutputLock::OutputLock(const fs::path& folder) : file_(folder / output_lock) {
   for (int attempt = 0; attempt < 2; ++attempt) {
     const int fd = ::open(file_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (fd >= 0) {
-      const std::string pid = std::to_string(::getpid()) + "\n";
+      const std::string pid = std::to_string(::getpid()) + "\n" + this_host() + "\n";
       const bool ok = ::write(fd, pid.data(), pid.size()) == static_cast<ssize_t>(pid.size());
       ::close(fd);
       if (ok) return;

@@ -26,8 +26,9 @@ void remove_marked_outputs(const std::filesystem::path& folder);
 /// file, where process PID is gone; a resumed or replacing run calls it.
 void remove_stale_temporaries(const std::filesystem::path& folder);
 
-/// The run's claim on its output folder: the file .quicksand.lock holding the owner's pid,
-/// created atomically; a stale lock (its process gone) is taken over. Released when destroyed.
+/// The run's claim on its output folder: the file .quicksand.lock holding the owner's pid and
+/// host name, created atomically; a stale lock (its process gone, or taken on another host) is
+/// taken over. Released when destroyed.
 class OutputLock {
  public:
   /// Takes the lock of `folder` (which exists); throws ConfigError when a live process holds it.
@@ -43,7 +44,8 @@ class OutputLock {
 /// The name of the lock file in an output folder.
 inline constexpr const char* output_lock = ".quicksand.lock";
 
-/// The pid of the live process that holds `folder`'s lock, or 0 when none does.
+/// The pid of the live process of this host that holds `folder`'s lock, or 0 when none does (a
+/// lock of another host counts as none: its pid cannot be checked from here).
 long live_lock_owner(const std::filesystem::path& folder);
 
 }  // namespace quicksand::cli

@@ -67,7 +67,7 @@ TEST(OutputFolder, RefusesTheCurrentDirectoryAndFoldersHoldingTheInputs) {
 }
 
 // A folder a live run holds (its lock names a live pid: here this test's own) is refused; a lock
-// whose process is gone is taken over with a warning.
+// whose process is gone, or that another host took, is taken over with a warning.
 TEST(OutputFolder, ALiveRunsLockIsRespectedAndAStaleOneTakenOver) {
   TempDir dir("folder");
   dir.write("case.json", small_case());
@@ -83,6 +83,12 @@ TEST(OutputFolder, ALiveRunsLockIsRespectedAndAStaleOneTakenOver) {
   EXPECT_EQ(o.exit_code, 0) << o.err;
   EXPECT_THAT(o.err, HasSubstr("taking over the lock of a run that is gone"));
   EXPECT_FALSE(fs::exists(dir.path() / "out" / ".quicksand.lock"));
+  // A lock another host took (a batch job on another node of a shared file system, killed): its
+  // pid, though alive here, is not that run's; it is taken over.
+  std::ofstream(dir.path() / "out" / ".quicksand.lock") << ::getpid() << "\nanother-node-of-the-cluster\n";
+  o = run_shell(cli() + " run case.json --output out --overwrite", dir.path());
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.err, HasSubstr("taking over the lock of a run that is gone"));
 }
 
 // A write the file system refuses (here a file-size limit, EFBIG, as a full disk's ENOSPC) ends

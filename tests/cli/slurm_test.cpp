@@ -125,6 +125,40 @@ TEST(SlurmCluster, WaitsForAQueuedCaseAndResumesACancelledOneFromItsCheckpoint) 
   EXPECT_NEAR(t.back(), 1.0, 1e-3);
 }
 
+// A job the scheduler stops early: SIGTERM to its steps, as SLURM sends it before the time limit
+// (--signal=TERM@s; sent here with scancel --signal, since SLURM's own timer fires only every
+// ~30 s). The case checkpoints and its job ends FAILED with exit code 6 (not CANCELLED), so the
+// driver resubmits it from that checkpoint, and it completes.
+TEST(SlurmCluster, ResubmitsACaseTheSchedulerStoppedFromItsCheckpoint) {
+  TempDir dir("slurm");
+  const Cluster cluster(dir);
+  START_CLUSTER_OR_SKIP(cluster);
+  json long_case = stack(1.0, json::array({servo(10000)}), true);  // seconds of wall time
+  long_case["run"]["checkpoint"] = {{"every", 0.02}};
+  dir.write("long.json", long_case);
+  dir.write("study.json", json{{"launcher", {{"type", "slurm"}, {"poll_seconds", 0.2}}}, {"stages", {{{"name", "long"}, {"case", "long.json"}}}}});
+  const fs::path out = dir.path() / "study_output", c = out / "long/case";
+  const auto o = run_shell("(" + cluster.env() + cli() + " study study.json > driver.out 2>&1 & pid=$!; for i in $(seq 600); do ls " +
+                               (c / "checkpoints").string() + "/step_* >/dev/null 2>&1 && break; sleep 0.1; done; " + cluster.env() +
+                               "scancel --signal=TERM $(cat " + (c / "slurm/job_id").string() + "); wait $pid; echo driver=$?)",
+                           dir.path());
+  EXPECT_NE(o.out.find("driver=0"), std::string::npos) << o.out << read_file(dir.path() / "driver.out") << study_logs(out);
+  const auto lines = log_lines(out / "study.log");
+  EXPECT_EQ(count(lines, " submit long/case"), 1);
+  EXPECT_EQ(count(lines, " interrupted long/case"), 1);
+  EXPECT_EQ(count(lines, " FAILED"), 1) << "the stopped job's own state";
+  EXPECT_EQ(count(lines, " resubmit long/case"), 1);
+  EXPECT_EQ(count(lines, " done long/case"), 1);
+  const auto record = json::parse(read_file(c / "resolved.json"));
+  EXPECT_EQ(record["provenance"]["status"], "completed");
+  EXPECT_NE(record["provenance"]["command_line"].get<std::string>().find("--restart " + (c / "checkpoints/step_").string()),
+            std::string::npos);
+  const auto t = Csv(c / "shear.csv").column("time_s");
+  ASSERT_GT(t.size(), 100u);
+  EXPECT_LT(t.front(), 1e-3);
+  EXPECT_NEAR(t.back(), 1.0, 1e-3);
+}
+
 // --detach: the driver itself becomes a one-CPU job and the command returns; a second driver of
 // the same study is refused while the first is in the queue; the study completes on its own.
 TEST(SlurmCluster, DetachedDriverRunsTheStudyAsAJobOfItsOwn) {

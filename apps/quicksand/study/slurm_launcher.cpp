@@ -30,6 +30,7 @@ SlurmSettings slurm_settings(const json& launcher) {
   s.srun = launcher.value("srun", "srun");
   s.signal_before_limit = launcher.value("signal_before_limit", 120);
   s.poll_seconds = launcher.value("poll_seconds", 10.0);
+  s.resubmit_interrupted = launcher.value("resubmit_interrupted", std::size_t{10});
   return s;
 }
 

@@ -27,6 +27,7 @@ struct SlurmSettings {
   std::string srun = "srun";                 ///< what starts the ranks in the job, before --ntasks
   int signal_before_limit = 120;             ///< SIGTERM this long before the time limit [s]; 0: none
   double poll_seconds = 10;                  ///< between the driver's squeue calls [s]
+  std::size_t resubmit_interrupted = 10;     ///< resubmissions of a job the scheduler ended early
 };
 
 /// The settings a validated, defaults-filled launcher block holds.

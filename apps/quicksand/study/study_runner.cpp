@@ -274,42 +274,53 @@ bool pause(double seconds, const std::atomic<bool>& stop) {
   return !stop && pending_signal() == 0;
 }
 
-// Submits case `c` as a batch job, unless a job of it is in the queue already, and waits while
-// it is there. A refusal is kept and stops the study; a signal to the driver leaves the job in
-// the queue (recorded: the rerun waits for it instead of submitting another).
-void run_slurm_case(const StudyCase& c, std::string command, const SlurmSettings& s, Log& log, std::atomic<int>& running,
-                    std::atomic<bool>& stop, Refusal& refused) {
-  std::string id;
+// The case's job: the one in the queue, or a new one from its last checkpoint (or its start);
+// empty when sbatch refused it (kept, and the study stops).
+std::string queued_or_submitted(const StudyCase& c, const std::string& command, const SlurmSettings& s, Log& log,
+                                std::atomic<int>& running, std::atomic<bool>& stop, Refusal& refused) {
   if (const auto queued = job_in_queue(c)) {
-    id = *queued;
-    log.line("wait", c, ++running, id);
-  } else {
-    const auto checkpoint = resume_point(c.output);
-    if (checkpoint) command += " --restart " + shell_quote(checkpoint->string());
-    try {
-      id = submit_case(c, command, s);
-    } catch (const SchedulerError& e) {
-      refused.keep(c, e.what());
-      stop = true;
-      log.line("refused", c, running);
-      return;
-    }
+    log.line("wait", c, ++running, *queued);
+    return *queued;
+  }
+  const auto checkpoint = resume_point(c.output);
+  try {
+    const std::string id = submit_case(c, checkpoint ? command + " --restart " + shell_quote(checkpoint->string()) : command, s);
     log.line(checkpoint ? "resubmit" : "submit", c, ++running, id);
+    return id;
+  } catch (const SchedulerError& e) {
+    refused.keep(c, e.what());
+    stop = true;
+    log.line("refused", c, running);
+    return "";
   }
-  bool told = false;  // of a controller that does not answer (the driver keeps asking)
-  for (QueueState q; (q = slurm::queue_state(id)).kind != QueueState::Kind::gone;) {
-    if (q.kind == QueueState::Kind::unknown && !told) log.note("squeue: " + q.word + " (still waiting for job " + id + ")"), told = true;
-    if (!pause(s.poll_seconds, stop)) {
-      log.line("left-in-queue", c, --running, id);
-      return;
+}
+
+// Submits case `c` as a batch job, unless a job of it is in the queue already, and waits while
+// it is there. A job the scheduler ended early (its time limit's signal, TIMEOUT, PREEMPTED,
+// NODE_FAIL: anything but scancel) is resubmitted from the case's last checkpoint, up to
+// `resubmit_interrupted` times. A refusal is kept and stops the study; a signal to the driver
+// leaves the job in the queue (recorded: the rerun waits for it instead of submitting another).
+void run_slurm_case(const StudyCase& c, const std::string& command, const SlurmSettings& s, Log& log, std::atomic<int>& running,
+                    std::atomic<bool>& stop, Refusal& refused) {
+  for (std::size_t resubmitted = 0;; ++resubmitted) {
+    const std::string id = queued_or_submitted(c, command, s, log, running, stop, refused);
+    if (id.empty()) return;
+    bool told = false;  // of a controller that does not answer (the driver keeps asking)
+    for (QueueState q; (q = slurm::queue_state(id)).kind != QueueState::Kind::gone;) {
+      if (q.kind == QueueState::Kind::unknown && !told) log.note("squeue: " + q.word + " (still waiting for job " + id + ")"), told = true;
+      if (!pause(s.poll_seconds, stop)) {
+        log.line("left-in-queue", c, --running, id);
+        return;
+      }
     }
+    const std::string status = recorded_status(c.output), end = slurm::final_state(id);
+    const bool interrupted = status == "interrupted" || status == "running";  // ("running": killed without a word)
+    const std::string event = status == "completed" ? "done" : status == "diverged" ? "diverged" : interrupted ? "interrupted" : "failed";
+    log.line(event, c, --running, end.empty() ? id : id + " " + end);
+    if (!interrupted || end.empty() || end == "CANCELLED" || resubmitted >= s.resubmit_interrupted || stop ||
+        pending_signal() != 0)
+      return;
   }
-  const std::string status = recorded_status(c.output), end = slurm::final_state(id);
-  const std::string event = status == "completed" ? "done"
-                            : status == "diverged" ? "diverged"
-                            : status == "interrupted" || status == "running" ? "interrupted"
-                                                                            : "failed";
-  log.line(event, c, --running, end.empty() ? id : id + " " + end);
 }
 
 // Before anything is submitted: case folders sbatch's #SBATCH lines can name, sbatch on PATH,
