@@ -26,7 +26,9 @@ add_executable(quicksand
   study/case_state.cpp
   study/expression.cpp
   study/mohr_coulomb.cpp
+  study/slurm_cases.cpp
   study/slurm_launcher.cpp
+  study/study_log.cpp
   study/study_plan.cpp
   study/study_runner.cpp
   study/study_summary.cpp

@@ -23,11 +23,15 @@ class Cluster {
  public:
   explicit Cluster(const TempDir& dir) : dir_(dir.path() / "cluster") {
     const int port = 20000 + 2 * static_cast<int>(::getpid() % 10000);
-    started_ = run_shell("QUICKSAND_SLURM_PORT=" + std::to_string(port) + " " QUICKSAND_SOURCE_DIR "/scripts/slurm_cluster.sh start " +
-                             dir_.string(),
-                         dir.path());
+    started_ =
+        run_shell("QUICKSAND_SLURM_PORT=" + std::to_string(port) +
+                      " " QUICKSAND_SOURCE_DIR "/scripts/slurm_cluster.sh start " + dir_.string(),
+                  dir.path());
   }
-  ~Cluster() { run_shell(QUICKSAND_SOURCE_DIR "/scripts/slurm_cluster.sh stop " + dir_.string(), dir_.parent_path()); }
+  ~Cluster() {
+    run_shell(QUICKSAND_SOURCE_DIR "/scripts/slurm_cluster.sh stop " + dir_.string(),
+              dir_.parent_path());
+  }
   Cluster(const Cluster&) = delete;
   Cluster& operator=(const Cluster&) = delete;
   bool up() const { return started_.exit_code == 0; }
@@ -41,10 +45,11 @@ class Cluster {
   Outcome started_;
 };
 
-#define START_CLUSTER_OR_SKIP(cluster)                                                                            \
-  if (!(cluster).up())                                                                                            \
-  GTEST_SKIP() << "a one-node SLURM cluster could not start (it needs Debian's slurm-wlm and munge, root, and "   \
-                  "free TCP ports; scripts/test.sh installs the packages): "                                      \
+#define START_CLUSTER_OR_SKIP(cluster)                                                         \
+  if (!(cluster).up())                                                                         \
+  GTEST_SKIP() << "a one-node SLURM cluster could not start (it needs Debian's slurm-wlm and " \
+                  "munge, root, and "                                                          \
+                  "free TCP ports; scripts/test.sh installs the packages): "                   \
                << (cluster).why()
 
 // The same study through the cluster and as local processes: the same summary; each case's job
@@ -59,7 +64,8 @@ TEST(SlurmCluster, RunsTheStudyToTheLocalLaunchersSummary) {
   dir.write("study.json", study);
   ASSERT_EQ(run_shell(cli() + " study study.json", dir.path()).exit_code, 0);
   fs::rename(dir.path() / "study_output", dir.path() / "local");
-  const auto o = run_shell(cluster.env() + cli() + " study study.json --launcher slurm", dir.path());
+  const auto o =
+      run_shell(cluster.env() + cli() + " study study.json --launcher slurm", dir.path());
   const fs::path out = dir.path() / "study_output";
   ASSERT_EQ(o.exit_code, 0) << o.out << o.err << study_logs(out);
   const auto lines = log_lines(out / "study.log");
@@ -68,9 +74,12 @@ TEST(SlurmCluster, RunsTheStudyToTheLocalLaunchersSummary) {
   EXPECT_EQ(count(lines, " COMPLETED"), 7) << "SLURM's own record of each job";
   expect_same_summaries(dir.path() / "local/summary.csv", out / "summary.csv", 1e-12);
   const std::string script = read_file(out / "hold/ratio-0.8_sigma_n-10000/slurm/job.sbatch");
-  EXPECT_NE(script.find("#SBATCH --job-name=quicksand:hold/ratio-0.8_sigma_n-10000"), std::string::npos) << script;
+  EXPECT_NE(script.find("#SBATCH --job-name=quicksand:hold/ratio-0.8_sigma_n-10000"),
+            std::string::npos)
+      << script;
   EXPECT_NE(script.find("srun --ntasks=1 --cpus-per-task=1 "), std::string::npos) << script;
-  const auto status = run_shell(cluster.env() + cli() + " study study.json --launcher slurm --status", dir.path());
+  const auto status =
+      run_shell(cluster.env() + cli() + " study study.json --launcher slurm --status", dir.path());
   EXPECT_EQ(status.exit_code, 0) << status.err;
   EXPECT_NE(status.out.find("\n7 done\n"), std::string::npos) << status.out;
 }
@@ -85,22 +94,33 @@ TEST(SlurmCluster, WaitsForAQueuedCaseAndResumesACancelledOneFromItsCheckpoint) 
   json long_case = stack(1.0, json::array({servo(10000)}), true);  // seconds of wall time
   long_case["run"]["checkpoint"] = {{"every", 0.02}};
   dir.write("long.json", long_case);
-  dir.write("study.json", json{{"launcher", {{"type", "slurm"}, {"poll_seconds", 0.2}}}, {"stages", {{{"name", "long"}, {"case", "long.json"}}}}});
+  dir.write("study.json", json{{"launcher", {{"type", "slurm"}, {"poll_seconds", 0.2}}},
+                               {"stages", {{{"name", "long"}, {"case", "long.json"}}}}});
   const fs::path c = dir.path() / "study_output" / "long" / "case";
   const std::string driver = cluster.env() + cli() + " study study.json";
-  const std::string until_checkpoint = "for i in $(seq 600); do ls " + (c / "checkpoints").string() + "/step_* >/dev/null 2>&1 && break; sleep 0.1; done; ";
+  const std::string until_checkpoint = "for i in $(seq 600); do ls " +
+                                       (c / "checkpoints").string() +
+                                       "/step_* >/dev/null 2>&1 && break; sleep 0.1; done; ";
   // The driver stopped (SIGTERM) while its case runs: the job goes on.
-  auto o = run_shell("(" + driver + " > driver1.out 2>&1 & pid=$!; " + until_checkpoint + "kill -TERM $pid; wait $pid; echo driver=$?; " +
-                         cluster.env() + "squeue -h -o %T -j $(cat " + (c / "slurm/job_id").string() + "))",
+  auto o = run_shell("(" + driver + " > driver1.out 2>&1 & pid=$!; " + until_checkpoint +
+                         "kill -TERM $pid; wait $pid; echo driver=$?; " + cluster.env() +
+                         "squeue -h -o %T -j $(cat " + (c / "slurm/job_id").string() + "))",
                      dir.path());
-  EXPECT_NE(o.out.find("driver=6\nRUNNING"), std::string::npos) << o.out << o.err << read_file(dir.path() / "driver1.out");
+  EXPECT_NE(o.out.find("driver=6\nRUNNING"), std::string::npos)
+      << o.out << o.err << read_file(dir.path() / "driver1.out");
   // The rerun waits for that job; scancel ends it mid-run.
-  o = run_shell("(" + driver + " > driver2.out 2>&1 & pid=$!; for i in $(seq 300); do grep -q ' wait long/case' study_output/study.log && break; "
-                "sleep 0.1; done; " + cluster.env() + "scancel $(cat " + (c / "slurm/job_id").string() + "); wait $pid; echo driver=$?)",
+  o = run_shell("(" + driver +
+                    " > driver2.out 2>&1 & pid=$!; for i in $(seq 300); do grep -q ' wait "
+                    "long/case' study_output/study.log && break; "
+                    "sleep 0.1; done; " +
+                    cluster.env() + "scancel $(cat " + (c / "slurm/job_id").string() +
+                    "); wait $pid; echo driver=$?)",
                 dir.path());
-  EXPECT_NE(o.out.find("driver=5"), std::string::npos) << o.out << read_file(dir.path() / "driver2.out");
+  EXPECT_NE(o.out.find("driver=5"), std::string::npos)
+      << o.out << read_file(dir.path() / "driver2.out");
   auto lines = log_lines(dir.path() / "study_output/study.log");
-  EXPECT_EQ(count(lines, " submit long/case"), 1) << "the queued job was waited for, not submitted again";
+  EXPECT_EQ(count(lines, " submit long/case"), 1)
+      << "the queued job was waited for, not submitted again";
   EXPECT_EQ(count(lines, " left-in-queue long/case"), 1);
   EXPECT_EQ(count(lines, " wait long/case"), 1);
   EXPECT_EQ(count(lines, " interrupted long/case"), 1);
@@ -115,7 +135,8 @@ TEST(SlurmCluster, WaitsForAQueuedCaseAndResumesACancelledOneFromItsCheckpoint) 
   EXPECT_EQ(count(lines, " resubmit long/case"), 1);
   const auto record = json::parse(read_file(c / "resolved.json"));
   EXPECT_EQ(record["provenance"]["status"], "completed");
-  EXPECT_NE(record["provenance"]["command_line"].get<std::string>().find("--restart " + (c / "checkpoints/step_").string()),
+  EXPECT_NE(record["provenance"]["command_line"].get<std::string>().find(
+                "--restart " + (c / "checkpoints/step_").string()),
             std::string::npos)
       << record["provenance"]["command_line"];
   const Csv shear(c / "shear.csv");  // rows from the first job and from the resumed one
@@ -136,13 +157,18 @@ TEST(SlurmCluster, ResubmitsACaseTheSchedulerStoppedFromItsCheckpoint) {
   json long_case = stack(1.0, json::array({servo(10000)}), true);  // seconds of wall time
   long_case["run"]["checkpoint"] = {{"every", 0.02}};
   dir.write("long.json", long_case);
-  dir.write("study.json", json{{"launcher", {{"type", "slurm"}, {"poll_seconds", 0.2}}}, {"stages", {{{"name", "long"}, {"case", "long.json"}}}}});
+  dir.write("study.json", json{{"launcher", {{"type", "slurm"}, {"poll_seconds", 0.2}}},
+                               {"stages", {{{"name", "long"}, {"case", "long.json"}}}}});
   const fs::path out = dir.path() / "study_output", c = out / "long/case";
-  const auto o = run_shell("(" + cluster.env() + cli() + " study study.json > driver.out 2>&1 & pid=$!; for i in $(seq 600); do ls " +
-                               (c / "checkpoints").string() + "/step_* >/dev/null 2>&1 && break; sleep 0.1; done; " + cluster.env() +
-                               "scancel --signal=TERM $(cat " + (c / "slurm/job_id").string() + "); wait $pid; echo driver=$?)",
-                           dir.path());
-  EXPECT_NE(o.out.find("driver=0"), std::string::npos) << o.out << read_file(dir.path() / "driver.out") << study_logs(out);
+  const auto o = run_shell(
+      "(" + cluster.env() + cli() +
+          " study study.json > driver.out 2>&1 & pid=$!; for i in $(seq 600); do ls " +
+          (c / "checkpoints").string() + "/step_* >/dev/null 2>&1 && break; sleep 0.1; done; " +
+          cluster.env() + "scancel --signal=TERM $(cat " + (c / "slurm/job_id").string() +
+          "); wait $pid; echo driver=$?)",
+      dir.path());
+  EXPECT_NE(o.out.find("driver=0"), std::string::npos)
+      << o.out << read_file(dir.path() / "driver.out") << study_logs(out);
   const auto lines = log_lines(out / "study.log");
   EXPECT_EQ(count(lines, " submit long/case"), 1);
   EXPECT_EQ(count(lines, " interrupted long/case"), 1);
@@ -151,7 +177,8 @@ TEST(SlurmCluster, ResubmitsACaseTheSchedulerStoppedFromItsCheckpoint) {
   EXPECT_EQ(count(lines, " done long/case"), 1);
   const auto record = json::parse(read_file(c / "resolved.json"));
   EXPECT_EQ(record["provenance"]["status"], "completed");
-  EXPECT_NE(record["provenance"]["command_line"].get<std::string>().find("--restart " + (c / "checkpoints/step_").string()),
+  EXPECT_NE(record["provenance"]["command_line"].get<std::string>().find(
+                "--restart " + (c / "checkpoints/step_").string()),
             std::string::npos);
   const auto t = Csv(c / "shear.csv").column("time_s");
   ASSERT_GT(t.size(), 100u);
@@ -176,13 +203,17 @@ TEST(SlurmCluster, DetachedDriverRunsTheStudyAsAJobOfItsOwn) {
   const std::string id = read_file(dir.path() / "study_output/driver_job_id");
   o = run_shell(cluster.env() + cli() + " study study.json --detach", dir.path());
   EXPECT_EQ(o.exit_code, 5);
-  EXPECT_NE(o.err.find("the study's driver is job " + id.substr(0, id.size() - 1) + " already"), std::string::npos) << o.err;
-  o = run_shell("for i in $(seq 1200); do [ -z \"$(" + cluster.env() + "squeue -h)\" ] && break; sleep 0.1; done; " + cluster.env() +
-                    "squeue -h",
+  EXPECT_NE(o.err.find("the study's driver is job " + id.substr(0, id.size() - 1) + " already"),
+            std::string::npos)
+      << o.err;
+  o = run_shell("for i in $(seq 1200); do [ -z \"$(" + cluster.env() +
+                    "squeue -h)\" ] && break; sleep 0.1; done; " + cluster.env() + "squeue -h",
                 dir.path());
   EXPECT_EQ(o.out, "") << "the driver and its jobs ended within 120 s";
   const fs::path out = dir.path() / "study_output";
-  EXPECT_NE(read_file(out / ("driver-" + id.substr(0, id.size() - 1) + ".out")).find("0 case(s) not complete"), std::string::npos)
+  EXPECT_NE(read_file(out / ("driver-" + id.substr(0, id.size() - 1) + ".out"))
+                .find("0 case(s) not complete"),
+            std::string::npos)
       << study_logs(out);
   const auto status = run_shell(cluster.env() + cli() + " study study.json --status", dir.path());
   EXPECT_NE(status.out.find("\n7 done\n"), std::string::npos) << status.out;
@@ -196,9 +227,13 @@ TEST(SlurmCluster, RefusesABadPartitionBeforeSubmittingAnything) {
   const Cluster cluster(dir);
   START_CLUSTER_OR_SKIP(cluster);
   write_cases(dir);
-  const auto o = run_shell(cluster.env() + cli() + " study study.json --launcher slurm --partition nosuchpartition", dir.path());
+  const auto o = run_shell(
+      cluster.env() + cli() + " study study.json --launcher slurm --partition nosuchpartition",
+      dir.path());
   EXPECT_EQ(o.exit_code, 5);
-  EXPECT_NE(o.err.find("SLURM refused the job of stage consolidate, case case (sbatch --test-only, nothing submitted)"), std::string::npos)
+  EXPECT_NE(o.err.find("SLURM refused the job of stage consolidate, case case (sbatch --test-only, "
+                       "nothing submitted)"),
+            std::string::npos)
       << o.err;
   EXPECT_NE(o.err.find("invalid partition"), std::string::npos) << o.err;
   EXPECT_FALSE(fs::exists(dir.path() / "study_output/consolidate/case/slurm/job_id"));
@@ -210,10 +245,15 @@ TEST(SlurmLauncher, StopsWhereSbatchIsMissing) {
   TempDir dir("slurm");
   write_cases(dir);
   fs::create_directories(dir.path() / "bin");
-  for (const char* tool : {"sh", "cat", "id"}) fs::create_symlink("/bin/" + std::string(tool), dir.path() / "bin" / tool);
-  const auto o = run_shell("PATH=" + (dir.path() / "bin").string() + " " + cli() + " study study.json --launcher slurm", dir.path());
+  for (const char* tool : {"sh", "cat", "id"})
+    fs::create_symlink("/bin/" + std::string(tool), dir.path() / "bin" / tool);
+  const auto o = run_shell(
+      "PATH=" + (dir.path() / "bin").string() + " " + cli() + " study study.json --launcher slurm",
+      dir.path());
   EXPECT_EQ(o.exit_code, 5);
-  EXPECT_NE(o.err.find("cannot submit stage consolidate, case case: sbatch is not on PATH"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("cannot submit stage consolidate, case case: sbatch is not on PATH"),
+            std::string::npos)
+      << o.err;
 }
 
 // sbatch refusing a job mid-study (here a fake one, as a QOS limit would): the study stops with
@@ -225,24 +265,31 @@ TEST(SlurmLauncher, StopsWhenSbatchRefusesAJobNamingTheCase) {
   fs::create_directories(bin);
   // The fake: --test-only takes anything; the first job runs at once (its srun runs the command
   // as it is); the second is refused. squeue knows no job, so each is over once submitted.
-  std::ofstream(bin / "sbatch") << "#!/bin/sh\n[ \"$1\" = --test-only ] && exit 0\n"
-                                   "[ -e submitted ] && { echo 'sbatch: error: QOSMaxSubmitJobPerUserLimit' >&2; exit 1; }\n"
-                                   "touch submitted; sh \"$2\" > /dev/null 2>&1; echo 41\n";
+  std::ofstream(bin / "sbatch")
+      << "#!/bin/sh\n[ \"$1\" = --test-only ] && exit 0\n"
+         "[ -e submitted ] && { echo 'sbatch: error: QOSMaxSubmitJobPerUserLimit' >&2; exit 1; }\n"
+         "touch submitted; sh \"$2\" > /dev/null 2>&1; echo 41\n";
   std::ofstream(bin / "srun") << "#!/bin/sh\nshift 2\nexec \"$@\"\n";
   std::ofstream(bin / "squeue") << "#!/bin/sh\nexit 0\n";
-  for (const char* tool : {"sbatch", "srun", "squeue"}) fs::permissions(bin / tool, fs::perms::owner_all);
-  const auto o = run_shell("PATH=" + bin.string() + ":$PATH " + cli() + " study study.json --launcher slurm --jobs 1", dir.path());
+  for (const char* tool : {"sbatch", "srun", "squeue"})
+    fs::permissions(bin / tool, fs::perms::owner_all);
+  const auto o = run_shell(
+      "PATH=" + bin.string() + ":$PATH " + cli() + " study study.json --launcher slurm --jobs 1",
+      dir.path());
   EXPECT_EQ(o.exit_code, 5);
-  EXPECT_NE(o.err.find("SLURM refused the job of stage calibrate, case sigma_n-5000: sbatch: error: QOSMaxSubmitJobPerUserLimit"),
+  EXPECT_NE(o.err.find("SLURM refused the job of stage calibrate, case sigma_n-5000: sbatch: "
+                       "error: QOSMaxSubmitJobPerUserLimit"),
             std::string::npos)
       << o.err;
   const fs::path out = dir.path() / "study_output";
-  EXPECT_EQ(read_file(out / "consolidate/case/slurm/job_id"), "41\n") << "the submitted job is recorded";
+  EXPECT_EQ(read_file(out / "consolidate/case/slurm/job_id"), "41\n")
+      << "the submitted job is recorded";
   const auto lines = log_lines(out / "study.log");
   EXPECT_EQ(count(lines, " submit "), 1);
   EXPECT_EQ(count(lines, " refused calibrate/sigma_n-5000"), 1);
   EXPECT_EQ(count(lines, "# SLURM refused the job of stage calibrate, case sigma_n-5000"), 1);
-  EXPECT_FALSE(fs::exists(out / "calibrate/sigma_n-10000/slurm/job_id")) << "nothing is submitted after a refusal";
+  EXPECT_FALSE(fs::exists(out / "calibrate/sigma_n-10000/slurm/job_id"))
+      << "nothing is submitted after a refusal";
 }
 
 // The launcher's settings are checked before anything runs, on the command line (the flag named)
@@ -255,10 +302,14 @@ TEST(SlurmLauncher, RefusesBadSettingsBeforeTheStart) {
   EXPECT_NE(o.err.find("--time-limit \"2h\""), std::string::npos) << o.err;
   o = run_shell(cli() + " study study.json --partition debug", dir.path());
   EXPECT_EQ(o.exit_code, 1);
-  EXPECT_NE(o.err.find("--partition is the SLURM launcher's: add --launcher slurm"), std::string::npos) << o.err;
-  o = run_shell(cli() + " study study.json --launcher slurm --ranks-per-case 6 --nodes-per-case 4", dir.path());
+  EXPECT_NE(o.err.find("--partition is the SLURM launcher's: add --launcher slurm"),
+            std::string::npos)
+      << o.err;
+  o = run_shell(cli() + " study study.json --launcher slurm --ranks-per-case 6 --nodes-per-case 4",
+                dir.path());
   EXPECT_EQ(o.exit_code, 1);
-  EXPECT_NE(o.err.find("6 rank(s) per case do not spread evenly over 4 node(s)"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("6 rank(s) per case do not spread evenly over 4 node(s)"), std::string::npos)
+      << o.err;
   json study = study_file();
   study["launcher"] = {{"type", "slurm"}, {"threads_per_rank", 0}};
   dir.write("study.json", study);

@@ -13,44 +13,73 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 json stack(double duration, const json& controllers, bool with_sources) {
-  json c = {{"run", {{"duration", duration}, {"gravity", {0, 0, 0}}, {"output", {{"progress", "none"}}}}},
-            {"domain", {{"lower", {0, 0, 0}}, {"upper", {0.004, 0.004, 0.02}}, {"periodic", {true, true, false}}}},
-            {"materials", {{"glass", {{"density", 2500}, {"youngs_modulus", 1e8}, {"poisson_ratio", 0.23}, {"restitution", 0.5}}}}},
-            {"plates", {{{"name", "bottom"}, {"region", {{"lower", {-1, -1, -1}}, {"upper", {1, 1, 1e-3}}}}},
-                        {{"name", "top"}, {"region", {{"lower", {-1, -1, 7e-3}}, {"upper", {1, 1, 1}}}}}}},
-            {"contact", {{"type", "hertz_mindlin"}}},
-            {"controllers", controllers},
-            {"probes", {{{"type", "shear"}, {"plate", "top"}, {"bottom", "bottom"}, {"every", 1e-4}}}}};
+  json c = {
+      {"run", {{"duration", duration}, {"gravity", {0, 0, 0}}, {"output", {{"progress", "none"}}}}},
+      {"domain",
+       {{"lower", {0, 0, 0}}, {"upper", {0.004, 0.004, 0.02}}, {"periodic", {true, true, false}}}},
+      {"materials",
+       {{"glass",
+         {{"density", 2500},
+          {"youngs_modulus", 1e8},
+          {"poisson_ratio", 0.23},
+          {"restitution", 0.5}}}}},
+      {"plates",
+       {{{"name", "bottom"}, {"region", {{"lower", {-1, -1, -1}}, {"upper", {1, 1, 1e-3}}}}},
+        {{"name", "top"}, {"region", {{"lower", {-1, -1, 7e-3}}, {"upper", {1, 1, 1}}}}}}},
+      {"contact", {{"type", "hertz_mindlin"}}},
+      {"controllers", controllers},
+      {"probes", {{{"type", "shear"}, {"plate", "top"}, {"bottom", "bottom"}, {"every", 1e-4}}}}};
   if (with_sources)
-    c["sources"] = {{{"type", "lattice"}, {"material", "glass"}, {"diameter", 1e-3}, {"counts", {4, 4, 8}}, {"frozen", true}}};
+    c["sources"] = {{{"type", "lattice"},
+                     {"material", "glass"},
+                     {"diameter", 1e-3},
+                     {"counts", {4, 4, 8}},
+                     {"frozen", true}}};
   return c;
 }
 
 json servo(double stress) {
-  return {{"type", "servo_normal_stress"}, {"plate", "top"}, {"stress", {{"type", "constant"}, {"value", stress}}}};
+  return {{"type", "servo_normal_stress"},
+          {"plate", "top"},
+          {"stress", {{"type", "constant"}, {"value", stress}}}};
 }
 
 json study_file() {
   return {{"jobs", 2},
           {"stages",
            {{{"name", "consolidate"}, {"case", "consolidate.json"}},
-            {{"name", "calibrate"}, {"case", "calibrate.json"}, {"from", "stage:consolidate"}, {"reset", {"shear"}},
+            {{"name", "calibrate"},
+             {"case", "calibrate.json"},
+             {"from", "stage:consolidate"},
+             {"reset", {"shear"}},
              {"matrix", {{"sigma_n", {5000, 10000}}}},
              {"set", {{"/controllers/0/stress/value", "= sigma_n"}}},
              {"mohr_coulomb", true}},
-            {{"name", "hold"}, {"case", "hold.json"}, {"from", "stage:calibrate"}, {"reset", {"shear"}},
+            {{"name", "hold"},
+             {"case", "hold.json"},
+             {"from", "stage:calibrate"},
+             {"reset", {"shear"}},
              {"matrix", {{"ratio", {0.5, 0.8}}, {"sigma_n", {5000, 10000}}}},
-             {"set", {{"/controllers/0/stress/value", "= sigma_n"},
-                      {"/controllers/1/stress/value", "= ratio * tau_ss(sigma_n)"}}}}}}};
+             {"set",
+              {{"/controllers/0/stress/value", "= sigma_n"},
+               {"/controllers/1/stress/value", "= ratio * tau_ss(sigma_n)"}}}}}}};
 }
 
 void write_cases(const TempDir& dir) {
   dir.write("consolidate.json", stack(0.002, json::array({servo(10000)}), true));
   dir.write("calibrate.json",
-            stack(0.004, json::array({servo(10000), {{"type", "shear_velocity"}, {"plate", "top"},
-                                                     {"velocity", {{"type", "constant"}, {"value", 0.01}}}}}), false));
-  json hold = stack(0.002, json::array({servo(10000), {{"type", "shear_stress"}, {"plate", "top"},
-                                                      {"stress", {{"type", "constant"}, {"value", 0}}}}}), false);
+            stack(0.004,
+                  json::array({servo(10000),
+                               {{"type", "shear_velocity"},
+                                {"plate", "top"},
+                                {"velocity", {{"type", "constant"}, {"value", 0.01}}}}}),
+                  false));
+  json hold = stack(0.002,
+                    json::array({servo(10000),
+                                 {{"type", "shear_stress"},
+                                  {"plate", "top"},
+                                  {"stress", {{"type", "constant"}, {"value", 0}}}}}),
+                    false);
   hold["run"]["checkpoint"] = {{"every", 0.0005}};
   dir.write("hold.json", hold);
   dir.write("study.json", study_file());
@@ -88,8 +117,10 @@ void expect_same_summaries(const fs::path& a_file, const fs::path& b_file, doubl
     for (std::size_t c = 0; c < a[r].size(); ++c) {
       char* end = nullptr;
       const double x = std::strtod(a[r][c].c_str(), &end);
-      if (end == a[r][c].c_str() || a[r][c].find("output") != std::string::npos) continue;  // names, folders
-      EXPECT_NEAR(std::strtod(b[r][c].c_str(), nullptr), x, relative * std::abs(x) + 1e-12) << a[0][c] << " row " << r;
+      if (end == a[r][c].c_str() || a[r][c].find("output") != std::string::npos)
+        continue;  // names, folders
+      EXPECT_NEAR(std::strtod(b[r][c].c_str(), nullptr), x, relative * std::abs(x) + 1e-12)
+          << a[0][c] << " row " << r;
     }
   }
 }
@@ -97,8 +128,10 @@ void expect_same_summaries(const fs::path& a_file, const fs::path& b_file, doubl
 std::string study_logs(const fs::path& out) {
   std::string logs = read_file(out / "study.log");
   std::error_code ec;
-  for (auto e = fs::recursive_directory_iterator(out, ec); !ec && e != fs::recursive_directory_iterator(); e.increment(ec))
-    if ((e->path().extension() == ".log" && e->path().filename() != "study.log") || e->path().extension() == ".out")
+  for (auto e = fs::recursive_directory_iterator(out, ec);
+       !ec && e != fs::recursive_directory_iterator(); e.increment(ec))
+    if ((e->path().extension() == ".log" && e->path().filename() != "study.log") ||
+        e->path().extension() == ".out")
       logs += "\n== " + e->path().string() + "\n" + read_file(e->path());
   return logs;
 }

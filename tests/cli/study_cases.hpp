@@ -3,10 +3,9 @@
 // a consolidation, a calibration over a 2-value sigma_n matrix fitted by Mohr-Coulomb, and a
 // hold whose shear stress refers to the fit; and what the tests compare of its output.
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
 
@@ -35,7 +34,8 @@ int count(const std::vector<std::string>& lines, const std::string& what);
 
 /// Expects two summary.csv files to have the same rows and columns, and every number within
 /// `relative` of the first's (folders and names are not compared).
-void expect_same_summaries(const std::filesystem::path& a, const std::filesystem::path& b, double relative);
+void expect_same_summaries(const std::filesystem::path& a, const std::filesystem::path& b,
+                           double relative);
 
 /// Every case's log of a study's output folder, with the study's log, for a failure message.
 std::string study_logs(const std::filesystem::path& output);

@@ -5,8 +5,8 @@
 #include <fstream>
 #include <map>
 
-#include "slurm_launcher.hpp"
 #include "../output_folder.hpp"
+#include "slurm_launcher.hpp"
 
 namespace quicksand::cli::study {
 
@@ -27,7 +27,8 @@ std::optional<fs::path> last_checkpoint(const fs::path& output) {
   std::optional<fs::path> last;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(output / "checkpoints", ec))
-    if (e.path().filename().string().rfind("step_", 0) == 0 && (!last || e.path() > *last)) last = e.path();
+    if (e.path().filename().string().rfind("step_", 0) == 0 && (!last || e.path() > *last))
+      last = e.path();
   return last;
 }
 
@@ -59,7 +60,8 @@ CaseState case_state(const StudyCase& c) {
   if (status == "diverged") return {"done", "diverged"};
   if (const auto id = job_in_queue(c)) {
     const QueueState q = slurm::queue_state(*id);
-    return {q.kind == QueueState::Kind::running ? "running" : "queued", fmt::format("job {} {}", *id, q.word)};
+    return {q.kind == QueueState::Kind::running ? "running" : "queued",
+            fmt::format("job {} {}", *id, q.word)};
   }
   if (const long pid = live_lock_owner(c.output)) return {"running", fmt::format("pid {}", pid)};
   std::string job;
@@ -67,13 +69,18 @@ CaseState case_state(const StudyCase& c) {
     const std::string end = slurm::final_state(*id);
     job = fmt::format("job {}{}", *id, end.empty() ? "" : " " + end);
   }
-  const auto with_job = [&job](std::string text) { return job.empty() ? text : text.empty() ? job : text + ", " + job; };
+  const auto with_job = [&job](std::string text) {
+    return job.empty() ? text : text.empty() ? job : text + ", " + job;
+  };
   if (status == "failed") return {"failed", with_job("")};
-  if (status == "interrupted" || status == "running") {  // "running" with no live run: it was killed
+  if (status == "interrupted" ||
+      status == "running") {  // "running" with no live run: it was killed
     const auto from = last_checkpoint(c.output);
-    return {"interrupted", with_job(from ? "resumes from " + from->filename().string() : "restarts from its start")};
+    return {"interrupted", with_job(from ? "resumes from " + from->filename().string()
+                                         : "restarts from its start")};
   }
-  if (fs::exists(c.output.string() + ".log")) return {"failed", with_job("no run record: see " + c.output.string() + ".log")};
+  if (fs::exists(c.output.string() + ".log"))
+    return {"failed", with_job("no run record: see " + c.output.string() + ".log")};
   return {"pending", job};
 }
 
@@ -85,7 +92,8 @@ void print_status(const StudyPlan& plan, std::ostream& out) {
     for (const auto& c : stage.cases) {
       const CaseState s = case_state(c);
       ++counts[s.word];
-      out << fmt::format("  {:<32} {}{}\n", c.name, s.word, s.detail.empty() ? "" : " (" + s.detail + ")");
+      out << fmt::format("  {:<32} {}{}\n", c.name, s.word,
+                         s.detail.empty() ? "" : " (" + s.detail + ")");
     }
   }
   out << "\n";

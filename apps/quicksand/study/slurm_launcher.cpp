@@ -2,9 +2,9 @@
 
 #include <fmt/format.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
-#include <unistd.h>
 
 namespace quicksand::cli::study {
 
@@ -23,7 +23,8 @@ SlurmSettings slurm_settings(const json& launcher) {
   s.account = launcher.value("account", "");
   s.time_limit = launcher.value("time_limit", "");
   s.driver_time_limit = launcher.value("driver_time_limit", "");
-  if (launcher.contains("nodes_per_case")) s.nodes_per_case = launcher["nodes_per_case"].get<std::size_t>();
+  if (launcher.contains("nodes_per_case"))
+    s.nodes_per_case = launcher["nodes_per_case"].get<std::size_t>();
   s.ranks_per_case = launcher.value("ranks_per_case", std::size_t{1});
   s.threads_per_rank = launcher.value("threads_per_rank", std::size_t{1});
   s.sbatch_args = launcher.value("sbatch_args", std::vector<std::string>{});
@@ -34,8 +35,9 @@ SlurmSettings slurm_settings(const json& launcher) {
   return s;
 }
 
-std::string batch_script(const SlurmSettings& s, const std::string& job_name, const fs::path& job_folder,
-                         const fs::path& case_log, const std::string& run_command) {
+std::string batch_script(const SlurmSettings& s, const std::string& job_name,
+                         const fs::path& job_folder, const fs::path& case_log,
+                         const std::string& run_command) {
   std::string text = "#!/bin/sh\n";
   const auto option = [&text](const std::string& line) { text += "#SBATCH " + line + "\n"; };
   option("--job-name=" + job_name);
@@ -53,13 +55,15 @@ std::string batch_script(const SlurmSettings& s, const std::string& job_name, co
   if (!s.account.empty()) option("--account=" + s.account);
   for (const auto& a : s.sbatch_args) option(a);
   text += fmt::format("\nexport OMP_NUM_THREADS={}\n", s.threads_per_rank);
-  text += fmt::format("{} --ntasks={} --cpus-per-task={} {} > {} 2>&1\n", s.srun, s.ranks_per_case, s.threads_per_rank,
-                      run_command, shell_quote(case_log.string()));
-  text += "code=$?\necho \"quicksand study: the case's run ended with exit code $code\"\nexit $code\n";
+  text += fmt::format("{} --ntasks={} --cpus-per-task={} {} > {} 2>&1\n", s.srun, s.ranks_per_case,
+                      s.threads_per_rank, run_command, shell_quote(case_log.string()));
+  text +=
+      "code=$?\necho \"quicksand study: the case's run ended with exit code $code\"\nexit $code\n";
   return text;
 }
 
-std::string driver_script(const SlurmSettings& s, const std::string& job_name, const fs::path& output, const fs::path& workdir,
+std::string driver_script(const SlurmSettings& s, const std::string& job_name,
+                          const fs::path& output, const fs::path& workdir,
                           const std::string& driver_command) {
   std::string text = "#!/bin/sh\n";
   const auto option = [&text](const std::string& line) { text += "#SBATCH " + line + "\n"; };
@@ -87,7 +91,8 @@ Output run(const std::string& command) {
   FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
   if (!pipe) return o;
   char buffer[4096];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) o.text.append(buffer, n);
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;)
+    o.text.append(buffer, n);
   const int status = ::pclose(pipe);
   o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   while (!o.text.empty() && (o.text.back() == '\n' || o.text.back() == ' ')) o.text.pop_back();
@@ -98,7 +103,10 @@ Output run(const std::string& command) {
 // (sbatch --export=ALL), but not its own job's SLURM_* variables, which srun would read as
 // settings of the case's job.
 Output sbatch(const std::string& arguments) {
-  return run("unset $(env | sed -n 's/^\\(SLURM_[A-Za-z0-9_]*\\)=.*/\\1/p' | grep -vx SLURM_CONF); sbatch " + arguments);
+  return run(
+      "unset $(env | sed -n 's/^\\(SLURM_[A-Za-z0-9_]*\\)=.*/\\1/p' | grep -vx SLURM_CONF); "
+      "sbatch " +
+      arguments);
 }
 
 std::string first_word(const std::string& text) {
@@ -132,8 +140,8 @@ QueueState queue_state(const std::string& job_id) {
   }
   const std::string word = first_word(o.text);
   if (word.empty()) return {QueueState::Kind::gone, ""};
-  const bool waiting = word == "PENDING" || word == "REQUEUED" || word == "REQUEUE_HOLD" || word == "REQUEUE_FED" ||
-                       word == "SUSPENDED" || word == "RESV_DEL_HOLD";
+  const bool waiting = word == "PENDING" || word == "REQUEUED" || word == "REQUEUE_HOLD" ||
+                       word == "REQUEUE_FED" || word == "SUSPENDED" || word == "RESV_DEL_HOLD";
   return {waiting ? QueueState::Kind::queued : QueueState::Kind::running, word};
 }
 
@@ -153,7 +161,8 @@ std::optional<std::string> find_job(const std::string& job_name, const fs::path&
     const std::size_t end = std::min(o.text.find('\n', start), o.text.size());
     const std::string line = o.text.substr(start, end - start);
     const auto bar = line.find('|');
-    if (bar != std::string::npos && fs::path(line.substr(bar + 1)) == workdir) return line.substr(0, bar);
+    if (bar != std::string::npos && fs::path(line.substr(bar + 1)) == workdir)
+      return line.substr(0, bar);
     start = end + 1;
   }
   return std::nullopt;

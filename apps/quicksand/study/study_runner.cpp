@@ -23,7 +23,9 @@
 #include "case_state.hpp"
 #include "expression.hpp"
 #include "mohr_coulomb.hpp"
+#include "slurm_cases.hpp"
 #include "slurm_launcher.hpp"
+#include "study_log.hpp"
 #include "study_summary.hpp"
 #include "../exit_codes.hpp"
 #include "../output_folder.hpp"
@@ -46,13 +48,6 @@ bool interrupted_by_user(int status) {
   if (!WIFEXITED(status)) return false;
   const int code = WEXITSTATUS(status);
   return code == exit_interrupted || (code > 128 && stop_signal(code - 128));
-}
-
-// Where an interrupted case resumes: the last checkpoint in its own folder (the run continues
-// there: its series keep the rows written before that checkpoint). None for a case that never
-// wrote one: it runs from its start.
-std::optional<fs::path> resume_point(const fs::path& output) {
-  return fs::exists(output) ? last_checkpoint(output) : std::nullopt;
 }
 
 // Waits (up to `most` s) while a live run holds the case's folder, as one the killed driver of an
@@ -211,138 +206,6 @@ Scope base_scope() {
   return scope;
 }
 
-class Log {
- public:
-  explicit Log(const fs::path& file) : out_(file, std::ios::app), start_(std::chrono::steady_clock::now()) {}
-  /// "SECONDS EVENT STAGE/CASE running=N", and " job=ID ..." for a SLURM job.
-  void line(const std::string& event, const StudyCase& c, int running, const std::string& job = "") {
-    std::lock_guard<std::mutex> lock(mutex_);
-    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    out_ << fmt::format("{:.3f} {} {}/{} running={}{}\n", t, event, c.stage, c.name, running, job.empty() ? "" : " job=" + job)
-         << std::flush;
-  }
-  /// A line about the study itself, as "# TEXT".
-  void note(const std::string& text) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    out_ << "# " << text << "\n" << std::flush;
-  }
-
- private:
-  std::ofstream out_;
-  std::mutex mutex_;
-  std::chrono::steady_clock::time_point start_;
-};
-
-// The first refusal of the scheduler, with the case it refused.
-struct Refusal {
-  std::mutex mutex;
-  std::string message;
-  void keep(const StudyCase& c, const std::string& what) {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (message.empty()) message = fmt::format("SLURM refused the job of stage {}, case {}: {}", c.stage, c.name, what);
-  }
-};
-
-void write_file(const fs::path& file, const std::string& text) {
-  const fs::path tmp = file.string() + ".tmp";
-  std::ofstream(tmp) << text;
-  fs::rename(tmp, file);
-}
-
-std::string case_script(const StudyCase& c, const std::string& command, const SlurmSettings& s) {
-  return batch_script(s, job_name(c), job_folder(c), c.output.string() + ".log", command);
-}
-
-// Writes the case's job.sbatch and submits it; its id is in job_id as soon as sbatch returns it
-// (a driver killed in between leaves a job that job_in_queue() finds by name). SchedulerError
-// when sbatch refuses: nothing was queued.
-std::string submit_case(const StudyCase& c, const std::string& command, const SlurmSettings& s) {
-  fs::create_directories(job_folder(c));
-  write_file(job_folder(c) / "job.sbatch", case_script(c, command, s));
-  const std::string id = slurm::submit(job_folder(c) / "job.sbatch");
-  write_file(job_folder(c) / "job_id", id + "\n");
-  return id;
-}
-
-// Sleeps `seconds` in short slices; false as soon as a signal reached the driver or `stop` is set.
-bool pause(double seconds, const std::atomic<bool>& stop) {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (std::chrono::steady_clock::now() < until) {
-    if (stop || pending_signal() != 0) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  return !stop && pending_signal() == 0;
-}
-
-// The case's job: the one in the queue, or a new one from its last checkpoint (or its start);
-// empty when sbatch refused it (kept, and the study stops).
-std::string queued_or_submitted(const StudyCase& c, const std::string& command, const SlurmSettings& s, Log& log,
-                                std::atomic<int>& running, std::atomic<bool>& stop, Refusal& refused) {
-  if (const auto queued = job_in_queue(c)) {
-    log.line("wait", c, ++running, *queued);
-    return *queued;
-  }
-  const auto checkpoint = resume_point(c.output);
-  try {
-    const std::string id = submit_case(c, checkpoint ? command + " --restart " + shell_quote(checkpoint->string()) : command, s);
-    log.line(checkpoint ? "resubmit" : "submit", c, ++running, id);
-    return id;
-  } catch (const SchedulerError& e) {
-    refused.keep(c, e.what());
-    stop = true;
-    log.line("refused", c, running);
-    return "";
-  }
-}
-
-// Submits case `c` as a batch job, unless a job of it is in the queue already, and waits while
-// it is there. A job the scheduler ended early (its time limit's signal, TIMEOUT, PREEMPTED,
-// NODE_FAIL: anything but scancel) is resubmitted from the case's last checkpoint, up to
-// `resubmit_interrupted` times. A refusal is kept and stops the study; a signal to the driver
-// leaves the job in the queue (recorded: the rerun waits for it instead of submitting another).
-void run_slurm_case(const StudyCase& c, const std::string& command, const SlurmSettings& s, Log& log, std::atomic<int>& running,
-                    std::atomic<bool>& stop, Refusal& refused) {
-  for (std::size_t resubmitted = 0;; ++resubmitted) {
-    const std::string id = queued_or_submitted(c, command, s, log, running, stop, refused);
-    if (id.empty()) return;
-    bool told = false;  // of a controller that does not answer (the driver keeps asking)
-    for (QueueState q; (q = slurm::queue_state(id)).kind != QueueState::Kind::gone;) {
-      if (q.kind == QueueState::Kind::unknown && !told) log.note("squeue: " + q.word + " (still waiting for job " + id + ")"), told = true;
-      if (!pause(s.poll_seconds, stop)) {
-        log.line("left-in-queue", c, --running, id);
-        return;
-      }
-    }
-    const std::string status = recorded_status(c.output), end = slurm::final_state(id);
-    const bool interrupted = status == "interrupted" || status == "running";  // ("running": killed without a word)
-    const std::string event = status == "completed" ? "done" : status == "diverged" ? "diverged" : interrupted ? "interrupted" : "failed";
-    log.line(event, c, --running, end.empty() ? id : id + " " + end);
-    if (!interrupted || end.empty() || end == "CANCELLED" || resubmitted >= s.resubmit_interrupted || stop ||
-        pending_signal() != 0)
-      return;
-  }
-}
-
-// Before anything is submitted: case folders sbatch's #SBATCH lines can name, sbatch on PATH,
-// and sbatch --test-only taking the first case's job (partition, account, time and size limits).
-void check_slurm_launch(const StudyPlan& plan, const StudyCase& first, const std::string& command, const SlurmSettings& s) {
-  for (const auto& stage : plan.stages)
-    for (const auto& c : stage.cases)
-      if (c.output.string().find_first_of(" \t\n%\"'\\") != std::string::npos)
-        throw ConfigError(plan.file.string(), {{"/output", fmt::format("the case folder {} holds a space, a quote, a backslash or a %", c.output.string()),
-                                               {"the SLURM launcher writes folders into #SBATCH lines: choose an output folder without them"}}});
-  if (!slurm::available())
-    throw SchedulerError(fmt::format("cannot submit stage {}, case {}: sbatch is not on PATH (the SLURM launcher needs "
-                                     "SLURM's client commands sbatch, squeue and scontrol where the study runs)", first.stage, first.name));
-  fs::create_directories(job_folder(first));
-  const fs::path probe = job_folder(first) / "test_only.sbatch";
-  write_file(probe, case_script(first, command, s));
-  const auto refusal = slurm::refusal(probe);
-  fs::remove(probe);
-  if (refusal)
-    throw SchedulerError(fmt::format("SLURM refused the job of stage {}, case {} (sbatch --test-only, nothing submitted): {}",
-                                     first.stage, first.name, *refusal));
-}
 
 void write_mohr_coulomb(const Stage& stage, const StudyPlan& plan, Scope& scope) {
   std::vector<double> sigma, tau;
@@ -364,12 +227,12 @@ void write_mohr_coulomb(const Stage& stage, const StudyPlan& plan, Scope& scope)
 
 std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const RunLimits& limits) {
   fs::create_directories(plan.output);
-  Log log(plan.output / "study.log");
+  StudyLog log(plan.output / "study.log");
   const std::size_t jobs = limits.jobs.value_or(plan.jobs);
   std::size_t started = 0, incomplete = 0;
   std::atomic<bool> stop{false};  // Ctrl-C (or a TERM, a HUP) ended a case or reached the driver: start no other
   std::size_t threads = 0;        // OMP_NUM_THREADS of the stage's cases (0: inherited)
-  Refusal refused;                // the scheduler's first refusal: it stops the study
+  SchedulerRefusal refused;       // the scheduler's first refusal: it stops the study
   bool checked = false;           // the SLURM launcher's checks, before the first submission
   Scope scope = base_scope();
   for (const auto& stage : plan.stages) {
@@ -414,7 +277,7 @@ std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const Ru
           log.line("busy", c, running);
           continue;
         }
-        const auto checkpoint = resume_point(c.output);
+        const auto checkpoint = last_checkpoint(c.output);
         if (checkpoint)  // (a resumed stage case is prepared from its start too: --from with --restart)
           command += " --restart " + shell_quote(checkpoint->string());
         fs::create_directories(c.output.parent_path());
