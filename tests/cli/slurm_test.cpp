@@ -45,6 +45,34 @@ class Cluster {
   Outcome started_;
 };
 
+// A one-stage study through SLURM of one case of some seconds' wall time (1 s simulated, a
+// checkpoint every 0.02 s); the case's folder.
+fs::path write_long_study(const TempDir& dir) {
+  json long_case = stack(1.0, json::array({servo(10000)}), true);
+  long_case["run"]["checkpoint"] = {{"every", 0.02}};
+  dir.write("long.json", long_case);
+  dir.write("study.json", json{{"launcher", {{"type", "slurm"}, {"poll_seconds", 0.2}}},
+                               {"stages", {{{"name", "long"}, {"case", "long.json"}}}}});
+  return dir.path() / "study_output" / "long" / "case";
+}
+
+// A case resumed from a checkpoint of its own folder (its recorded command line has --restart
+// of checkpoints/step_*) that completed, its shear series continuous from t = 0 to `duration`:
+// the rows of the first job kept, the resumed one's after them.
+void expect_resumed_to_its_end(const fs::path& c, double duration) {
+  const auto record = json::parse(read_file(c / "resolved.json"));
+  EXPECT_EQ(record["provenance"]["status"], "completed");
+  EXPECT_NE(record["provenance"]["command_line"].get<std::string>().find(
+                "--restart " + (c / "checkpoints/step_").string()),
+            std::string::npos)
+      << record["provenance"]["command_line"];
+  const auto t = Csv(c / "shear.csv").column("time_s");
+  ASSERT_GT(t.size(), 100u);
+  EXPECT_LT(t.front(), 1e-3);
+  EXPECT_NEAR(t.back(), duration, 1e-3);
+  for (std::size_t k = 1; k < t.size(); ++k) ASSERT_GT(t[k], t[k - 1]) << "row " << k;
+}
+
 #define START_CLUSTER_OR_SKIP(cluster)                                                         \
   if (!(cluster).up())                                                                         \
   GTEST_SKIP() << "a one-node SLURM cluster could not start (it needs Debian's slurm-wlm and " \
@@ -91,12 +119,7 @@ TEST(SlurmCluster, WaitsForAQueuedCaseAndResumesACancelledOneFromItsCheckpoint) 
   TempDir dir("slurm");
   const Cluster cluster(dir);
   START_CLUSTER_OR_SKIP(cluster);
-  json long_case = stack(1.0, json::array({servo(10000)}), true);  // seconds of wall time
-  long_case["run"]["checkpoint"] = {{"every", 0.02}};
-  dir.write("long.json", long_case);
-  dir.write("study.json", json{{"launcher", {{"type", "slurm"}, {"poll_seconds", 0.2}}},
-                               {"stages", {{{"name", "long"}, {"case", "long.json"}}}}});
-  const fs::path c = dir.path() / "study_output" / "long" / "case";
+  const fs::path c = write_long_study(dir);
   const std::string driver = cluster.env() + cli() + " study study.json";
   const std::string until_checkpoint = "for i in $(seq 600); do ls " +
                                        (c / "checkpoints").string() +
@@ -133,17 +156,7 @@ TEST(SlurmCluster, WaitsForAQueuedCaseAndResumesACancelledOneFromItsCheckpoint) 
   ASSERT_EQ(o.exit_code, 0) << o.out << o.err << study_logs(dir.path() / "study_output");
   lines = log_lines(dir.path() / "study_output/study.log");
   EXPECT_EQ(count(lines, " resubmit long/case"), 1);
-  const auto record = json::parse(read_file(c / "resolved.json"));
-  EXPECT_EQ(record["provenance"]["status"], "completed");
-  EXPECT_NE(record["provenance"]["command_line"].get<std::string>().find(
-                "--restart " + (c / "checkpoints/step_").string()),
-            std::string::npos)
-      << record["provenance"]["command_line"];
-  const Csv shear(c / "shear.csv");  // rows from the first job and from the resumed one
-  const auto t = shear.column("time_s");
-  ASSERT_GT(t.size(), 100u);
-  EXPECT_LT(t.front(), 1e-3);
-  EXPECT_NEAR(t.back(), 1.0, 1e-3);
+  expect_resumed_to_its_end(c, 1.0);
 }
 
 // A job the scheduler stops early: SIGTERM to its steps, as SLURM sends it before the time limit
@@ -154,12 +167,7 @@ TEST(SlurmCluster, ResubmitsACaseTheSchedulerStoppedFromItsCheckpoint) {
   TempDir dir("slurm");
   const Cluster cluster(dir);
   START_CLUSTER_OR_SKIP(cluster);
-  json long_case = stack(1.0, json::array({servo(10000)}), true);  // seconds of wall time
-  long_case["run"]["checkpoint"] = {{"every", 0.02}};
-  dir.write("long.json", long_case);
-  dir.write("study.json", json{{"launcher", {{"type", "slurm"}, {"poll_seconds", 0.2}}},
-                               {"stages", {{{"name", "long"}, {"case", "long.json"}}}}});
-  const fs::path out = dir.path() / "study_output", c = out / "long/case";
+  const fs::path c = write_long_study(dir), out = dir.path() / "study_output";
   const auto o = run_shell(
       "(" + cluster.env() + cli() +
           " study study.json > driver.out 2>&1 & pid=$!; for i in $(seq 600); do ls " +
@@ -175,15 +183,7 @@ TEST(SlurmCluster, ResubmitsACaseTheSchedulerStoppedFromItsCheckpoint) {
   EXPECT_EQ(count(lines, " FAILED"), 1) << "the stopped job's own state";
   EXPECT_EQ(count(lines, " resubmit long/case"), 1);
   EXPECT_EQ(count(lines, " done long/case"), 1);
-  const auto record = json::parse(read_file(c / "resolved.json"));
-  EXPECT_EQ(record["provenance"]["status"], "completed");
-  EXPECT_NE(record["provenance"]["command_line"].get<std::string>().find(
-                "--restart " + (c / "checkpoints/step_").string()),
-            std::string::npos);
-  const auto t = Csv(c / "shear.csv").column("time_s");
-  ASSERT_GT(t.size(), 100u);
-  EXPECT_LT(t.front(), 1e-3);
-  EXPECT_NEAR(t.back(), 1.0, 1e-3);
+  expect_resumed_to_its_end(c, 1.0);
 }
 
 // --detach: the driver itself becomes a one-CPU job and the command returns; a second driver of
