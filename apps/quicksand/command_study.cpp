@@ -1,7 +1,6 @@
 #include <boost/program_options.hpp>
 #include <fmt/format.h>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <limits>
 
@@ -15,6 +14,7 @@
 #include "quicksand/errors.hpp"
 #include "quicksand/config/schema_check.hpp"
 #include "study/case_state.hpp"
+#include "study/slurm_cases.hpp"
 #include "study/study_plan.hpp"
 #include "study/study_runner.hpp"
 
@@ -42,6 +42,7 @@ void check_stage_cases(const study::StudyPlan& plan) {
       }
     }
 }
+
 // The launcher block of the study file with the command line's flags over it, each flag's value
 // checked against the block's schema (a refusal names the flag).
 nlohmann::json launcher_block(const study::StudyPlan& plan, const po::variables_map& vm) {
@@ -89,28 +90,14 @@ std::optional<study::SlurmSettings> slurm_launcher(const nlohmann::json& block, 
                                 "nodes_per_case", s.ranks_per_case, *s.nodes_per_case));
   return s;
 }
-// --detach: this same command, less --detach, as a batch job of its own (its id in the study's
-// output folder, driver_job_id); refused while an earlier driver of the study is in the queue.
-int submit_driver(const study::StudyPlan& plan, const study::SlurmSettings& s, const std::vector<std::string>& args,
+
+// --detach: this same command, less --detach, as a batch job of its own.
+int detach_driver(const study::StudyPlan& plan, const study::SlurmSettings& s, const std::vector<std::string>& args,
                   const fs::path& self) {
-  if (!study::slurm::available())
-    throw study::SchedulerError("cannot submit the study's driver: sbatch is not on PATH (the SLURM launcher needs "
-                                "SLURM's client commands sbatch, squeue and scontrol where the study is submitted)");
-  fs::create_directories(plan.output);
-  const fs::path record = plan.output / "driver_job_id";
-  if (std::string id; (std::ifstream(record) >> id) && study::slurm::queue_state(id).kind != study::QueueState::Kind::gone &&
-                      study::slurm::queue_state(id).kind != study::QueueState::Kind::unknown)
-    throw study::SchedulerError(fmt::format("the study's driver is job {} already, in the queue: wait for it (or scancel {})", id, id));
   std::string command = study::shell_quote(self.string()) + " study";
   for (const auto& a : args)
     if (a != "--detach") command += " " + study::shell_quote(a);
-  const fs::path script = plan.output / "driver.sbatch";
-  std::ofstream(script) << study::driver_script(s, "quicksand:study:" + plan.output.filename().string(), plan.output,
-                                                fs::current_path(), command);
-  if (const auto refusal = study::slurm::refusal(script))
-    throw study::SchedulerError("SLURM refused the study's driver (sbatch --test-only, nothing submitted): " + *refusal);
-  const std::string id = study::slurm::submit(script);
-  std::ofstream(record) << id << "\n";
+  const std::string id = study::submit_driver(plan, s, command);
   std::cout << "study: its driver is job " << id << " (" << (plan.output / ("driver-" + id + ".out")).string()
             << "); `quicksand study " << plan.file.string() << " --status` shows the cases\n";
   return static_cast<int>(exit_ok);
@@ -135,9 +122,10 @@ int study_command(const std::vector<std::string>& args) {
       "threads the cores / (cases at once x R).\n\n"
       "With --launcher slurm (or the study file's \"launcher\" block) every case is a SLURM batch job\n"
       "(its script in CASE/slurm/job.sbatch), N of them in the queue at once; this driver submits a\n"
-      "stage when the stages above it are complete and waits for its jobs. Rerun the command to\n"
-      "resubmit what is neither done nor queued: a job stopped by its time limit resumes from its\n"
-      "checkpoint. --status shows each case as pending, queued, running, done, failed or interrupted.\n"
+      "stage when the stages above it are complete and waits for its jobs; a job the scheduler stops\n"
+      "early (its time limit) is resubmitted at once from the case's checkpoint. Rerun the command to\n"
+      "resubmit what is neither done nor queued. --status shows each case as pending, queued,\n"
+      "running, done, failed or interrupted.\n"
       "--detach submits this driver as a one-CPU job of its own and returns (docs/studies.md).\n\noptions");
   opts.add_options()("help,h", "show this help")("jobs", po::value<std::string>(), "cases at once, 1 to 1024 (default: the study's jobs)")(
       "threads", po::value<std::string>(), "threads of each case, 1 to 4096 (default: the cores available / the cases at once)")(
@@ -181,7 +169,7 @@ int study_command(const std::vector<std::string>& args) {
       study::print_plan(plan, self, std::cout, limits);
       return static_cast<int>(exit_ok);
     }
-    if (vm.count("detach")) return submit_driver(plan, *limits.slurm, args, self);
+    if (vm.count("detach")) return detach_driver(plan, *limits.slurm, args, self);
     install_signal_handlers();
     const std::size_t incomplete = study::run_study(plan, self, limits);
     std::cout << "study: " << plan.output.string() << "/summary.md; " << incomplete << " case(s) not complete"

@@ -135,4 +135,31 @@ void check_slurm_launch(const StudyPlan& plan, const StudyCase& first, const std
         first.stage, first.name, *refusal));
 }
 
+std::string submit_driver(const StudyPlan& plan, const SlurmSettings& s,
+                          const std::string& driver_command) {
+  if (!slurm::available())
+    throw SchedulerError(
+        "cannot submit the study's driver: sbatch is not on PATH (the SLURM launcher needs SLURM's "
+        "client commands "
+        "sbatch, squeue and scontrol where the study is submitted)");
+  fs::create_directories(plan.output);
+  const fs::path record = plan.output / "driver_job_id";
+  if (std::string id; std::ifstream(record) >> id) {
+    const auto kind = slurm::queue_state(id).kind;
+    if (kind == QueueState::Kind::queued || kind == QueueState::Kind::running)
+      throw SchedulerError(fmt::format(
+          "the study's driver is job {} already, in the queue: wait for it (or scancel {})", id,
+          id));
+  }
+  const fs::path script = plan.output / "driver.sbatch";
+  write_file(script, driver_script(s, "quicksand:study:" + plan.output.filename().string(),
+                                   plan.output, fs::current_path(), driver_command));
+  if (const auto refusal = slurm::refusal(script))
+    throw SchedulerError(
+        "SLURM refused the study's driver (sbatch --test-only, nothing submitted): " + *refusal);
+  const std::string id = slurm::submit(script);
+  write_file(record, id + "\n");
+  return id;
+}
+
 }  // namespace quicksand::cli::study

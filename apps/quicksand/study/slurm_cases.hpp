@@ -39,4 +39,11 @@ void run_slurm_case(const StudyCase& c, const std::string& command, const SlurmS
 void check_slurm_launch(const StudyPlan& plan, const StudyCase& first, const std::string& command,
                         const SlurmSettings& s);
 
+/// Submits a study's driver (`driver_command`: the study command without --detach) as a one-CPU
+/// job of its own (plan.output/driver.sbatch, its id in plan.output/driver_job_id, its output
+/// plan.output/driver-ID.out) after sbatch --test-only took it; returns its id. SchedulerError
+/// when sbatch is missing or refuses, or while an earlier driver of the study is in the queue.
+std::string submit_driver(const StudyPlan& plan, const SlurmSettings& s,
+                          const std::string& driver_command);
+
 }  // namespace quicksand::cli::study
