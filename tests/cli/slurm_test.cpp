@@ -80,83 +80,99 @@ void expect_resumed_to_its_end(const fs::path& c, double duration) {
                   "free TCP ports; scripts/test.sh installs the packages): "                   \
                << (cluster).why()
 
-// The same study through the cluster and as local processes: the same summary; each case's job
-// script kept in its folder; --status says every case is done.
-TEST(SlurmCluster, RunsTheStudyToTheLocalLaunchersSummary) {
+// The three-stage study through the cluster and as local processes, one of its hold cases
+// cancelled (scancel) mid-run: the driver goes on with the others and reports it; --status shows
+// it interrupted; the rerun resubmits only that case, from its last checkpoint; and the summary
+// then equals the local launcher's uninterrupted one (1e-12). Each case's job script is kept in
+// its folder.
+TEST(SlurmCluster, RunsTheStudyToTheLocalLaunchersSummaryThroughACancelledCase) {
   TempDir dir("slurm");
   const Cluster cluster(dir);
   START_CLUSTER_OR_SKIP(cluster);
   write_cases(dir);
+  json hold = json::parse(read_file(dir.path() / "hold.json"));
+  hold["run"]["duration"] = 0.5;  // some seconds of wall time, to be cancelled in
+  hold["run"]["checkpoint"] = {{"every", 0.01}};
+  dir.write("hold.json", hold);
   json study = study_file();
   study["launcher"] = {{"poll_seconds", 0.2}};  // the local launcher ignores it
   dir.write("study.json", study);
   ASSERT_EQ(run_shell(cli() + " study study.json", dir.path()).exit_code, 0);
   fs::rename(dir.path() / "study_output", dir.path() / "local");
-  const auto o =
-      run_shell(cluster.env() + cli() + " study study.json --launcher slurm", dir.path());
-  const fs::path out = dir.path() / "study_output";
-  ASSERT_EQ(o.exit_code, 0) << o.out << o.err << study_logs(out);
-  const auto lines = log_lines(out / "study.log");
+  const fs::path out = dir.path() / "study_output", c = out / "hold/ratio-0.5_sigma_n-5000";
+  const std::string driver = cluster.env() + cli() + " study study.json --launcher slurm";
+  auto o = run_shell("(" + driver + " > driver1.out 2>&1 & pid=$!; for i in $(seq 1200); do ls " +
+                         (c / "checkpoints").string() +
+                         "/step_* >/dev/null 2>&1 && break; sleep 0.05; done; " + cluster.env() +
+                         "scancel $(cat " + (c / "slurm/job_id").string() +
+                         "); wait $pid; echo driver=$?)",
+                     dir.path());
+  EXPECT_NE(o.out.find("driver=5"), std::string::npos)
+      << o.out << read_file(dir.path() / "driver1.out") << study_logs(out);
+  auto lines = log_lines(out / "study.log");
   EXPECT_EQ(count(lines, " submit "), 7) << "one job per case";
-  EXPECT_EQ(count(lines, " done "), 7);
-  EXPECT_EQ(count(lines, " COMPLETED"), 7) << "SLURM's own record of each job";
+  EXPECT_EQ(count(lines, " done "), 6) << "the other cases went on";
+  EXPECT_EQ(count(lines, " interrupted hold/ratio-0.5_sigma_n-5000"), 1);
+  EXPECT_EQ(count(lines, " CANCELLED"), 1);
+  auto status = run_shell(cluster.env() + cli() + " study study.json --status", dir.path());
+  EXPECT_NE(status.out.find("interrupted (resumes from step_"), std::string::npos) << status.out;
+  EXPECT_NE(status.out.find("\n6 done, 1 interrupted\n"), std::string::npos) << status.out;
+  // The rerun: the cancelled case alone, from its checkpoint.
+  o = run_shell(driver, dir.path());
+  ASSERT_EQ(o.exit_code, 0) << o.out << o.err << study_logs(out);
+  lines = log_lines(out / "study.log");
+  EXPECT_EQ(count(lines, " resubmit "), 1);
+  EXPECT_EQ(count(lines, " resubmit hold/ratio-0.5_sigma_n-5000"), 1);
+  EXPECT_EQ(count(lines, " skip "), 6);
+  EXPECT_EQ(count(lines, " COMPLETED"), 7) << "SLURM's own record of each job that ended";
+  expect_resumed_to_its_end(c, 0.5);
   expect_same_summaries(dir.path() / "local/summary.csv", out / "summary.csv", 1e-12);
   const std::string script = read_file(out / "hold/ratio-0.8_sigma_n-10000/slurm/job.sbatch");
   EXPECT_NE(script.find("#SBATCH --job-name=quicksand:hold/ratio-0.8_sigma_n-10000"),
             std::string::npos)
       << script;
   EXPECT_NE(script.find("srun --ntasks=1 --cpus-per-task=1 "), std::string::npos) << script;
-  const auto status =
-      run_shell(cluster.env() + cli() + " study study.json --launcher slurm --status", dir.path());
+  status = run_shell(cluster.env() + cli() + " study study.json --status", dir.path());
   EXPECT_EQ(status.exit_code, 0) << status.err;
   EXPECT_NE(status.out.find("\n7 done\n"), std::string::npos) << status.out;
 }
 
-// A case whose driver was stopped stays in the queue and is waited for, not submitted again; one
-// cancelled by scancel mid-run is shown as interrupted and resumes from its last checkpoint when
-// the study is rerun, its series continuing the ones it wrote before.
-TEST(SlurmCluster, WaitsForAQueuedCaseAndResumesACancelledOneFromItsCheckpoint) {
+// A case whose driver was stopped stays in the queue (--status: running, with its job id) and the
+// rerun waits for that job instead of submitting another.
+TEST(SlurmCluster, WaitsForTheQueuedJobOfAStoppedDriver) {
   TempDir dir("slurm");
   const Cluster cluster(dir);
   START_CLUSTER_OR_SKIP(cluster);
   const fs::path c = write_long_study(dir);
   const std::string driver = cluster.env() + cli() + " study study.json";
-  const std::string until_checkpoint = "for i in $(seq 600); do ls " +
-                                       (c / "checkpoints").string() +
-                                       "/step_* >/dev/null 2>&1 && break; sleep 0.1; done; ";
   // The driver stopped (SIGTERM) while its case runs: the job goes on.
-  auto o = run_shell("(" + driver + " > driver1.out 2>&1 & pid=$!; " + until_checkpoint +
-                         "kill -TERM $pid; wait $pid; echo driver=$?; " + cluster.env() +
-                         "squeue -h -o %T -j $(cat " + (c / "slurm/job_id").string() + "))",
-                     dir.path());
-  EXPECT_NE(o.out.find("driver=6\nRUNNING"), std::string::npos)
+  auto o = run_shell(
+      "(" + driver + " > driver1.out 2>&1 & pid=$!; for i in $(seq 600); do ls " +
+          (c / "checkpoints").string() +
+          "/step_* >/dev/null 2>&1 && break; sleep 0.1; done; kill -TERM $pid; wait $pid; "
+          "echo driver=$?; " +
+          cluster.env() + "squeue -h -o %T -j $(cat " + (c / "slurm/job_id").string() + "); " +
+          driver + " --status)",
+      dir.path());
+  EXPECT_NE(o.out.find("driver=6\nRUNNING\n"), std::string::npos)
       << o.out << o.err << read_file(dir.path() / "driver1.out");
-  // The rerun waits for that job; scancel ends it mid-run.
-  o = run_shell("(" + driver +
-                    " > driver2.out 2>&1 & pid=$!; for i in $(seq 300); do grep -q ' wait "
-                    "long/case' study_output/study.log && break; "
-                    "sleep 0.1; done; " +
-                    cluster.env() + "scancel $(cat " + (c / "slurm/job_id").string() +
-                    "); wait $pid; echo driver=$?)",
-                dir.path());
-  EXPECT_NE(o.out.find("driver=5"), std::string::npos)
-      << o.out << read_file(dir.path() / "driver2.out");
-  auto lines = log_lines(dir.path() / "study_output/study.log");
+  EXPECT_NE(
+      o.out.find("running (job " +
+                 read_file(c / "slurm/job_id").substr(0, read_file(c / "slurm/job_id").size() - 1) +
+                 " RUNNING)"),
+      std::string::npos)
+      << o.out;
+  // The rerun waits for that job, which completes.
+  o = run_shell(driver, dir.path());
+  ASSERT_EQ(o.exit_code, 0) << o.out << o.err << study_logs(dir.path() / "study_output");
+  const auto lines = log_lines(dir.path() / "study_output/study.log");
   EXPECT_EQ(count(lines, " submit long/case"), 1)
       << "the queued job was waited for, not submitted again";
   EXPECT_EQ(count(lines, " left-in-queue long/case"), 1);
   EXPECT_EQ(count(lines, " wait long/case"), 1);
-  EXPECT_EQ(count(lines, " interrupted long/case"), 1);
-  EXPECT_EQ(count(lines, "CANCELLED"), 1);
-  const auto status = run_shell(cluster.env() + cli() + " study study.json --status", dir.path());
-  EXPECT_NE(status.out.find("interrupted (resumes from step_"), std::string::npos) << status.out;
-  EXPECT_FALSE(fs::exists(c / "checkpoints/stage.qsc")) << "it did not reach its end";
-  // The rerun resubmits it with --restart from its last checkpoint, and it completes.
-  o = run_shell(driver, dir.path());
-  ASSERT_EQ(o.exit_code, 0) << o.out << o.err << study_logs(dir.path() / "study_output");
-  lines = log_lines(dir.path() / "study_output/study.log");
-  EXPECT_EQ(count(lines, " resubmit long/case"), 1);
-  expect_resumed_to_its_end(c, 1.0);
+  EXPECT_EQ(count(lines, " done long/case"), 1);
+  EXPECT_EQ(count(lines, " resubmit "), 0);
+  EXPECT_EQ(json::parse(read_file(c / "resolved.json"))["provenance"]["status"], "completed");
 }
 
 // A job the scheduler stops early: SIGTERM to its steps, as SLURM sends it before the time limit
@@ -238,6 +254,8 @@ TEST(SlurmCluster, RefusesABadPartitionBeforeSubmittingAnything) {
   EXPECT_NE(o.err.find("invalid partition"), std::string::npos) << o.err;
   EXPECT_FALSE(fs::exists(dir.path() / "study_output/consolidate/case/slurm/job_id"));
   EXPECT_EQ(run_shell(cluster.env() + "squeue -h", dir.path()).out, "") << "nothing in the queue";
+  const auto status = run_shell(cluster.env() + cli() + " study study.json --status", dir.path());
+  EXPECT_NE(status.out.find("\n7 pending\n"), std::string::npos) << status.out;
 }
 
 // No sbatch on PATH: the study stops before the first case, saying so.
