@@ -111,6 +111,8 @@ TEST(SlurmCluster, RunsTheStudyToTheLocalLaunchersSummaryThroughACancelledCase) 
       << o.out << read_file(dir.path() / "driver1.out") << study_logs(out);
   auto lines = log_lines(out / "study.log");
   EXPECT_EQ(count(lines, " submit "), 7) << "one job per case";
+  EXPECT_GT(count(lines, " running=2"), 0) << "two jobs in the queue at once (jobs 2)";
+  EXPECT_EQ(count(lines, " running=3"), 0) << "never more than jobs";
   EXPECT_EQ(count(lines, " done "), 6) << "the other cases went on";
   EXPECT_EQ(count(lines, " interrupted hold/ratio-0.5_sigma_n-5000"), 1);
   EXPECT_EQ(count(lines, " CANCELLED"), 1);
