@@ -238,6 +238,42 @@ TEST(SlurmCluster, DetachedDriverRunsTheStudyAsAJobOfItsOwn) {
   EXPECT_TRUE(fs::exists(out / "summary.csv"));
 }
 
+// A case over two MPI ranks that srun starts inside its job (PMIx): the run finds its ranks from
+// SLURM_STEP_NUM_TASKS and splits the box. Skipped where the build has no MPI or srun no PMIx.
+TEST(SlurmCluster, RunsACaseOverTwoRanksThatSrunStarts) {
+  TempDir dir("slurm");
+  if (run_shell(cli() + " --version", dir.path()).out.find("MPI domain decomposition: on") ==
+      std::string::npos)
+    GTEST_SKIP() << "needs an MPI build (libopenmpi-dev)";
+  const Cluster cluster(dir);
+  START_CLUSTER_OR_SKIP(cluster);
+  if (run_shell(cluster.env() + "srun --mpi=list", dir.path()).out.find("pmix") ==
+      std::string::npos)
+    GTEST_SKIP() << "this SLURM's srun has no PMIx plugin";
+  dir.write("consolidate.json", stack(0.002, json::array({servo(10000)}), true));
+  dir.write("study.json",
+            json{{"launcher",
+                  {{"type", "slurm"},
+                   {"poll_seconds", 0.2},
+                   {"ranks_per_case", 2},
+                   {"srun", "srun --mpi=pmix"}}},
+                 {"stages", {{{"name", "consolidate"}, {"case", "consolidate.json"}}}}});
+  // OpenMPI's shared memory without its ptrace-based single copy, which containers often forbid
+  // (the job gets the driver's environment).
+  const auto o =
+      run_shell("OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none " +
+                    cluster.env() + cli() + " study study.json",
+                dir.path());
+  const fs::path out = dir.path() / "study_output";
+  ASSERT_EQ(o.exit_code, 0) << o.out << o.err << study_logs(out);
+  EXPECT_NE(read_file(out / "consolidate/case/run.log").find("ranks: 2 as 2 x 1 x 1 bricks"),
+            std::string::npos)
+      << read_file(out / "consolidate/case/run.log");
+  EXPECT_NE(read_file(out / "consolidate/case/slurm/job.sbatch")
+                .find("srun --mpi=pmix --ntasks=2 --cpus-per-task=1 "),
+            std::string::npos);
+}
+
 // A partition the cluster does not have: refused (sbatch --test-only) before anything is
 // submitted, with SLURM's message and the case named.
 TEST(SlurmCluster, RefusesABadPartitionBeforeSubmittingAnything) {
