@@ -22,11 +22,15 @@ using nlohmann::json;
 class Cluster {
  public:
   explicit Cluster(const TempDir& dir) : dir_(dir.path() / "cluster") {
-    const int port = 20000 + 2 * static_cast<int>(::getpid() % 10000);
-    started_ =
-        run_shell("QUICKSAND_SLURM_PORT=" + std::to_string(port) +
-                      " " QUICKSAND_SOURCE_DIR "/scripts/slurm_cluster.sh start " + dir_.string(),
-                  dir.path());
+    // Ports below the ephemeral range (32768-60999); another pair where one is taken.
+    for (int attempt = 0; attempt < 3; ++attempt) {
+      const int port = 20000 + 2 * static_cast<int>((::getpid() + 1009 * attempt) % 6000);
+      started_ =
+          run_shell("QUICKSAND_SLURM_PORT=" + std::to_string(port) +
+                        " " QUICKSAND_SOURCE_DIR "/scripts/slurm_cluster.sh start " + dir_.string(),
+                    dir.path());
+      if (up() || started_.err.find("port") == std::string::npos) break;
+    }
   }
   ~Cluster() {
     run_shell(QUICKSAND_SOURCE_DIR "/scripts/slurm_cluster.sh stop " + dir_.string(),
