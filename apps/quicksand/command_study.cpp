@@ -156,6 +156,7 @@ int study_command(const std::vector<std::string>& args) {
     if (vm.count("dry-run") + vm.count("status") + vm.count("detach") > 1) throw po::error("--dry-run, --status and --detach: choose one");
     const auto plan = study::make_plan(vm["study"].as<std::string>());
     limits.slurm = slurm_launcher(launcher_block(plan, vm), vm);
+    if (limits.slurm) study::check_case_folders(plan);
     if (limits.ranks && !parallel::mpi_built())
       throw po::error("--ranks needs an MPI build (this quicksand was built without MPI: install libopenmpi-dev and rebuild)");
     if (vm.count("status")) {

@@ -371,6 +371,13 @@ TEST(SlurmLauncher, RefusesBadSettingsBeforeTheStart) {
   EXPECT_NE(o.err.find("6 rank(s) per case do not spread evenly over 4 node(s)"), std::string::npos)
       << o.err;
   json study = study_file();
+  study["output"] = "study output";  // a space: #SBATCH lines cannot quote it
+  dir.write("study.json", study);
+  o = run_shell(cli() + " study study.json --launcher slurm", dir.path());
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("holds a space, a quote, a backslash or a %"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "study output"));
+  study = study_file();
   study["launcher"] = {{"type", "slurm"}, {"threads_per_rank", 0}};
   dir.write("study.json", study);
   o = run_shell(cli() + " study study.json", dir.path());

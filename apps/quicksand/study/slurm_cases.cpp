@@ -25,6 +25,11 @@ std::string case_script(const StudyCase& c, const std::string& command, const Sl
 }
 
 namespace {
+// Whether `path` can stand in an #SBATCH line (which cannot quote).
+bool fits_sbatch_line(const fs::path& path) {
+  return path.string().find_first_of(" \t\n%\"'\\") == std::string::npos;
+}
+
 void write_file(const fs::path& file, const std::string& text) {
   const fs::path tmp = file.string() + ".tmp";
   std::ofstream(tmp) << text;
@@ -107,11 +112,10 @@ void run_slurm_case(const StudyCase& c, const std::string& command, const SlurmS
   }
 }
 
-void check_slurm_launch(const StudyPlan& plan, const StudyCase& first, const std::string& command,
-                        const SlurmSettings& s) {
+void check_case_folders(const StudyPlan& plan) {
   for (const auto& stage : plan.stages)
     for (const auto& c : stage.cases)
-      if (c.output.string().find_first_of(" \t\n%\"'\\") != std::string::npos)
+      if (!fits_sbatch_line(c.output))
         throw ConfigError(
             plan.file.string(),
             {{"/output",
@@ -119,6 +123,10 @@ void check_slurm_launch(const StudyPlan& plan, const StudyCase& first, const std
                           c.output.string()),
               {"the SLURM launcher writes folders into #SBATCH lines: choose an output folder "
                "without them"}}});
+}
+
+void check_slurm_launch(const StudyCase& first, const std::string& command,
+                        const SlurmSettings& s) {
   if (!slurm::available())
     throw SchedulerError(fmt::format(
         "cannot submit stage {}, case {}: sbatch is not on PATH (the SLURM launcher needs "
@@ -142,6 +150,14 @@ std::string submit_driver(const StudyPlan& plan, const SlurmSettings& s,
         "cannot submit the study's driver: sbatch is not on PATH (the SLURM launcher needs SLURM's "
         "client commands "
         "sbatch, squeue and scontrol where the study is submitted)");
+  for (const auto& folder : {plan.output, fs::current_path()})
+    if (!fits_sbatch_line(folder))
+      throw ConfigError(plan.file.string(),
+                        {{"/output",
+                          fmt::format("the folder {} holds a space, a quote, a backslash or a %",
+                                      folder.string()),
+                          {"the driver's job names it in #SBATCH lines: submit from, and write "
+                           "into, folders without them"}}});
   fs::create_directories(plan.output);
   const fs::path record = plan.output / "driver_job_id";
   if (std::string id; std::ifstream(record) >> id) {

@@ -33,11 +33,13 @@ void run_slurm_case(const StudyCase& c, const std::string& command, const SlurmS
                     StudyLog& log, std::atomic<int>& running, std::atomic<bool>& stop,
                     SchedulerRefusal& refused);
 
-/// Before anything is submitted: every case folder can be named in #SBATCH lines (ConfigError
-/// at /output), sbatch is on PATH, and sbatch --test-only takes `first`'s job (partition, account,
-/// time and size limits); SchedulerError naming the case otherwise.
-void check_slurm_launch(const StudyPlan& plan, const StudyCase& first, const std::string& command,
-                        const SlurmSettings& s);
+/// Every case folder of the plan can be named in #SBATCH lines (no space, quote, backslash or
+/// %): ConfigError at /output otherwise. Checked before anything is written.
+void check_case_folders(const StudyPlan& plan);
+
+/// Before anything is submitted: sbatch is on PATH, and sbatch --test-only takes `first`'s job
+/// (partition, account, time and size limits); SchedulerError naming the case otherwise.
+void check_slurm_launch(const StudyCase& first, const std::string& command, const SlurmSettings& s);
 
 /// Submits a study's driver (`driver_command`: the study command without --detach) as a one-CPU
 /// job of its own (plan.output/driver.sbatch, its id in plan.output/driver_job_id, its output

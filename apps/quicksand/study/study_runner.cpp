@@ -247,7 +247,7 @@ std::size_t run_study(const StudyPlan& plan, const fs::path& quicksand, const Ru
     }
     if (limits.slurm && !checked && !todo.empty()) {
       try {
-        check_slurm_launch(plan, *todo.front(), case_command(stage, *todo.front(), scope, plan, quicksand, Unevaluated::refuse),
+        check_slurm_launch(*todo.front(), case_command(stage, *todo.front(), scope, plan, quicksand, Unevaluated::refuse),
                            *limits.slurm);
       } catch (const SchedulerError& e) {
         log.note(e.what());
