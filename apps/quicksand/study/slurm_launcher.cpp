@@ -35,25 +35,41 @@ SlurmSettings slurm_settings(const json& launcher) {
   return s;
 }
 
-std::string batch_script(const SlurmSettings& s, const std::string& job_name,
-                         const fs::path& job_folder, const fs::path& case_log,
-                         const std::string& run_command) {
+namespace {
+// A job's "#!/bin/sh" and the #SBATCH lines both our scripts have: its name, working directory,
+// output file, `tasks` tasks (spread over `nodes` where given) of `threads` CPUs each, and where
+// set the time limit and the settings' partition and account.
+std::string sbatch_header(const std::string& job_name, const fs::path& workdir,
+                          const fs::path& output_file, std::size_t tasks,
+                          std::optional<std::size_t> nodes, std::size_t threads,
+                          const std::string& time_limit, const SlurmSettings& s) {
   std::string text = "#!/bin/sh\n";
   const auto option = [&text](const std::string& line) { text += "#SBATCH " + line + "\n"; };
   option("--job-name=" + job_name);
-  option("--chdir=" + job_folder.string());
-  option("--output=" + (job_folder / "slurm-%j.out").string());
-  option(fmt::format("--ntasks={}", s.ranks_per_case));
-  if (s.nodes_per_case) {
-    option(fmt::format("--nodes={}", *s.nodes_per_case));
-    option(fmt::format("--ntasks-per-node={}", s.ranks_per_case / *s.nodes_per_case));
+  option("--chdir=" + workdir.string());
+  option("--output=" + output_file.string());
+  option(fmt::format("--ntasks={}", tasks));
+  if (nodes) {
+    option(fmt::format("--nodes={}", *nodes));
+    option(fmt::format("--ntasks-per-node={}", tasks / *nodes));
   }
-  option(fmt::format("--cpus-per-task={}", s.threads_per_rank));
-  if (!s.time_limit.empty()) option("--time=" + s.time_limit);
-  if (s.signal_before_limit > 0) option(fmt::format("--signal=TERM@{}", s.signal_before_limit));
+  option(fmt::format("--cpus-per-task={}", threads));
+  if (!time_limit.empty()) option("--time=" + time_limit);
   if (!s.partition.empty()) option("--partition=" + s.partition);
   if (!s.account.empty()) option("--account=" + s.account);
-  for (const auto& a : s.sbatch_args) option(a);
+  return text;
+}
+}  // namespace
+
+std::string batch_script(const SlurmSettings& s, const std::string& job_name,
+                         const fs::path& job_folder, const fs::path& case_log,
+                         const std::string& run_command) {
+  std::string text =
+      sbatch_header(job_name, job_folder, job_folder / "slurm-%j.out", s.ranks_per_case,
+                    s.nodes_per_case, s.threads_per_rank, s.time_limit, s);
+  if (s.signal_before_limit > 0)
+    text += fmt::format("#SBATCH --signal=TERM@{}\n", s.signal_before_limit);
+  for (const auto& a : s.sbatch_args) text += "#SBATCH " + a + "\n";
   text += fmt::format("\nexport OMP_NUM_THREADS={}\n", s.threads_per_rank);
   text += fmt::format("{} --ntasks={} --cpus-per-task={} {} > {} 2>&1\n", s.srun, s.ranks_per_case,
                       s.threads_per_rank, run_command, shell_quote(case_log.string()));
@@ -65,17 +81,9 @@ std::string batch_script(const SlurmSettings& s, const std::string& job_name,
 std::string driver_script(const SlurmSettings& s, const std::string& job_name,
                           const fs::path& output, const fs::path& workdir,
                           const std::string& driver_command) {
-  std::string text = "#!/bin/sh\n";
-  const auto option = [&text](const std::string& line) { text += "#SBATCH " + line + "\n"; };
-  option("--job-name=" + job_name);
-  option("--chdir=" + workdir.string());
-  option("--output=" + (output / "driver-%j.out").string());
-  option("--ntasks=1");
-  option("--cpus-per-task=1");
-  if (!s.driver_time_limit.empty()) option("--time=" + s.driver_time_limit);
-  if (!s.partition.empty()) option("--partition=" + s.partition);
-  if (!s.account.empty()) option("--account=" + s.account);
-  return text + "\nexec " + driver_command + "\n";
+  return sbatch_header(job_name, workdir, output / "driver-%j.out", 1, std::nullopt, 1,
+                       s.driver_time_limit, s) +
+         "\nexec " + driver_command + "\n";
 }
 
 namespace slurm {
